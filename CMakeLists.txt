@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.22)
+project(boomerang VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the simulator is a numerical kernel and tests assert on physics, not on
+# debug-only behaviour.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BOOMERANG_BUILD_TESTS "Build the tests" ON)
+option(BOOMERANG_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(BOOMERANG_WERROR "Treat warnings in boomerang's own code as errors" ON)
+
+# Every dependency is a Debian 12 package (scripts/install-deps); nothing is fetched.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt 9 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings for our own targets only.
+add_library(boomerang_warnings INTERFACE)
+target_compile_options(boomerang_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+if(BOOMERANG_WERROR)
+  target_compile_options(boomerang_warnings INTERFACE -Werror)
+endif()
+
+add_subdirectory(src)
+
+if(BOOMERANG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BOOMERANG_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,38 @@
+# The library: physics, integrators, simulation, problem files. Public headers live beside their
+# sources in boomerang/ and are included as "boomerang/<name>.h".
+add_library(boomerang
+  boomerang/boomerang_dynamics.cc
+  boomerang/flight_result.cc
+  boomerang/problem.cc
+  boomerang/problem_file.cc
+  boomerang/simulation.cc
+  boomerang/throw_state.cc
+  boomerang/trajectory_csv.cc
+  boomerang/two_wing_geometry.cc
+)
+add_library(boomerang::boomerang ALIAS boomerang)
+target_include_directories(boomerang PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include>)
+# fmt is public because the templated flight integrator formats its end messages.
+target_link_libraries(boomerang
+  PUBLIC Eigen3::Eigen fmt::fmt
+  PRIVATE boomerang_warnings tomlplusplus::tomlplusplus)
+target_compile_features(boomerang PUBLIC cxx_std_20)
+
+# The command line, as a library of its commands (tested directly) and a thin main.
+add_library(boomerang_cli_commands STATIC
+  cli/atomic_file.cc
+  cli/flight_json.cc
+  cli/flight_summary_text.cc
+  cli/simulate_command.cc
+)
+target_include_directories(boomerang_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(boomerang_cli_commands
+  PUBLIC boomerang nlohmann_json::nlohmann_json
+  PRIVATE boomerang_warnings)
+
+add_executable(boomerang_cli cli/main.cc)
+set_target_properties(boomerang_cli PROPERTIES OUTPUT_NAME boomerang
+                      RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(boomerang_cli PRIVATE boomerang_cli_commands boomerang_warnings CLI11::CLI11)

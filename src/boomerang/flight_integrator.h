@@ -1,0 +1,434 @@
+// Integrates one flight from its initial state and watches for the events of model.md §8 on the
+// dense output: ground contact (Z = 0 going down), the outbound peak and then the return point
+// (roots of (P - C)·V), the apex (V_Z = 0) and the peaks of horizontal range. Templated on the
+// scalar: with ceres::Jet the same steps are taken (step control and event location use scalar
+// parts) and the event quantities carry exact derivatives, including those of the event times
+// (one Newton correction of the located root, i.e. the implicit function theorem).
+#ifndef BOOMERANG_FLIGHT_INTEGRATOR_H_
+#define BOOMERANG_FLIGHT_INTEGRATOR_H_
+
+#include <fmt/format.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "boomerang/boomerang_dynamics.h"
+#include "boomerang/dense_segment.h"
+#include "boomerang/dormand_prince5.h"
+#include "boomerang/flight_result.h"
+#include "boomerang/problem.h"
+#include "boomerang/root_finding.h"
+#include "boomerang/runge_kutta4.h"
+#include "boomerang/scalar.h"
+#include "boomerang/state.h"
+
+namespace boomerang {
+
+struct FlightRunOptions {
+  bool record_samples = true;   // Fill FlightResult::samples every output_interval.
+  bool stop_at_return = false;  // End at the return point instead of flying on to the ground.
+};
+
+// The result, plus the quantities an optimizer differentiates, in the scalar type T.
+template <typename T>
+struct FlightRun {
+  FlightResult result;
+  T return_time = T(0);
+  Vector3<T> return_position = Vector3<T>::Zero();
+  Vector3<T> return_velocity = Vector3<T>::Zero();
+  T outbound_range = T(0);
+  T max_height = T(0);
+};
+
+namespace internal {
+
+template <typename T>
+StateVector<double> ScalarParts(const StateVector<T>& x) {
+  StateVector<double> d;
+  for (int i = 0; i < kStateSize; ++i) d(i) = ScalarPart(x(i));
+  return d;
+}
+
+template <typename T>
+DenseSegment<double, kStateSize> ScalarParts(const DenseSegment<T, kStateSize>& s) {
+  DenseSegment<double, kStateSize> d;
+  d.t0 = s.t0;
+  d.h = s.h;
+  d.r1 = ScalarParts<T>(s.r1);
+  d.r2 = ScalarParts<T>(s.r2);
+  d.r3 = ScalarParts<T>(s.r3);
+  d.r4 = ScalarParts<T>(s.r4);
+  d.r5 = ScalarParts<T>(s.r5);
+  return d;
+}
+
+inline double HorizontalRange(const StateVector<double>& x) { return std::hypot(x(0), x(1)); }
+
+// The event functions, as functions of a (double) state.
+enum class EventKind { kApex, kRangePeak, kDistanceRate, kGround };
+
+inline double EventValue(EventKind kind, const StateVector<double>& x, const Eigen::Vector3d& c) {
+  switch (kind) {
+    case EventKind::kApex: return x(5);                        // V_Z
+    case EventKind::kRangePeak: return x(0) * x(3) + x(1) * x(4);  // ½ d/dt (X² + Y²)
+    case EventKind::kDistanceRate:                             // ½ d/dt |P - C|²
+      return (x.segment<3>(0) - c).dot(x.segment<3>(3));
+    case EventKind::kGround: return x(2);                      // Z
+  }
+  return 0.0;
+}
+
+}  // namespace internal
+
+template <typename T>
+class FlightIntegrator {
+ public:
+  using State = StateVector<T>;
+  using Segment = DenseSegment<T, kStateSize>;
+
+  FlightIntegrator(const BoomerangDynamics& dynamics, const Eigen::Vector3d& catch_point,
+                   const SimulationOptions& options, const FlightRunOptions& run_options)
+      : dynamics_(dynamics),
+        catch_point_(catch_point),
+        options_(options),
+        run_options_(run_options) {}
+
+  FlightRun<T> Run(const State& x0) {
+    run_ = FlightRun<T>();
+    return_found_ = false;
+    FlightResult& result = run_.result;
+    const auto sys = [this](const State& x, State* dxdt) {
+      dynamics_.template operator()<T>(x, dxdt);
+      ++run_.result.rhs_evaluations;
+    };
+
+    State x = x0;
+    Normalize(&x);
+    const StateVector<double> xd0 = internal::ScalarParts<T>(x);
+    InitialiseTracking(x, xd0);
+    if (!xd0.allFinite()) return Finish(0.0, x, FlightEndReason::kNonFiniteState);
+    if (xd0(2) <= 0.0) return Finish(0.0, x, FlightEndReason::kReleasedBelowGround);
+    if (run_options_.record_samples) result.samples.push_back({0.0, xd0});
+
+    State f;
+    sys(x, &f);
+    double t = 0.0;
+    const double max_time = options_.max_time;
+    double h = std::min(options_.time_step, max_time);
+    bool last_rejected = false;
+    Segment segment;
+    State x_new, f_new;
+    while (true) {
+      if (result.steps + result.rejected_steps >= options_.max_steps) {
+        return Finish(t, x, FlightEndReason::kStepBudgetExhausted);
+      }
+      double step = std::min(h, max_time - t);
+      // Do not leave a sliver of a step before max_time.
+      if (max_time - (t + step) < 1e-9 * step) step = max_time - t;
+      if (options_.integrator == IntegratorType::kRk4) {
+        x_new = x;
+        f_new = f;
+        RungeKutta4<T, kStateSize>().Step(sys, t, step, &x_new, &f_new, &segment);
+      } else {
+        const double error_norm = DormandPrince5<T, kStateSize>().TryStep(
+            sys, t, step, options_.tolerance, x, f, &x_new, &f_new, &segment);
+        if (!(error_norm <= 1.0)) {  // also catches NaN
+          ++result.rejected_steps;
+          h = std::isfinite(error_norm)
+                  ? DormandPrince5<T, kStateSize>::NextStepSize(step, error_norm, true)
+                  : 0.2 * step;
+          last_rejected = true;
+          if (h < kMinStepSize * std::max(1.0, t)) {
+            return Finish(t, x, FlightEndReason::kStepSizeTooSmall);
+          }
+          continue;
+        }
+        h = DormandPrince5<T, kStateSize>::NextStepSize(step, error_norm, last_rejected);
+        last_rejected = false;
+      }
+      ++result.steps;
+      Normalize(&x_new);
+      const StateVector<double> xd_new = internal::ScalarParts<T>(x_new);
+      if (!xd_new.allFinite()) return Finish(t, x, FlightEndReason::kNonFiniteState);
+
+      const double t_new = (step == max_time - t) ? max_time : t + step;
+      segment.h = t_new - t;  // exact end time for the dense output
+      if (ProcessSegment(segment, xd_new, x_new)) return run_;
+      t = t_new;
+      x = x_new;
+      f = f_new;
+      if (t >= max_time) return Finish(t, x, FlightEndReason::kReachedMaxTime);
+    }
+  }
+
+ private:
+  static constexpr double kMinStepSize = 1e-12;  // [s], relative to max(1, t)
+
+  static void Normalize(State* x) {
+    auto q = AttitudeQuaternion(*x);
+    q /= q.norm();
+  }
+
+  void InitialiseTracking(const State& x, const StateVector<double>& xd) {
+    FlightResult& r = run_.result;
+    r.max_height = xd(2);
+    run_.max_height = x(2);
+    r.max_range = internal::HorizontalRange(xd);
+    r.outbound_range = r.max_range;
+    run_.outbound_range = HorizontalRangeT(x);
+    previous_xd_ = xd;
+    for (int k = 0; k < kEventCount; ++k) {
+      const auto kind = static_cast<internal::EventKind>(k);
+      const double value = internal::EventValue(kind, xd, catch_point_);
+      // A function that starts at zero (the distance rate when C is the release point) takes
+      // the sign it is about to have: that of its slope, positive while moving away.
+      double sign = value > 0.0 ? 1.0 : (value < 0.0 ? -1.0 : 0.0);
+      if (sign == 0.0) sign = InitialSlope(kind, xd) >= 0.0 ? 1.0 : -1.0;
+      previous_sign_[k] = sign;
+    }
+  }
+
+  // d/dt of an event function at the release state, for functions that start at zero.
+  double InitialSlope(internal::EventKind kind, const StateVector<double>& xd) const {
+    StateVector<double> f;
+    dynamics_.template operator()<double>(xd, &f);
+    const Eigen::Vector3d p = xd.segment<3>(0), v = xd.segment<3>(3), a = f.segment<3>(3);
+    switch (kind) {
+      case internal::EventKind::kApex: return a(2);
+      case internal::EventKind::kRangePeak:
+        return v.head<2>().squaredNorm() + p.head<2>().dot(a.head<2>());
+      case internal::EventKind::kDistanceRate:
+        return v.squaredNorm() + (p - catch_point_).dot(a);
+      case internal::EventKind::kGround: return v(2);
+    }
+    return 0.0;
+  }
+
+  static T HorizontalRangeT(const State& x) {
+    using std::sqrt;
+    const T r2 = x(0) * x(0) + x(1) * x(1);
+    // sqrt has an infinite derivative at 0; the range is 0 there whatever the direction.
+    return ScalarPart(r2) > 0.0 ? T(sqrt(r2)) : T(0);
+  }
+
+  struct PendingEvent {
+    internal::EventKind kind;
+    double time;
+    double sign_before;
+  };
+
+  // Handles everything that happens inside one accepted step; true when the flight ended.
+  bool ProcessSegment(const Segment& segment, const StateVector<double>& xd_new,
+                      const State& x_new) {
+    FlightResult& result = run_.result;
+    const DenseSegment<double, kStateSize> sd = internal::ScalarParts<T>(segment);
+    const double t0 = sd.t0, t1 = sd.t1();
+
+    PendingEvent events[kEventCount];
+    int count = 0;
+    for (int k = 0; k < kEventCount; ++k) {
+      const auto kind = static_cast<internal::EventKind>(k);
+      const double v1 = internal::EventValue(kind, xd_new, catch_point_);
+      const double sign1 = v1 > 0.0 ? 1.0 : (v1 < 0.0 ? -1.0 : previous_sign_[k]);
+      if (sign1 != previous_sign_[k]) {
+        const double v0 = internal::EventValue(kind, previous_xd_, catch_point_);
+        const auto g = [&](double t) {
+          return internal::EventValue(kind, sd.At(t), catch_point_);
+        };
+        // The start value may be an exact zero carried over from the previous step's end.
+        const double v0_signed = v0 == 0.0 ? previous_sign_[k] * 1e-300 : v0;
+        const double time = FindBracketedRoot(g, t0, t1, v0_signed, v1, 1e-13 * (t1 - t0) + 1e-15);
+        events[count++] = {kind, time, previous_sign_[k]};
+      }
+      previous_sign_[k] = sign1;
+    }
+    // At most four events: insertion sort by time (std::sort trips GCC 12's -Warray-bounds).
+    for (int i = 1; i < count; ++i) {
+      for (int j = i; j > 0 && events[j].time < events[j - 1].time; --j) {
+        std::swap(events[j], events[j - 1]);
+      }
+    }
+
+    double end_time = t1;
+    bool ended = false;
+    FlightEndReason reason = FlightEndReason::kReachedMaxTime;
+    for (int i = 0; i < count && !ended; ++i) {
+      const PendingEvent& e = events[i];
+      const StateVector<double> xe = sd.At(e.time);
+      switch (e.kind) {
+        case internal::EventKind::kApex:
+          if (e.sign_before > 0.0) UpdateMaxHeight(xe, segment.At(e.time));
+          break;
+        case internal::EventKind::kRangePeak:
+          if (e.sign_before > 0.0) UpdateRange(xe, segment.At(e.time));
+          break;
+        case internal::EventKind::kDistanceRate:
+          if (e.sign_before > 0.0) {
+            result.reached_outbound_peak = true;
+          } else if (result.reached_outbound_peak && !return_found_) {
+            SetReturnPoint(ReturnKind::kClosestApproach, e.time, sd, segment);
+            if (run_options_.stop_at_return) {
+              ended = true;
+              end_time = e.time;
+              reason = FlightEndReason::kStoppedAtReturn;
+            }
+          }
+          break;
+        case internal::EventKind::kGround:
+          if (e.sign_before > 0.0) {
+            ended = true;
+            end_time = e.time;
+            reason = FlightEndReason::kLanded;
+            result.landing_point = xe.segment<3>(0);
+            if (!return_found_) SetReturnPoint(ReturnKind::kLandedFirst, e.time, sd, segment);
+          }
+          break;
+      }
+    }
+
+    RecordSamples(sd, t0, end_time, ended);
+    if (ended) {
+      const StateVector<double> xe = sd.At(end_time);
+      UpdateMaxHeight(xe, segment.At(end_time));
+      UpdateRange(xe, segment.At(end_time));
+      FinishAt(end_time, segment.At(end_time), xe, reason);
+      return true;
+    }
+    UpdateMaxHeight(xd_new, x_new);
+    UpdateRange(xd_new, x_new);
+    previous_xd_ = xd_new;
+    return false;
+  }
+
+  void UpdateMaxHeight(const StateVector<double>& xd, const State& x) {
+    if (xd(2) > run_.result.max_height) {
+      run_.result.max_height = xd(2);
+      run_.max_height = x(2);
+    }
+  }
+
+  void UpdateRange(const StateVector<double>& xd, const State& x) {
+    const double range = internal::HorizontalRange(xd);
+    run_.result.max_range = std::max(run_.result.max_range, range);
+    if (!return_found_ && range > run_.result.outbound_range) {
+      run_.result.outbound_range = range;
+      run_.outbound_range = HorizontalRangeT(x);
+    }
+  }
+
+  // The return point at a located event time t_e. In T, t* moves with the parameters:
+  // g(t*, p) = 0 gives dt*/dp = -g_p / g_t, applied as one Newton step from the double root.
+  void SetReturnPoint(ReturnKind kind, double te, const DenseSegment<double, kStateSize>& sd,
+                      const Segment& segment) {
+    const State xt = segment.At(te);
+    const StateVector<double> xd = sd.At(te);
+    const StateVector<double> slope = sd.SlopeAt(te);
+    const Eigen::Vector3d p = xd.segment<3>(0), v = xd.segment<3>(3), a = slope.segment<3>(3);
+    T delta(0);
+    if (kind == ReturnKind::kClosestApproach) {
+      const Vector3<T> c = catch_point_.cast<T>();
+      const T g = (xt.template segment<3>(0) - c).dot(xt.template segment<3>(3));
+      const double g_t = v.squaredNorm() + (p - catch_point_).dot(a);
+      if (g_t != 0.0) delta = -(g - T(ScalarPart(g))) / T(g_t);
+    } else if (kind == ReturnKind::kLandedFirst) {
+      if (v(2) != 0.0) delta = -(xt(2) - T(xd(2))) / T(v(2));
+    }
+    run_.return_time = T(te) + delta;
+    run_.return_position = xt.template segment<3>(0) + v.cast<T>() * delta;
+    run_.return_velocity = xt.template segment<3>(3) + a.cast<T>() * delta;
+    FillReturnSummary(kind, te, xd);
+    return_found_ = true;
+  }
+
+  void FillReturnSummary(ReturnKind kind, double te, const StateVector<double>& xd) {
+    ReturnPoint& rp = run_.result.return_point;
+    rp.kind = kind;
+    rp.time = te;
+    rp.position = xd.segment<3>(0);
+    rp.miss_vector = rp.position - catch_point_;
+    rp.miss_distance = rp.miss_vector.norm();
+    rp.ground_speed = xd.segment<3>(3).norm();
+    rp.airspeed = (xd.segment<3>(3) - dynamics_.wind_inertial()).norm();
+  }
+
+  void RecordSamples(const DenseSegment<double, kStateSize>& sd, double t0, double t_end,
+                     bool ended) {
+    if (!run_options_.record_samples) return;
+    auto& samples = run_.result.samples;
+    const double dt = options_.output_interval;
+    // Sample k sits at k * dt exactly (no accumulated rounding).
+    long k = static_cast<long>(std::floor(t0 / dt)) + 1;
+    for (;; ++k) {
+      const double tk = static_cast<double>(k) * dt;
+      if (tk > t_end || (ended && tk >= t_end)) break;
+      if (tk <= t0) continue;
+      StateVector<double> xs = sd.At(tk);
+      xs.segment<4>(6).normalize();
+      samples.push_back({tk, xs});
+    }
+  }
+
+  FlightRun<T>& Finish(double t, const State& x, FlightEndReason reason) {
+    return FinishAt(t, x, internal::ScalarParts<T>(x), reason);
+  }
+
+  FlightRun<T>& FinishAt(double t, const State& x, const StateVector<double>& xd,
+                         FlightEndReason reason) {
+    FlightResult& result = run_.result;
+    result.end_reason = reason;
+    result.flight_time = t;
+    if (!return_found_) {
+      run_.return_time = T(t);
+      run_.return_position = x.template segment<3>(0);
+      run_.return_velocity = x.template segment<3>(3);
+      FillReturnSummary(ReturnKind::kEndedFirst, t, xd);
+    }
+    if (run_options_.record_samples &&
+        (result.samples.empty() || result.samples.back().time < t)) {
+      StateVector<double> xs = xd;
+      xs.segment<4>(6).normalize();
+      result.samples.push_back({t, xs});
+    }
+    result.message = Describe(result);
+    return run_;
+  }
+
+  static std::string Describe(const FlightResult& r) {
+    switch (r.end_reason) {
+      case FlightEndReason::kLanded:
+        return fmt::format("landed after {:.2f} s", r.flight_time);
+      case FlightEndReason::kReachedMaxTime:
+        return fmt::format("still flying at the time limit of {:.2f} s", r.flight_time);
+      case FlightEndReason::kStoppedAtReturn:
+        return fmt::format("stopped at the return point after {:.2f} s", r.flight_time);
+      case FlightEndReason::kReleasedBelowGround:
+        return "released at or below the ground (release_height must be positive)";
+      case FlightEndReason::kStepBudgetExhausted:
+        return fmt::format("gave up after {} integrator steps at t = {:.3f} s (simulation.max_steps)",
+                           r.steps + r.rejected_steps, r.flight_time);
+      case FlightEndReason::kStepSizeTooSmall:
+        return fmt::format("the step size collapsed at t = {:.3f} s: the motion is too violent "
+                           "to integrate", r.flight_time);
+      case FlightEndReason::kNonFiniteState:
+        return fmt::format("the state became non-finite at t = {:.3f} s", r.flight_time);
+    }
+    return "";
+  }
+
+  static constexpr int kEventCount = 4;
+
+  const BoomerangDynamics& dynamics_;
+  Eigen::Vector3d catch_point_;
+  SimulationOptions options_;
+  FlightRunOptions run_options_;
+  FlightRun<T> run_;
+  StateVector<double> previous_xd_;
+  double previous_sign_[kEventCount] = {};
+  bool return_found_ = false;
+};
+
+}  // namespace boomerang
+
+#endif  // BOOMERANG_FLIGHT_INTEGRATOR_H_

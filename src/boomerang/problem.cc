@@ -1,0 +1,15 @@
+#include "boomerang/problem.h"
+
+#include <cmath>
+
+namespace boomerang {
+
+Eigen::Vector3d Environment::WindVelocityInertial() const {
+  return -wind_speed * Eigen::Vector3d(std::cos(wind_from), std::sin(wind_from), 0.0);
+}
+
+Eigen::Vector3d Problem::CatchPoint() const {
+  return objective.catch_point.value_or(Eigen::Vector3d(0.0, 0.0, throw_parameters.release_height));
+}
+
+}  // namespace boomerang

@@ -1,0 +1,38 @@
+// Classical fourth-order Runge-Kutta with a fixed step, templated on the scalar and the system.
+// A system is any callable sys(x, &dxdt) for Eigen vectors of size N (time-invariant here).
+#ifndef BOOMERANG_RUNGE_KUTTA4_H_
+#define BOOMERANG_RUNGE_KUTTA4_H_
+
+#include <Eigen/Core>
+
+#include "boomerang/dense_segment.h"
+
+namespace boomerang {
+
+template <typename T, int N>
+class RungeKutta4 {
+ public:
+  using Vector = Eigen::Matrix<T, N, 1>;
+
+  // Advances x by h from t and fills the segment's Hermite interpolant. f0 = sys(x) on entry and
+  // sys(x_new) on exit, so each step costs four evaluations (the fifth is the next step's first).
+  template <typename System>
+  void Step(const System& sys, double t, double h, Vector* x, Vector* f0,
+            DenseSegment<T, N>* segment) const {
+    const T th(h), half(0.5 * h);
+    Vector k2, k3, k4;
+    sys(Vector(*x + half * *f0), &k2);
+    sys(Vector(*x + half * k2), &k3);
+    sys(Vector(*x + th * k3), &k4);
+    const Vector x_new = *x + (th / T(6)) * (*f0 + T(2) * k2 + T(2) * k3 + k4);
+    Vector f_new;
+    sys(x_new, &f_new);
+    segment->SetHermite(t, h, *x, x_new, *f0, f_new);
+    *x = x_new;
+    *f0 = f_new;
+  }
+};
+
+}  // namespace boomerang
+
+#endif  // BOOMERANG_RUNGE_KUTTA4_H_

@@ -1,0 +1,56 @@
+#include "boomerang/simulation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "boomerang/boomerang_dynamics.h"
+#include "boomerang/throw_state.h"
+#include "boomerang/two_wing_geometry.h"
+
+namespace boomerang {
+
+bool IsValid(const Problem& p, std::string* error) {
+  auto fail = [&](const std::string& why) {
+    if (error != nullptr) *error = why;
+    return false;
+  };
+  if (!TwoWingGeometry::IsValid(p.boomerang, error)) return false;
+  const auto& a = p.aerodynamics;
+  if (!std::isfinite(a.lift_coefficient) || !std::isfinite(a.drag_coefficient)) {
+    return fail("aerodynamic coefficients must be finite");
+  }
+  const auto& e = p.environment;
+  if (!(e.air_density >= 0.0) || !std::isfinite(e.air_density) || !std::isfinite(e.gravity) ||
+      !std::isfinite(e.wind_speed) || !std::isfinite(e.wind_from)) {
+    return fail("environment values must be finite, with air_density >= 0");
+  }
+  for (double v : ToThrowVector(p.throw_parameters)) {
+    if (!std::isfinite(v)) return fail("throw parameters must be finite");
+  }
+  if (p.throw_parameters.attitude_zxz && !p.throw_parameters.attitude_zxz->allFinite()) {
+    return fail("attitude_zxz must be finite");
+  }
+  const auto& s = p.simulation;
+  if (!(s.time_step > 0.0) || !std::isfinite(s.time_step)) return fail("time_step must be > 0");
+  if (!(s.tolerance > 0.0) || !std::isfinite(s.tolerance)) return fail("tolerance must be > 0");
+  if (!(s.max_time > 0.0) || !std::isfinite(s.max_time)) return fail("max_time must be > 0");
+  if (!(s.output_interval > 0.0) || !std::isfinite(s.output_interval)) {
+    return fail("output_interval must be > 0");
+  }
+  if (s.max_steps < 1) return fail("max_steps must be >= 1");
+  if (p.objective.catch_point && !p.objective.catch_point->allFinite()) {
+    return fail("catch_point must be finite");
+  }
+  return true;
+}
+
+FlightResult Simulate(const Problem& problem, const FlightRunOptions& run_options) {
+  std::string error;
+  if (!IsValid(problem, &error)) throw std::invalid_argument("Simulate: " + error);
+  const BoomerangDynamics dynamics(problem.boomerang, problem.aerodynamics, problem.environment);
+  FlightIntegrator<double> integrator(dynamics, problem.CatchPoint(), problem.simulation,
+                                      run_options);
+  return integrator.Run(InitialState(problem.throw_parameters)).result;
+}
+
+}  // namespace boomerang

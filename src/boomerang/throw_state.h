@@ -1,0 +1,95 @@
+// From the thrower's parameters to the initial state (model.md §7). Templated on the scalar so
+// that the optimizer's local stage differentiates the flight with respect to the throw itself.
+#ifndef BOOMERANG_THROW_STATE_H_
+#define BOOMERANG_THROW_STATE_H_
+
+#include <array>
+#include <cmath>
+#include <optional>
+#include <string_view>
+
+#include "boomerang/attitude.h"
+#include "boomerang/problem.h"
+#include "boomerang/state.h"
+
+namespace boomerang {
+
+// The eight continuous throw parameters, in SI and radians, as one indexable vector: the
+// optimizer frees any subset of them.
+enum class ThrowParameter {
+  kReleaseHeight,
+  kSpeed,
+  kElevation,
+  kAzimuth,
+  kLayover,
+  kSpinRate,
+  kSpinPhase,
+  kPitch,
+};
+inline constexpr int kThrowParameterCount = 8;
+
+template <typename T>
+using ThrowVector = std::array<T, kThrowParameterCount>;
+
+ThrowVector<double> ToThrowVector(const ThrowParameters& throw_parameters);
+void SetFromThrowVector(const ThrowVector<double>& values, ThrowParameters* throw_parameters);
+
+// The [throw] key of each parameter in problem files ("speed", "elevation_deg", ...).
+std::string_view ThrowParameterKey(ThrowParameter parameter);
+
+// The body axes at release, as rows of R_bi: the plane contains the velocity direction d, its
+// normal z is the horizontal left h turned about d towards up by the layover, then the plane is
+// pitched nose-up about d x z, and body x is turned from d by the spin phase.
+template <typename T>
+Matrix3<T> ReleaseRotationBodyFromInertial(const T& elevation, const T& azimuth, const T& layover,
+                                           const T& spin_phase, const T& pitch) {
+  using std::cos;
+  using std::sin;
+  const Vector3<T> d(cos(elevation) * cos(azimuth), cos(elevation) * sin(azimuth), sin(elevation));
+  const Vector3<T> h(-sin(azimuth), cos(azimuth), T(0));
+  const Vector3<T> z0 = cos(layover) * h + sin(layover) * d.cross(h);
+  // Pitch about e = d x z: z turns away from d, d turns towards z (both unit, orthogonal).
+  const Vector3<T> z = cos(pitch) * z0 - sin(pitch) * d;
+  const Vector3<T> d_in_plane = cos(pitch) * d + sin(pitch) * z0;
+  const Vector3<T> x = cos(spin_phase) * d_in_plane + sin(spin_phase) * z.cross(d_in_plane);
+  const Vector3<T> y = z.cross(x);
+  Matrix3<T> r_bi;
+  r_bi.row(0) = x.transpose();
+  r_bi.row(1) = y.transpose();
+  r_bi.row(2) = z.transpose();
+  return r_bi;
+}
+
+// The state at release. With attitude_zxz set, the attitude comes from it and layover, spin phase
+// and pitch are unused; the velocity always follows speed, elevation and azimuth.
+template <typename T>
+StateVector<T> InitialState(const ThrowVector<T>& p,
+                            const std::optional<Eigen::Vector3d>& attitude_zxz) {
+  using std::cos;
+  using std::sin;
+  const auto at = [&](ThrowParameter k) -> const T& { return p[static_cast<int>(k)]; };
+  const T& elevation = at(ThrowParameter::kElevation);
+  const T& azimuth = at(ThrowParameter::kAzimuth);
+  const Matrix3<T> r_bi =
+      attitude_zxz ? RotationFromZxz<T>(attitude_zxz->cast<T>())
+                   : ReleaseRotationBodyFromInertial<T>(elevation, azimuth,
+                                                        at(ThrowParameter::kLayover),
+                                                        at(ThrowParameter::kSpinPhase),
+                                                        at(ThrowParameter::kPitch));
+  StateVector<T> x;
+  PositionInertial(x) = Vector3<T>(T(0), T(0), at(ThrowParameter::kReleaseHeight));
+  VelocityInertial(x) = at(ThrowParameter::kSpeed) *
+                        Vector3<T>(cos(elevation) * cos(azimuth), cos(elevation) * sin(azimuth),
+                                   sin(elevation));
+  AttitudeQuaternion(x) = QuaternionFromRotation<T>(r_bi);
+  OmegaBody(x) = Vector3<T>(T(0), T(0), at(ThrowParameter::kSpinRate));
+  return x;
+}
+
+inline StateVector<double> InitialState(const ThrowParameters& throw_parameters) {
+  return InitialState<double>(ToThrowVector(throw_parameters), throw_parameters.attitude_zxz);
+}
+
+}  // namespace boomerang
+
+#endif  // BOOMERANG_THROW_STATE_H_

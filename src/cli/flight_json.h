@@ -1,0 +1,19 @@
+// A flight summary as JSON, shared by `simulate --json` and `optimize --json`.
+#ifndef BOOMERANG_CLI_FLIGHT_JSON_H_
+#define BOOMERANG_CLI_FLIGHT_JSON_H_
+
+#include <nlohmann/json.hpp>
+
+#include "boomerang/flight_result.h"
+#include "boomerang/problem.h"
+
+namespace boomerang::cli {
+
+// mass, cg_offset, inertia (3x3), flight_time, max_height, max_range, outbound_range,
+// end_reason, message, return {kind, time, point, miss_vector, miss_distance, speed, airspeed},
+// landing_point (null if it did not land), catch_point, steps. SI units throughout.
+nlohmann::ordered_json FlightSummaryJson(const Problem& problem, const FlightResult& flight);
+
+}  // namespace boomerang::cli
+
+#endif  // BOOMERANG_CLI_FLIGHT_JSON_H_

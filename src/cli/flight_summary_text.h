@@ -1,0 +1,16 @@
+// A flight in plain words for the thrower: how far out, how high, how long, how close it came.
+#ifndef BOOMERANG_CLI_FLIGHT_SUMMARY_TEXT_H_
+#define BOOMERANG_CLI_FLIGHT_SUMMARY_TEXT_H_
+
+#include <string>
+
+#include "boomerang/flight_result.h"
+#include "boomerang/problem.h"
+
+namespace boomerang::cli {
+
+std::string FlightSummaryText(const Problem& problem, const FlightResult& flight);
+
+}  // namespace boomerang::cli
+
+#endif  // BOOMERANG_CLI_FLIGHT_SUMMARY_TEXT_H_

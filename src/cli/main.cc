@@ -1,0 +1,41 @@
+// The `boomerang` command line. Library code does not print; this file and the commands do.
+// Exit status: 0 success, 1 a well-posed question without a satisfying answer (optimize),
+// 2 bad input (file, key, value, option, output path).
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/simulate_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"boomerang: boomerang flight simulator and launch-condition optimizer"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "boomerang 0.1.0");
+
+  boomerang::cli::SimulateArguments simulate;
+  CLI::App* simulate_command =
+      app.add_subcommand("simulate", "Fly the throw of a problem file and report the flight");
+  simulate_command->add_option("file", simulate.problem_file, "Problem file (TOML)")->required();
+  simulate_command->add_flag("--json", simulate.json, "Print one JSON object instead of words");
+  simulate_command->add_option("--csv", simulate.csv_path,
+                               "Write the trajectory as CSV to this path");
+  simulate_command->add_option("--set", simulate.overrides,
+                               "Override a key of the file, e.g. --set throw.speed=22")
+      ->take_all();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "boomerang: " << e.what() << "\n" << "Run with --help for usage.\n";
+    return 2;
+  }
+  if (simulate_command->parsed()) return boomerang::cli::RunSimulate(simulate);
+  return 2;
+}
