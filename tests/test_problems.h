@@ -1,0 +1,38 @@
+// Problems shared by the tests, built in code (not read from problems/, so that editing a
+// shipped file cannot change what a physics test checks).
+#ifndef BOOMERANG_TESTS_TEST_PROBLEMS_H_
+#define BOOMERANG_TESTS_TEST_PROBLEMS_H_
+
+#include "boomerang/problem.h"
+#include "boomerang/units.h"
+
+namespace boomerang::testing {
+
+// The paper's boomerang and standard throw (model.md §5): (beta, i, theta) = (180, 10, 90) deg,
+// 25 m/s at 20 deg elevation along X, 10 rev/s from 1.5 m, C_L 0.4, C_D 0.1.
+inline Problem PaperStandardProblem() {
+  Problem p;
+  p.name = "paper_standard";
+  p.aerodynamics.lift_coefficient = 0.4;
+  p.aerodynamics.drag_coefficient = 0.1;
+  p.throw_parameters.speed = 25.0;
+  p.throw_parameters.elevation = DegreesToRadians(20.0);
+  p.throw_parameters.spin_rate = RevPerSecondToRadPerSecond(10.0);
+  p.throw_parameters.release_height = 1.5;
+  p.throw_parameters.attitude_zxz =
+      Eigen::Vector3d(DegreesToRadians(180.0), DegreesToRadians(10.0), DegreesToRadians(90.0));
+  return p;
+}
+
+// A body in vacuum without gravity: only Euler's equations and the kinematics act.
+inline Problem TorqueFreeProblem() {
+  Problem p = PaperStandardProblem();
+  p.environment.air_density = 0.0;
+  p.environment.gravity = 0.0;
+  p.throw_parameters.release_height = 100.0;
+  return p;
+}
+
+}  // namespace boomerang::testing
+
+#endif  // BOOMERANG_TESTS_TEST_PROBLEMS_H_
