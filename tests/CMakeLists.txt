@@ -8,6 +8,7 @@ add_executable(boomerang_tests
   integrator_order_test.cc
   paper_aerodynamics_test.cc
   problem_file_test.cc
+  throw_state_test.cc
   two_wing_geometry_test.cc
 )
 target_link_libraries(boomerang_tests PRIVATE boomerang boomerang_warnings GTest::gtest_main)

@@ -65,7 +65,8 @@ TEST(Attitude, ZxzMatrixOfEquation8AgreesWithQuaternionMatrixOfEquation7) {
       q(3) = std::cos(a / 2);
       return RotationBodyFromInertial<double>(q);
     };
-    const Matrix3<double> r7 = elementary(2, zxz(2)) * elementary(0, zxz(1)) * elementary(2, zxz(0));
+    const Matrix3<double> r7 =
+        elementary(2, zxz(2)) * elementary(0, zxz(1)) * elementary(2, zxz(0));
     EXPECT_NEAR((r8 - r7).norm(), 0.0, 1e-14);
   }
 }

@@ -37,8 +37,8 @@ TEST(BoomerangDynamics, TorqueFreeBodyConservesEnergyAndAngularMomentum) {
   double worst_energy = 0.0, worst_momentum = 0.0;
   for (const FlightSample& s : r.samples) {
     worst_energy = std::max(worst_energy, std::abs(dynamics.KineticEnergy(s.state) - e0) / e0);
-    worst_momentum = std::max(
-        worst_momentum, (dynamics.AngularMomentumInertial(s.state) - h0).norm() / h0.norm());
+    worst_momentum = std::max(worst_momentum,
+                              (dynamics.AngularMomentumInertial(s.state) - h0).norm() / h0.norm());
   }
   EXPECT_LE(worst_energy, 1e-8);
   EXPECT_LE(worst_momentum, 1e-8);
@@ -94,8 +94,8 @@ TEST(BoomerangDynamics, GravityOnlyFollowsTheParabolaAndLandsOnTime) {
     const double t_land = (v0(2) + std::sqrt(v0(2) * v0(2) + 2 * g * h0)) / g;
     EXPECT_NEAR(r.flight_time, t_land, 1e-11);
     ASSERT_TRUE(r.landing_point.has_value());
-    EXPECT_NEAR((*r.landing_point - Eigen::Vector3d(v0(0) * t_land, v0(1) * t_land, 0)).norm(),
-                0.0, 1e-10);
+    EXPECT_NEAR((*r.landing_point - Eigen::Vector3d(v0(0) * t_land, v0(1) * t_land, 0)).norm(), 0.0,
+                1e-10);
     EXPECT_NEAR(r.max_height, h0 + v0(2) * v0(2) / (2 * g), 1e-11);
     for (const FlightSample& s : r.samples) {
       const double t = s.time;

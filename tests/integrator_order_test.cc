@@ -106,8 +106,8 @@ TEST_F(IntegratorOrder, DenseOutputIsFourthOrderBetweenSteps) {
       const State reference = Reference(problem_, kEndTime - 0.5 * kEndTime / n);
       errors[k] = (Integrate(dynamics_, x0_, n, rk4).mid_step - reference).norm();
     }
-    EXPECT_GE(ObservedOrder(errors[1], errors[2]), 3.7) << (rk4 ? "rk4 " : "dopri5 ") << errors[1]
-                                                        << " " << errors[2];
+    EXPECT_GE(ObservedOrder(errors[1], errors[2]), 3.7)
+        << (rk4 ? "rk4 " : "dopri5 ") << errors[1] << " " << errors[2];
   }
 }
 

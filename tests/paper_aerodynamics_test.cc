@@ -59,7 +59,8 @@ TEST(PaperAerodynamics, ClosedFormsEqualQuadratureOfTheSpanIntegrals) {
     const AerodynamicLoads<double> loads = aero.Loads<double>(v, Eigen::Vector3d(0.0, 0.0, w3));
     const Quadrature q = IntegrateSpan(g, rho, 0.45, 0.12, v, w3);
     const double scale = 1.0 + q.force.norm();
-    EXPECT_NEAR((loads.force_body - q.force).norm(), 0.0, 1e-9 * scale) << v.transpose() << " " << w3;
+    EXPECT_NEAR((loads.force_body - q.force).norm(), 0.0, 1e-9 * scale)
+        << v.transpose() << " " << w3;
     EXPECT_NEAR((loads.torque_body - q.torque).norm(), 0.0, 1e-9 * scale);
     EXPECT_EQ(loads.torque_body(2), 0.0) << "the paper's model has no spin torque";
   }
@@ -87,7 +88,8 @@ TEST(PaperAerodynamics, HessLiftCurveFollowsTheAngleOfAttack) {
   // sin(alpha) = -V_z / |V|: air meeting the lower face (V_z < 0) raises C_L.
   const double alpha = 0.1;
   const Eigen::Vector3d v(20.0 * std::cos(alpha), 0.0, -20.0 * std::sin(alpha));
-  EXPECT_NEAR(aero.LiftCoefficient<double>(v), 0.3 + 2 * 3.141592653589793 * std::sin(alpha), 1e-14);
+  EXPECT_NEAR(aero.LiftCoefficient<double>(v), 0.3 + 2 * 3.141592653589793 * std::sin(alpha),
+              1e-14);
   EXPECT_NEAR(aero.LiftCoefficient<double>(Eigen::Vector3d(5.0, 3.0, 0.0)), 0.3, 1e-15);
   EXPECT_TRUE(std::isfinite(aero.LiftCoefficient<double>(Eigen::Vector3d::Zero())));
 }

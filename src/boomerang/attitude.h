@@ -35,8 +35,8 @@ template <typename T>
 Matrix3<T> RotationBodyFromInertial(const Quaternion4<T>& q) {
   const Vector3<T> e = q.template head<3>();
   const T eta = q(3);
-  Matrix3<T> r = (eta * eta - e.squaredNorm()) * Matrix3<T>::Identity() +
-                 T(2) * e * e.transpose() - T(2) * eta * CrossMatrix<T>(e);
+  Matrix3<T> r = (eta * eta - e.squaredNorm()) * Matrix3<T>::Identity() + T(2) * e * e.transpose() -
+                 T(2) * eta * CrossMatrix<T>(e);
   return r;
 }
 
@@ -84,7 +84,7 @@ Matrix3<T> RotationFromZxz(const Vector3<T>& zxz) {
   const T ci = cos(zxz(1)), si = sin(zxz(1));
   const T ct = cos(zxz(2)), st = sin(zxz(2));
   Matrix3<T> r;
-  r << ct * cb - st * ci * sb, ct * sb + st * ci * cb, st * si,  //
+  r << ct * cb - st * ci * sb, ct * sb + st * ci * cb, st * si,   //
       -st * cb - ct * ci * sb, -st * sb + ct * ci * cb, ct * si,  //
       si * sb, -si * cb, ci;
   return r;

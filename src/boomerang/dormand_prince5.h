@@ -33,32 +33,30 @@ class DormandPrince5 {
     sys(Vector(x + th * (T(19372.0 / 6561.0) * k1 - T(25360.0 / 2187.0) * k2 +
                          T(64448.0 / 6561.0) * k3 - T(212.0 / 729.0) * k4)),
         &k5);
-    sys(Vector(x + th * (T(9017.0 / 3168.0) * k1 - T(355.0 / 33.0) * k2 +
-                         T(46732.0 / 5247.0) * k3 + T(49.0 / 176.0) * k4 -
-                         T(5103.0 / 18656.0) * k5)),
+    sys(Vector(x + th * (T(9017.0 / 3168.0) * k1 - T(355.0 / 33.0) * k2 + T(46732.0 / 5247.0) * k3 +
+                         T(49.0 / 176.0) * k4 - T(5103.0 / 18656.0) * k5)),
         &k6);
     *x_new = x + th * (T(35.0 / 384.0) * k1 + T(500.0 / 1113.0) * k3 + T(125.0 / 192.0) * k4 -
                        T(2187.0 / 6784.0) * k5 + T(11.0 / 84.0) * k6);
     sys(*x_new, k7);
 
     // Fifth minus fourth order: the local error estimate.
-    const Vector error = th * (T(71.0 / 57600.0) * k1 - T(71.0 / 16695.0) * k3 +
-                               T(71.0 / 1920.0) * k4 - T(17253.0 / 339200.0) * k5 +
-                               T(22.0 / 525.0) * k6 - T(1.0 / 40.0) * *k7);
+    const Vector error =
+        th * (T(71.0 / 57600.0) * k1 - T(71.0 / 16695.0) * k3 + T(71.0 / 1920.0) * k4 -
+              T(17253.0 / 339200.0) * k5 + T(22.0 / 525.0) * k6 - T(1.0 / 40.0) * *k7);
     double sum = 0.0;
     for (int i = 0; i < N; ++i) {
-      const double scale =
-          tolerance + tolerance * std::max(std::abs(ScalarPart(x(i))), std::abs(ScalarPart((*x_new)(i))));
+      const double scale = tolerance + tolerance * std::max(std::abs(ScalarPart(x(i))),
+                                                            std::abs(ScalarPart((*x_new)(i))));
       const double e = ScalarPart(error(i)) / scale;
       sum += e * e;
     }
 
     segment->SetHermite(t, h, x, *x_new, k1, *k7);
-    segment->r5 = th * (T(-12715105075.0 / 11282082432.0) * k1 +
-                        T(87487479700.0 / 32700410799.0) * k3 -
-                        T(10690763975.0 / 1880347072.0) * k4 +
-                        T(701980252875.0 / 199316789632.0) * k5 -
-                        T(1453857185.0 / 822651844.0) * k6 + T(69997945.0 / 29380423.0) * *k7);
+    segment->r5 =
+        th * (T(-12715105075.0 / 11282082432.0) * k1 + T(87487479700.0 / 32700410799.0) * k3 -
+              T(10690763975.0 / 1880347072.0) * k4 + T(701980252875.0 / 199316789632.0) * k5 -
+              T(1453857185.0 / 822651844.0) * k6 + T(69997945.0 / 29380423.0) * *k7);
     return std::sqrt(sum / N);
   }
 

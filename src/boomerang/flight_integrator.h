@@ -71,11 +71,14 @@ enum class EventKind { kApex, kRangePeak, kDistanceRate, kGround };
 
 inline double EventValue(EventKind kind, const StateVector<double>& x, const Eigen::Vector3d& c) {
   switch (kind) {
-    case EventKind::kApex: return x(5);                        // V_Z
-    case EventKind::kRangePeak: return x(0) * x(3) + x(1) * x(4);  // ½ d/dt (X² + Y²)
-    case EventKind::kDistanceRate:                             // ½ d/dt |P - C|²
+    case EventKind::kApex:
+      return x(5);  // V_Z
+    case EventKind::kRangePeak:
+      return x(0) * x(3) + x(1) * x(4);  // ½ d/dt (X² + Y²)
+    case EventKind::kDistanceRate:       // ½ d/dt |P - C|²
       return (x.segment<3>(0) - c).dot(x.segment<3>(3));
-    case EventKind::kGround: return x(2);                      // Z
+    case EventKind::kGround:
+      return x(2);  // Z
   }
   return 0.0;
 }
@@ -196,12 +199,14 @@ class FlightIntegrator {
     dynamics_.template operator()<double>(xd, &f);
     const Eigen::Vector3d p = xd.segment<3>(0), v = xd.segment<3>(3), a = f.segment<3>(3);
     switch (kind) {
-      case internal::EventKind::kApex: return a(2);
+      case internal::EventKind::kApex:
+        return a(2);
       case internal::EventKind::kRangePeak:
         return v.head<2>().squaredNorm() + p.head<2>().dot(a.head<2>());
       case internal::EventKind::kDistanceRate:
         return v.squaredNorm() + (p - catch_point_).dot(a);
-      case internal::EventKind::kGround: return v(2);
+      case internal::EventKind::kGround:
+        return v(2);
     }
     return 0.0;
   }
@@ -234,9 +239,7 @@ class FlightIntegrator {
       const double sign1 = v1 > 0.0 ? 1.0 : (v1 < 0.0 ? -1.0 : previous_sign_[k]);
       if (sign1 != previous_sign_[k]) {
         const double v0 = internal::EventValue(kind, previous_xd_, catch_point_);
-        const auto g = [&](double t) {
-          return internal::EventValue(kind, sd.At(t), catch_point_);
-        };
+        const auto g = [&](double t) { return internal::EventValue(kind, sd.At(t), catch_point_); };
         // The start value may be an exact zero carried over from the previous step's end.
         const double v0_signed = v0 == 0.0 ? previous_sign_[k] * 1e-300 : v0;
         const double time = FindBracketedRoot(g, t0, t1, v0_signed, v1, 1e-13 * (t1 - t0) + 1e-15);
@@ -385,8 +388,7 @@ class FlightIntegrator {
       run_.return_velocity = x.template segment<3>(3);
       FillReturnSummary(ReturnKind::kEndedFirst, t, xd);
     }
-    if (run_options_.record_samples &&
-        (result.samples.empty() || result.samples.back().time < t)) {
+    if (run_options_.record_samples && (result.samples.empty() || result.samples.back().time < t)) {
       StateVector<double> xs = xd;
       xs.segment<4>(6).normalize();
       result.samples.push_back({t, xs});
@@ -406,11 +408,14 @@ class FlightIntegrator {
       case FlightEndReason::kReleasedBelowGround:
         return "released at or below the ground (release_height must be positive)";
       case FlightEndReason::kStepBudgetExhausted:
-        return fmt::format("gave up after {} integrator steps at t = {:.3f} s (simulation.max_steps)",
-                           r.steps + r.rejected_steps, r.flight_time);
+        return fmt::format(
+            "gave up after {} integrator steps at t = {:.3f} s (simulation.max_steps)",
+            r.steps + r.rejected_steps, r.flight_time);
       case FlightEndReason::kStepSizeTooSmall:
-        return fmt::format("the step size collapsed at t = {:.3f} s: the motion is too violent "
-                           "to integrate", r.flight_time);
+        return fmt::format(
+            "the step size collapsed at t = {:.3f} s: the motion is too violent "
+            "to integrate",
+            r.flight_time);
       case FlightEndReason::kNonFiniteState:
         return fmt::format("the state became non-finite at t = {:.3f} s", r.flight_time);
     }

@@ -26,24 +26,24 @@ std::string_view ToString(FlightEndReason reason);
 
 // How the return point was found (model.md §8).
 enum class ReturnKind {
-  kClosestApproach,     // The first closest approach to the catch point after the outbound leg.
-  kLandedFirst,         // It landed before coming back: the landing point stands in.
-  kEndedFirst,          // The run ended (time limit or a failure) before either: the last state.
+  kClosestApproach,  // The first closest approach to the catch point after the outbound leg.
+  kLandedFirst,      // It landed before coming back: the landing point stands in.
+  kEndedFirst,       // The run ended (time limit or a failure) before either: the last state.
 };
 std::string_view ToString(ReturnKind kind);
 
 struct ReturnPoint {
   ReturnKind kind = ReturnKind::kEndedFirst;
-  double time = 0.0;                                     // t* [s]
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();    // P_G(t*) [m], inertial
+  double time = 0.0;                                      // t* [s]
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();     // P_G(t*) [m], inertial
   Eigen::Vector3d miss_vector = Eigen::Vector3d::Zero();  // P_G(t*) - C [m]
-  double miss_distance = 0.0;                            // |miss_vector| [m]
-  double ground_speed = 0.0;                             // |V_G(t*)| [m/s]
-  double airspeed = 0.0;                                 // |V_G(t*) - W| [m/s]
+  double miss_distance = 0.0;                             // |miss_vector| [m]
+  double ground_speed = 0.0;                              // |V_G(t*)| [m/s]
+  double airspeed = 0.0;                                  // |V_G(t*) - W| [m/s]
 };
 
 struct FlightSample {
-  double time = 0.0;        // [s]
+  double time = 0.0;          // [s]
   StateVector<double> state;  // see state.h for the layout; the quaternion has unit norm.
 };
 
@@ -51,10 +51,10 @@ struct FlightResult {
   FlightEndReason end_reason = FlightEndReason::kReachedMaxTime;
   std::string message;  // One sentence on why it ended, for people.
 
-  double flight_time = 0.0;     // Time of the last state [s].
-  double max_height = 0.0;      // Highest Z of G over the flight [m].
-  double max_range = 0.0;       // Largest horizontal distance of G from the thrower [m].
-  double outbound_range = 0.0;  // The same, over [0, return time] only [m].
+  double flight_time = 0.0;            // Time of the last state [s].
+  double max_height = 0.0;             // Highest Z of G over the flight [m].
+  double max_range = 0.0;              // Largest horizontal distance of G from the thrower [m].
+  double outbound_range = 0.0;         // The same, over [0, return time] only [m].
   bool reached_outbound_peak = false;  // Whether the distance to C ever stopped growing.
   ReturnPoint return_point;
   std::optional<Eigen::Vector3d> landing_point;  // Where G touched Z = 0, if it did.

@@ -13,10 +13,10 @@ namespace boomerang {
 
 // The paper's two-wing boomerang (model.md §3): two arms at right angles joined by a square elbow.
 struct TwoWingShape {
-  double arm_length = 0.40;               // L [m], inner corner to tip.
-  double arm_width = 0.05;                // l [m], the chord.
-  double thickness = 0.004;               // e [m]; only the drag reference area l*e uses it.
-  double areal_density = 2.56;            // sigma [kg/m^2].
+  double arm_length = 0.40;     // L [m], inner corner to tip.
+  double arm_width = 0.05;      // l [m], the chord.
+  double thickness = 0.004;     // e [m]; only the drag reference area l*e uses it.
+  double areal_density = 2.56;  // sigma [kg/m^2].
 };
 
 enum class AerodynamicModel { kPaper };
@@ -51,8 +51,8 @@ struct ThrowParameters {
   double azimuth = 0.0;         // psi: direction of V0 from X towards Y [rad].
   double layover = 0.0;         // phi: 0 = plane vertical, upper face left; pi/2 = flat [rad].
   double spin_rate = 2.0 * 3.141592653589793 * 10.0;  // omega_3 at release [rad/s].
-  double spin_phase = 0.0;      // theta0: angle from the velocity to body x, in the plane [rad].
-  double pitch = 0.0;           // p: nose-up turn of the plane about d x z; alpha0 = p [rad].
+  double spin_phase = 0.0;  // theta0: angle from the velocity to body x, in the plane [rad].
+  double pitch = 0.0;       // p: nose-up turn of the plane about d x z; alpha0 = p [rad].
   // The paper's way: ZXZ Euler angles (beta, i, theta) of R_bi. When set, layover, spin_phase and
   // pitch are ignored and the velocity direction is still elevation/azimuth.
   std::optional<Eigen::Vector3d> attitude_zxz;
@@ -78,7 +78,8 @@ struct Objective {
 };
 
 struct Problem {
-  std::string name;  // For reports: the problem file's stem, or set in code.
+  std::string name;         // For reports: the problem file's stem, or set in code.
+  std::string description;  // One line for people (the file's top-level `description`).
   TwoWingShape boomerang;
   AerodynamicsConfig aerodynamics;
   Environment environment;

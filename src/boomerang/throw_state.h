@@ -70,17 +70,16 @@ StateVector<T> InitialState(const ThrowVector<T>& p,
   const auto at = [&](ThrowParameter k) -> const T& { return p[static_cast<int>(k)]; };
   const T& elevation = at(ThrowParameter::kElevation);
   const T& azimuth = at(ThrowParameter::kAzimuth);
-  const Matrix3<T> r_bi =
-      attitude_zxz ? RotationFromZxz<T>(attitude_zxz->cast<T>())
-                   : ReleaseRotationBodyFromInertial<T>(elevation, azimuth,
-                                                        at(ThrowParameter::kLayover),
-                                                        at(ThrowParameter::kSpinPhase),
-                                                        at(ThrowParameter::kPitch));
+  const Matrix3<T> r_bi = attitude_zxz
+                              ? RotationFromZxz<T>(attitude_zxz->cast<T>())
+                              : ReleaseRotationBodyFromInertial<T>(
+                                    elevation, azimuth, at(ThrowParameter::kLayover),
+                                    at(ThrowParameter::kSpinPhase), at(ThrowParameter::kPitch));
   StateVector<T> x;
   PositionInertial(x) = Vector3<T>(T(0), T(0), at(ThrowParameter::kReleaseHeight));
-  VelocityInertial(x) = at(ThrowParameter::kSpeed) *
-                        Vector3<T>(cos(elevation) * cos(azimuth), cos(elevation) * sin(azimuth),
-                                   sin(elevation));
+  VelocityInertial(x) =
+      at(ThrowParameter::kSpeed) *
+      Vector3<T>(cos(elevation) * cos(azimuth), cos(elevation) * sin(azimuth), sin(elevation));
   AttitudeQuaternion(x) = QuaternionFromRotation<T>(r_bi);
   OmegaBody(x) = Vector3<T>(T(0), T(0), at(ThrowParameter::kSpinRate));
   return x;

@@ -1,8 +1,9 @@
 #include "boomerang/two_wing_geometry.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/LU>  // inverse
 #include <cmath>
-#include <fmt/format.h>
 #include <stdexcept>
 
 namespace boomerang {
@@ -25,8 +26,8 @@ Eigen::Matrix3d PlateRectangleInertia(double areal_density, const PlanformRectan
   const double my1 = (r.y_max * r.y_max - r.y_min * r.y_min) / 2.0;
   const double mx2 = (std::pow(r.x_max, 3) - std::pow(r.x_min, 3)) / 3.0;
   const double my2 = (std::pow(r.y_max, 3) - std::pow(r.y_min, 3)) / 3.0;
-  const double ixx = areal_density * my2 * wx;  // ∬ y^2
-  const double iyy = areal_density * mx2 * wy;  // ∬ x^2
+  const double ixx = areal_density * my2 * wx;    // ∬ y^2
+  const double iyy = areal_density * mx2 * wy;    // ∬ x^2
   const double ixy = -areal_density * mx1 * my1;  // -∬ x y
   Eigen::Matrix3d inertia;
   inertia << ixx, ixy, 0.0, ixy, iyy, 0.0, 0.0, 0.0, ixx + iyy;

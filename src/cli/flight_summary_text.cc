@@ -11,28 +11,31 @@ std::string FlightSummaryText(const Problem& problem, const FlightResult& flight
   const TwoWingGeometry geometry(problem.boomerang);
   const ThrowParameters& t = problem.throw_parameters;
   std::string s;
-  s += fmt::format("{}: two-wing boomerang of {:.0f} g, thrown at {:.1f} m/s, {:.1f} deg above the "
-                   "horizon, azimuth {:.1f} deg, spinning at {:.1f} rev/s, from {:.2f} m.\n",
-                   problem.name.empty() ? "flight" : problem.name, geometry.mass() * 1e3, t.speed,
-                   RadiansToDegrees(t.elevation), RadiansToDegrees(t.azimuth),
-                   RadPerSecondToRevPerSecond(t.spin_rate), t.release_height);
+  s += fmt::format(
+      "{}: two-wing boomerang of {:.0f} g, thrown at {:.1f} m/s, {:.1f} deg above the "
+      "horizon, azimuth {:.1f} deg, spinning at {:.1f} rev/s, from {:.2f} m.\n",
+      problem.name.empty() ? "flight" : problem.name, geometry.mass() * 1e3, t.speed,
+      RadiansToDegrees(t.elevation), RadiansToDegrees(t.azimuth),
+      RadPerSecondToRevPerSecond(t.spin_rate), t.release_height);
   s += fmt::format("It went out {:.1f} m, climbed to {:.1f} m and {}.\n", flight.max_range,
                    flight.max_height, flight.message);
   const ReturnPoint& rp = flight.return_point;
   switch (rp.kind) {
     case ReturnKind::kClosestApproach:
-      s += fmt::format("On the way back it passed {:.2f} m from the catch point at {:.2f} s, "
-                       "moving at {:.1f} m/s.\n",
-                       rp.miss_distance, rp.time, rp.ground_speed);
+      s += fmt::format(
+          "On the way back it passed {:.2f} m from the catch point at {:.2f} s, "
+          "moving at {:.1f} m/s.\n",
+          rp.miss_distance, rp.time, rp.ground_speed);
       break;
     case ReturnKind::kLandedFirst:
       s += fmt::format("It did not come back past the catch point: it landed {:.2f} m from it.\n",
                        rp.miss_distance);
       break;
     case ReturnKind::kEndedFirst:
-      s += fmt::format("It did not come back before the run ended; it was then {:.2f} m from the "
-                       "catch point.\n",
-                       rp.miss_distance);
+      s += fmt::format(
+          "It did not come back before the run ended; it was then {:.2f} m from the "
+          "catch point.\n",
+          rp.miss_distance);
       break;
   }
   if (flight.landing_point) {

@@ -20,8 +20,9 @@ int main(int argc, char** argv) {
   simulate_command->add_flag("--json", simulate.json, "Print one JSON object instead of words");
   simulate_command->add_option("--csv", simulate.csv_path,
                                "Write the trajectory as CSV to this path");
-  simulate_command->add_option("--set", simulate.overrides,
-                               "Override a key of the file, e.g. --set throw.speed=22")
+  simulate_command
+      ->add_option("--set", simulate.overrides,
+                   "Override a key of the file, e.g. --set throw.speed=22")
       ->take_all();
 
   try {
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "boomerang: " << e.what() << "\n" << "Run with --help for usage.\n";
+    std::cerr << "boomerang: " << e.what() << "\n"
+              << "Run with --help for usage.\n";
     return 2;
   }
   if (simulate_command->parsed()) return boomerang::cli::RunSimulate(simulate);

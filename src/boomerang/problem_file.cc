@@ -1,0 +1,905 @@
+#include "boomerang/problem_file.h"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <tuple>
+#include <utility>
+
+#include "boomerang/units.h"
+
+namespace boomerang {
+namespace {
+
+enum class Kind {
+  kNumber,   // A float or an integer (never a boolean), finite, in range.
+  kInteger,  // An integer only: a count, where 2.5 would be a mistake rather than a value.
+  kChoice,   // One of a fixed list of strings.
+  kText,     // Any string.
+  kVector3,  // An array of exactly three numbers, each with its own range.
+};
+
+// A closed or half-open interval; messages print an open end with ( and a closed one with [.
+struct Range {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool lo_open = false;
+  bool hi_open = false;
+
+  bool Contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+};
+
+constexpr Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
+// For sizes and steps where zero would divide by zero or never advance.
+constexpr Range AboveZero(double hi) { return {0.0, hi, true, false}; }
+
+// A key's value as written, in file units; the setter converts.
+struct Value {
+  double number = 0.0;
+  std::int64_t integer = 0;
+  std::string text;
+  Eigen::Vector3d vector = Eigen::Vector3d::Zero();
+};
+
+using Setter = void (*)(Problem&, const Value&);
+
+struct KeySpec {
+  std::string_view section;  // Dotted table path ("throw", "optimize.bounds"); "" = top level.
+  std::string_view name;
+  Kind kind = Kind::kNumber;
+  std::string_view unit;          // As written in the file; "" when dimensionless.
+  std::array<Range, 3> ranges{};  // [0] for a scalar; one per vector element.
+  std::array<std::string_view, 3> element_names{};  // kVector3 only, for messages.
+  std::vector<std::string_view> choices;            // kChoice only.
+  std::optional<Value> default_value;  // nullopt: optional, the Problem field stays unset.
+  Setter set = nullptr;                // nullptr: accepted and ignored.
+};
+
+KeySpec Number(std::string_view section, std::string_view name, std::string_view unit, Range range,
+               double default_value, Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kNumber;
+  spec.unit = unit;
+  spec.ranges = {range, range, range};
+  spec.default_value = Value{};
+  spec.default_value->number = default_value;
+  spec.set = set;
+  return spec;
+}
+
+KeySpec Integer(std::string_view section, std::string_view name, Range range,
+                std::int64_t default_value, Setter set) {
+  KeySpec spec = Number(section, name, "", range, 0.0, set);
+  spec.kind = Kind::kInteger;
+  spec.default_value->integer = default_value;
+  return spec;
+}
+
+KeySpec Choice(std::string_view section, std::string_view name,
+               std::vector<std::string_view> choices, std::string_view default_value, Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kChoice;
+  spec.choices = std::move(choices);
+  spec.default_value = Value{};
+  spec.default_value->text = default_value;
+  spec.set = set;
+  return spec;
+}
+
+KeySpec Text(std::string_view section, std::string_view name, Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kText;
+  spec.set = set;
+  return spec;
+}
+
+// Vectors have no default: the Problem field is an optional whose absence means something.
+KeySpec Vector3(std::string_view section, std::string_view name, std::string_view unit,
+                std::array<std::string_view, 3> element_names, std::array<Range, 3> ranges,
+                Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kVector3;
+  spec.unit = unit;
+  spec.ranges = ranges;
+  spec.element_names = element_names;
+  spec.set = set;
+  return spec;
+}
+
+// The schema: one line per key, in the order the documentation and the messages list them.
+// Sections, "valid keys" lists, defaults and --set all follow from this table, so adding a
+// section (e.g. [optimize] and [optimize.bounds]) is one line per key here, with section
+// "optimize" or "optimize.bounds", and nothing else. Ranges and defaults are in file units (the
+// unit column); the setters convert to the Problem's SI units and radians. The defaults must
+// equal a default-constructed Problem's (a test checks).
+std::vector<KeySpec> MakeSchema() {
+  using P = Problem;
+  using V = Value;
+  return {
+      Text("", "description", [](P& p, const V& v) { p.description = v.text; }),
+
+      Choice("boomerang", "shape", {"two_wing"}, "two_wing", nullptr),
+      Number("boomerang", "arm_length", "m", Closed(0.001, 10), 0.40,
+             [](P& p, const V& v) { p.boomerang.arm_length = v.number; }),
+      Number("boomerang", "arm_width", "m", Closed(0.0005, 2), 0.05,
+             [](P& p, const V& v) { p.boomerang.arm_width = v.number; }),
+      Number("boomerang", "thickness", "m", Closed(0.0001, 0.2), 0.004,
+             [](P& p, const V& v) { p.boomerang.thickness = v.number; }),
+      Number("boomerang", "areal_density", "kg/m^2", AboveZero(100), 2.56,
+             [](P& p, const V& v) { p.boomerang.areal_density = v.number; }),
+
+      Choice("aerodynamics", "model", {"paper"}, "paper",
+             [](P& p, const V&) { p.aerodynamics.model = AerodynamicModel::kPaper; }),
+      Number("aerodynamics", "lift_coefficient", "", Closed(-3, 3), 0.4,
+             [](P& p, const V& v) { p.aerodynamics.lift_coefficient = v.number; }),
+      Number("aerodynamics", "drag_coefficient", "", Closed(0, 10), 0.1,
+             [](P& p, const V& v) { p.aerodynamics.drag_coefficient = v.number; }),
+      Choice("aerodynamics", "lift_curve", {"constant", "hess"}, "constant",
+             [](P& p, const V& v) {
+               p.aerodynamics.lift_curve =
+                   v.text == "hess" ? LiftCurve::kHess : LiftCurve::kConstant;
+             }),
+
+      Number("environment", "air_density", "kg/m^3", Closed(0, 10), 1.225,
+             [](P& p, const V& v) { p.environment.air_density = v.number; }),
+      Number("environment", "gravity", "m/s^2", Closed(0, 100), 9.81,
+             [](P& p, const V& v) { p.environment.gravity = v.number; }),
+      Number("environment", "wind_speed", "m/s", Closed(0, 50), 0.0,
+             [](P& p, const V& v) { p.environment.wind_speed = v.number; }),
+      Number("environment", "wind_from_deg", "deg", Closed(-360, 360), 0.0,
+             [](P& p, const V& v) { p.environment.wind_from = DegreesToRadians(v.number); }),
+
+      Number("throw", "release_height", "m", Closed(0, 1000), 1.5,
+             [](P& p, const V& v) { p.throw_parameters.release_height = v.number; }),
+      Number("throw", "speed", "m/s", Closed(0, 200), 25.0,
+             [](P& p, const V& v) { p.throw_parameters.speed = v.number; }),
+      Number("throw", "elevation_deg", "deg", Closed(-90, 90), 0.0,
+             [](P& p, const V& v) { p.throw_parameters.elevation = DegreesToRadians(v.number); }),
+      Number("throw", "azimuth_deg", "deg", Closed(-360, 360), 0.0,
+             [](P& p, const V& v) { p.throw_parameters.azimuth = DegreesToRadians(v.number); }),
+      Number("throw", "layover_deg", "deg", Closed(-180, 180), 0.0,
+             [](P& p, const V& v) { p.throw_parameters.layover = DegreesToRadians(v.number); }),
+      Number("throw", "spin_rev_per_s", "rev/s", Closed(-100, 100), 10.0,
+             [](P& p, const V& v) {
+               p.throw_parameters.spin_rate = RevPerSecondToRadPerSecond(v.number);
+             }),
+      Number("throw", "spin_phase_deg", "deg", Closed(-360, 360), 0.0,
+             [](P& p, const V& v) { p.throw_parameters.spin_phase = DegreesToRadians(v.number); }),
+      Number("throw", "pitch_deg", "deg", Closed(-90, 90), 0.0,
+             [](P& p, const V& v) { p.throw_parameters.pitch = DegreesToRadians(v.number); }),
+      Vector3("throw", "attitude_zxz_deg", "deg", {"beta", "i", "theta"},
+              {Closed(-360, 360), Closed(0, 180), Closed(-360, 360)},
+              [](P& p, const V& v) {
+                p.throw_parameters.attitude_zxz =
+                    Eigen::Vector3d(DegreesToRadians(v.vector.x()), DegreesToRadians(v.vector.y()),
+                                    DegreesToRadians(v.vector.z()));
+              }),
+
+      Choice("simulation", "integrator", {"rk4", "dopri5"}, "dopri5",
+             [](P& p, const V& v) {
+               p.simulation.integrator =
+                   v.text == "rk4" ? IntegratorType::kRk4 : IntegratorType::kDormandPrince5;
+             }),
+      Number("simulation", "time_step", "s", AboveZero(1), 0.001,
+             [](P& p, const V& v) { p.simulation.time_step = v.number; }),
+      Number("simulation", "tolerance", "", Closed(1e-14, 1e-2), 1e-8,
+             [](P& p, const V& v) { p.simulation.tolerance = v.number; }),
+      Number("simulation", "max_time", "s", AboveZero(3600), 20.0,
+             [](P& p, const V& v) { p.simulation.max_time = v.number; }),
+      Number("simulation", "output_interval", "s", AboveZero(60), 0.01,
+             [](P& p, const V& v) { p.simulation.output_interval = v.number; }),
+      Integer("simulation", "max_steps", Closed(1, 1'000'000'000), 2'000'000,
+              [](P& p, const V& v) { p.simulation.max_steps = static_cast<long>(v.integer); }),
+
+      Vector3("objective", "catch_point", "m", {"x", "y", "z"},
+              {Closed(-10000, 10000), Closed(-10000, 10000), Closed(-10000, 10000)},
+              [](P& p, const V& v) { p.objective.catch_point = v.vector; }),
+  };
+}
+
+const std::vector<KeySpec>& Schema() {
+  static const std::vector<KeySpec> schema = MakeSchema();
+  return schema;
+}
+
+// Keys that describe the same thing in two ways: giving both would leave one silently ignored.
+struct Conflict {
+  std::string_view key;
+  std::vector<std::string_view> others;
+  std::string_view reason;
+};
+
+const std::vector<Conflict>& Conflicts() {
+  static const std::vector<Conflict> conflicts = {
+      {"throw.attitude_zxz_deg",
+       {"throw.layover_deg", "throw.spin_phase_deg", "throw.pitch_deg"},
+       "both give the attitude at release; use either attitude_zxz_deg or layover_deg, "
+       "spin_phase_deg and pitch_deg"},
+  };
+  return conflicts;
+}
+
+// smaller < larger must hold between two numbers of the same unit once every key is known.
+struct Ordering {
+  std::string_view smaller;
+  std::string_view larger;
+};
+
+const std::vector<Ordering>& Orderings() {
+  static const std::vector<Ordering> orderings = {
+      {"boomerang.arm_width", "boomerang.arm_length"},
+      {"boomerang.thickness", "boomerang.arm_width"},
+  };
+  return orderings;
+}
+
+std::string FullKey(const KeySpec& spec) {
+  return spec.section.empty() ? std::string(spec.name)
+                              : fmt::format("{}.{}", spec.section, spec.name);
+}
+
+std::optional<std::size_t> FindSpec(std::string_view full_key) {
+  const std::vector<KeySpec>& schema = Schema();
+  for (std::size_t i = 0; i < schema.size(); ++i) {
+    if (FullKey(schema[i]) == full_key) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+// A table path is a section if some key lives in it or below it (so a section holding only
+// sub-sections, like [optimize] above [optimize.bounds], is still known).
+bool IsSection(std::string_view path) {
+  if (path.empty()) {
+    return false;
+  }
+  for (const KeySpec& spec : Schema()) {
+    if (spec.section == path) {
+      return true;
+    }
+    if (spec.section.size() > path.size() && spec.section.starts_with(path) &&
+        spec.section[path.size()] == '.') {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<std::string_view> SectionNames() {
+  std::vector<std::string_view> names;
+  for (const KeySpec& spec : Schema()) {
+    if (!spec.section.empty() &&
+        std::find(names.begin(), names.end(), spec.section) == names.end()) {
+      names.push_back(spec.section);
+    }
+  }
+  return names;
+}
+
+std::vector<std::string_view> KeyNames(std::string_view section) {
+  std::vector<std::string_view> names;
+  for (const KeySpec& spec : Schema()) {
+    if (spec.section == section) {
+      names.push_back(spec.name);
+    }
+  }
+  return names;
+}
+
+std::string Join(const std::vector<std::string_view>& items, std::string_view quote = "") {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) {
+      out += ", ";
+    }
+    out += quote;
+    out += items[i];
+    out += quote;
+  }
+  return items.empty() ? std::string("(none)") : out;
+}
+
+// Optimal string alignment distance: a swapped pair of letters is one typo, not two.
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) {
+    d[i][0] = i;
+  }
+  for (std::size_t j = 0; j <= b.size(); ++j) {
+    d[0][j] = j;
+  }
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+constexpr std::size_t kMaxSuggestionDistance = 2;
+
+// The closest candidate within the typo distance, the first listed on ties.
+std::optional<std::string_view> Closest(std::string_view word,
+                                        const std::vector<std::string_view>& candidates) {
+  std::optional<std::string_view> best;
+  std::size_t best_distance = kMaxSuggestionDistance + 1;
+  for (std::string_view candidate : candidates) {
+    const std::size_t distance = EditDistance(word, candidate);
+    if (distance < best_distance) {
+      best = candidate;
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+std::string UnknownSectionMessage(std::string_view path) {
+  const std::vector<std::string_view> sections = SectionNames();
+  std::string message =
+      fmt::format("unknown section [{}]; valid sections: {}", path, Join(sections));
+  if (auto suggestion = Closest(path, sections)) {
+    message += fmt::format("; did you mean [{}]?", *suggestion);
+  }
+  return message;
+}
+
+std::string UnknownKeyMessage(std::string_view section, std::string_view name) {
+  const std::vector<std::string_view> keys = KeyNames(section);
+  std::string message =
+      section.empty()
+          ? fmt::format("unknown top-level key '{}'; valid top-level keys: {}; sections: {}", name,
+                        Join(keys), Join(SectionNames()))
+          : fmt::format("unknown key '{}.{}' in [{}]; valid keys: {}", section, name, section,
+                        Join(keys));
+  if (auto suggestion = Closest(name, keys)) {
+    return message + fmt::format("; did you mean '{}'?", *suggestion);
+  }
+  // The right key in the wrong section is a common slip, e.g. gravity under [throw].
+  std::size_t best_distance = kMaxSuggestionDistance + 1;
+  std::string best;
+  for (const KeySpec& spec : Schema()) {
+    if (spec.section == section) {
+      continue;
+    }
+    const std::size_t distance = EditDistance(name, spec.name);
+    if (distance < best_distance) {
+      best = FullKey(spec);
+      best_distance = distance;
+    }
+  }
+  if (!best.empty()) {
+    message += fmt::format("; did you mean '{}'?", best);
+  }
+  return message;
+}
+
+std::string_view TypeName(toml::node_type type) {
+  switch (type) {
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a floating-point number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    case toml::node_type::none:
+      break;
+  }
+  return "nothing";
+}
+
+std::string RangeText(const Range& range, std::string_view unit) {
+  std::string text = fmt::format("{}{}, {}{}", range.lo_open ? '(' : '[', range.lo, range.hi,
+                                 range.hi_open ? ')' : ']');
+  if (!unit.empty()) {
+    text += fmt::format(" ({})", unit);
+  }
+  return text;
+}
+
+std::string VectorRangeText(const KeySpec& spec) {
+  const auto same = [](const Range& a, const Range& b) {
+    return a.lo == b.lo && a.hi == b.hi && a.lo_open == b.lo_open && a.hi_open == b.hi_open;
+  };
+  if (same(spec.ranges[0], spec.ranges[1]) && same(spec.ranges[0], spec.ranges[2])) {
+    return "each in " + RangeText(spec.ranges[0], "");
+  }
+  std::string text;
+  for (std::size_t i = 0; i < 3; ++i) {
+    text += fmt::format("{}{} in {}", i > 0 ? ", " : "", spec.element_names[i],
+                        RangeText(spec.ranges[i], ""));
+  }
+  return text;
+}
+
+std::string ChoicesText(const KeySpec& spec) { return Join(spec.choices, "\""); }
+
+// Where a value came from. Messages are ordered by it so that the first error in the file is
+// the one reported, then those of the overrides in the order given.
+struct Location {
+  int rank = 0;  // 0: the file; i + 1: the i-th override.
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+  std::string label;  // "file:line" or "--set KEY=VALUE".
+};
+
+bool Before(const Location& a, const Location& b) {
+  return std::tie(a.rank, a.line, a.column) < std::tie(b.rank, b.line, b.column);
+}
+
+struct Diagnostic {
+  Location where;
+  std::string message;
+};
+
+struct Given {
+  Value value;
+  Location where;
+};
+
+std::string Trim(std::string_view text) {
+  const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!text.empty() && is_space(text.front())) {
+    text.remove_prefix(1);
+  }
+  while (!text.empty() && is_space(text.back())) {
+    text.remove_suffix(1);
+  }
+  return std::string(text);
+}
+
+// What a shell user types for a string without quoting it twice: rk4, hess, two_wing.
+bool IsBareWord(std::string_view text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.' || c == '+';
+  });
+}
+
+std::string SyntaxErrorMessage(std::string_view source_name, const toml::parse_error& e) {
+  std::string message = fmt::format("{}:{}:{}: {}", source_name, e.source().begin.line,
+                                    e.source().begin.column, e.description());
+  // toml++ words a repeated key as a redefinition; say plainly what the user did.
+  if (e.description().find("cannot redefine existing table") != std::string_view::npos) {
+    message += " (repeated table: each table may be defined only once)";
+  } else if (e.description().find("cannot redefine existing") != std::string_view::npos) {
+    message += " (repeated key: each key may be given only once)";
+  }
+  return message;
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string_view source_name)
+      : source_name_(source_name), override_where_(Schema().size()), given_(Schema().size()) {}
+
+  // Puts one --set into the file's table. Only structural mistakes (form, unknown key) fail
+  // here; the value is checked with everything else by Validate.
+  bool ApplyOverride(std::size_t index, const std::string& text, toml::table& root,
+                     std::string* error) {
+    Location where{static_cast<int>(index) + 1, 0, 0, "--set " + text};
+    const auto fail = [&](const std::string& message) {
+      *error = fmt::format("{}: {}", where.label, message);
+      return false;
+    };
+    const std::size_t equals = text.find('=');
+    if (equals == std::string::npos) {
+      return fail("missing '='; write KEY=VALUE, e.g. throw.speed=25");
+    }
+    const std::string key = Trim(std::string_view(text).substr(0, equals));
+    const std::string value_text = Trim(std::string_view(text).substr(equals + 1));
+    if (key.empty()) {
+      return fail("empty key; write KEY=VALUE, e.g. throw.speed=25");
+    }
+    std::vector<std::string> parts;
+    for (std::size_t start = 0;;) {
+      const std::size_t dot = key.find('.', start);
+      parts.push_back(key.substr(start, dot == std::string::npos ? dot : dot - start));
+      if (dot == std::string::npos) {
+        break;
+      }
+      start = dot + 1;
+    }
+    if (std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); })) {
+      return fail(fmt::format("malformed key '{}'; write section.key, e.g. throw.speed", key));
+    }
+    const std::size_t last_dot = key.rfind('.');
+    const std::string section = last_dot == std::string::npos ? "" : key.substr(0, last_dot);
+    const std::string name = parts.back();
+    const std::optional<std::size_t> spec_index = FindSpec(key);
+    if (!spec_index) {
+      if (IsSection(key)) {
+        return fail(
+            fmt::format("[{}] is a section, not a key; write {}.KEY=VALUE with KEY one of {}", key,
+                        key, Join(KeyNames(key))));
+      }
+      if (!section.empty() && !IsSection(section)) {
+        return fail(UnknownSectionMessage(section));
+      }
+      return fail(UnknownKeyMessage(section, name));
+    }
+    if (value_text.empty()) {
+      return fail(fmt::format("no value after '=' for {}", key));
+    }
+
+    toml::table parsed;
+    try {
+      parsed = toml::parse(std::string_view("v = " + value_text), std::string_view(where.label));
+    } catch (const toml::parse_error& e) {
+      if (!IsBareWord(value_text)) {
+        return fail(
+            fmt::format("cannot parse '{}' as a TOML value: {}", value_text, e.description()));
+      }
+      parsed.insert_or_assign("v", value_text);
+    }
+    toml::node* value = parsed.get("v");
+    if (parsed.size() != 1 || value == nullptr) {
+      return fail(fmt::format("'{}' is not a single TOML value", value_text));
+    }
+
+    toml::table* table = &root;
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      toml::node* child = table->get(parts[i]);
+      if (child == nullptr) {
+        child = table->insert_or_assign(parts[i], toml::table{}).first->second.as_table();
+      }
+      if (!child->is_table()) {
+        // The file's own mistake (throw = 5): report it where it is.
+        const toml::source_region& source = child->source();
+        std::string path = parts[0];
+        for (std::size_t j = 1; j <= i; ++j) {
+          path += "." + parts[j];
+        }
+        *error = fmt::format("{}:{}: {} must be a section (a table), not {}", source_name_,
+                             source.begin.line, path, TypeName(child->type()));
+        return false;
+      }
+      table = child->as_table();
+    }
+    table->insert_or_assign(name, std::move(*value));
+    override_where_[*spec_index] = std::move(where);
+    return true;
+  }
+
+  // Checks the merged table; returns the first problem, if any.
+  std::optional<std::string> Validate(const toml::table& root) {
+    Walk(root, "");
+    if (!diagnostics_.empty()) {
+      const auto first = std::min_element(
+          diagnostics_.begin(), diagnostics_.end(),
+          [](const Diagnostic& a, const Diagnostic& b) { return Before(a.where, b.where); });
+      return fmt::format("{}: {}", first->where.label, first->message);
+    }
+    if (auto message = CheckConflicts()) {
+      return message;
+    }
+    return CheckOrderings();
+  }
+
+  Problem BuildProblem() const {
+    const std::vector<KeySpec>& schema = Schema();
+    Problem problem;
+    for (std::size_t i = 0; i < schema.size(); ++i) {
+      const Value* value = given_[i]
+                               ? &given_[i]->value
+                               : (schema[i].default_value ? &*schema[i].default_value : nullptr);
+      if (value != nullptr && schema[i].set != nullptr) {
+        schema[i].set(problem, *value);
+      }
+    }
+    problem.name = std::filesystem::path(source_name_).stem().string();
+    return problem;
+  }
+
+ private:
+  Location FileLocation(const toml::source_region& source) const {
+    return {0, source.begin.line, source.begin.column,
+            fmt::format("{}:{}", source_name_, source.begin.line)};
+  }
+
+  void Report(Location where, std::string message) {
+    diagnostics_.push_back({std::move(where), std::move(message)});
+  }
+
+  void Walk(const toml::table& table, const std::string& path) {
+    for (auto&& [key, node] : table) {
+      const std::string name(key.str());
+      const std::string full = path.empty() ? name : fmt::format("{}.{}", path, name);
+      if (const std::optional<std::size_t> index = FindSpec(full)) {
+        Location where =
+            override_where_[*index] ? *override_where_[*index] : FileLocation(node.source());
+        if (std::optional<Value> value = Check(Schema()[*index], full, node, where)) {
+          given_[*index] = Given{std::move(*value), std::move(where)};
+        }
+      } else if (IsSection(full)) {
+        if (const toml::table* section = node.as_table()) {
+          Walk(*section, full);
+        } else {
+          Report(FileLocation(key.source()), fmt::format("{} must be a section (a table), not {}",
+                                                         full, TypeName(node.type())));
+        }
+      } else if (node.is_table()) {
+        // Also catches nesting deeper than the schema, e.g. [throw.extra].
+        Report(FileLocation(key.source()), UnknownSectionMessage(full));
+      } else {
+        Report(FileLocation(key.source()), UnknownKeyMessage(path, name));
+      }
+    }
+  }
+
+  std::optional<double> ReadNumber(const toml::node& node, const std::string& key,
+                                   const Range& range, std::string_view unit,
+                                   const Location& where) {
+    double number = 0.0;
+    std::string written;
+    if (const auto* integer = node.as_integer()) {
+      number = static_cast<double>(integer->get());
+      written = fmt::format("{}", integer->get());
+    } else if (const auto* floating = node.as_floating_point()) {
+      number = floating->get();
+      written = fmt::format("{}", number);
+    } else {
+      Report(where, fmt::format("{} must be a number, not {}; valid range {}", key,
+                                TypeName(node.type()), RangeText(range, unit)));
+      return std::nullopt;
+    }
+    if (!std::isfinite(number)) {
+      Report(where, fmt::format("{} = {} is not finite; valid range {}", key, written,
+                                RangeText(range, unit)));
+      return std::nullopt;
+    }
+    if (!range.Contains(number)) {
+      Report(where, fmt::format("{} = {} is out of range: must be in {}", key, written,
+                                RangeText(range, unit)));
+      return std::nullopt;
+    }
+    return number;
+  }
+
+  std::optional<Value> Check(const KeySpec& spec, const std::string& key, const toml::node& node,
+                             const Location& where) {
+    Value value;
+    switch (spec.kind) {
+      case Kind::kNumber: {
+        const std::optional<double> number =
+            ReadNumber(node, key, spec.ranges[0], spec.unit, where);
+        if (!number) {
+          return std::nullopt;
+        }
+        value.number = *number;
+        return value;
+      }
+      case Kind::kInteger: {
+        const auto* integer = node.as_integer();
+        if (integer == nullptr) {
+          Report(where, fmt::format("{} must be an integer, not {}; valid range {}", key,
+                                    TypeName(node.type()), RangeText(spec.ranges[0], spec.unit)));
+          return std::nullopt;
+        }
+        // Exact for every integer the ranges can name (|bound| < 2^53).
+        if (!spec.ranges[0].Contains(static_cast<double>(integer->get()))) {
+          Report(where, fmt::format("{} = {} is out of range: must be in {}", key, integer->get(),
+                                    RangeText(spec.ranges[0], spec.unit)));
+          return std::nullopt;
+        }
+        value.integer = integer->get();
+        return value;
+      }
+      case Kind::kChoice:
+      case Kind::kText: {
+        const auto* string = node.as_string();
+        if (string == nullptr) {
+          Report(where, spec.kind == Kind::kText
+                            ? fmt::format("{} must be a string, not {}", key, TypeName(node.type()))
+                            : fmt::format("{} must be a string, not {}; valid values: {}", key,
+                                          TypeName(node.type()), ChoicesText(spec)));
+          return std::nullopt;
+        }
+        value.text = string->get();
+        if (spec.kind == Kind::kChoice &&
+            std::find(spec.choices.begin(), spec.choices.end(), value.text) == spec.choices.end()) {
+          std::string message = fmt::format("{} = \"{}\" is not valid: must be one of {}", key,
+                                            value.text, ChoicesText(spec));
+          if (auto suggestion = Closest(value.text, spec.choices)) {
+            message += fmt::format("; did you mean \"{}\"?", *suggestion);
+          }
+          Report(where, std::move(message));
+          return std::nullopt;
+        }
+        return value;
+      }
+      case Kind::kVector3: {
+        const std::string shape =
+            fmt::format("{} must be an array of 3 numbers [{}]", key, spec.unit);
+        const toml::array* array = node.as_array();
+        if (array == nullptr) {
+          Report(where, fmt::format("{}, not {}; {}", shape, TypeName(node.type()),
+                                    VectorRangeText(spec)));
+          return std::nullopt;
+        }
+        if (array->size() != 3) {
+          Report(where, fmt::format("{}, got {}; {}", shape, array->size(), VectorRangeText(spec)));
+          return std::nullopt;
+        }
+        bool ok = true;
+        for (std::size_t i = 0; i < 3; ++i) {
+          const toml::node& element = *array->get(i);
+          // A multi-line array in a file points at the element's own line.
+          const Location element_where = where.rank == 0 ? FileLocation(element.source()) : where;
+          const std::optional<double> number = ReadNumber(element, fmt::format("{}[{}]", key, i),
+                                                          spec.ranges[i], spec.unit, element_where);
+          if (number) {
+            value.vector[static_cast<Eigen::Index>(i)] = *number;
+          } else {
+            ok = false;
+          }
+        }
+        if (!ok) {
+          return std::nullopt;
+        }
+        return value;
+      }
+    }
+    return std::nullopt;
+  }
+
+  const Given* GivenFor(std::string_view full_key) const {
+    const std::optional<std::size_t> index = FindSpec(full_key);
+    return index && given_[*index] ? &*given_[*index] : nullptr;
+  }
+
+  std::optional<std::string> CheckConflicts() const {
+    for (const Conflict& conflict : Conflicts()) {
+      const Given* key = GivenFor(conflict.key);
+      if (key == nullptr) {
+        continue;
+      }
+      for (std::string_view other_key : conflict.others) {
+        if (const Given* other = GivenFor(other_key)) {
+          return fmt::format("{}: {} conflicts with {} ({}): {}", key->where.label, conflict.key,
+                             other_key, other->where.label, conflict.reason);
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  std::optional<std::string> CheckOrderings() const {
+    for (const Ordering& ordering : Orderings()) {
+      const KeySpec& smaller_spec = Schema()[*FindSpec(ordering.smaller)];
+      const KeySpec& larger_spec = Schema()[*FindSpec(ordering.larger)];
+      const Given* smaller = GivenFor(ordering.smaller);
+      const Given* larger = GivenFor(ordering.larger);
+      const double smaller_value =
+          smaller ? smaller->value.number : smaller_spec.default_value->number;
+      const double larger_value = larger ? larger->value.number : larger_spec.default_value->number;
+      if (smaller_value < larger_value) {
+        continue;
+      }
+      // Point at a key the user wrote (defaults are consistent), and say where the other is from.
+      const bool at_smaller = smaller != nullptr;
+      const std::string_view other_key = at_smaller ? ordering.larger : ordering.smaller;
+      const Given* other = at_smaller ? larger : smaller;
+      const std::string label = at_smaller ? smaller->where.label
+                                : larger   ? larger->where.label
+                                           : std::string(source_name_);
+      return fmt::format("{}: {} = {} {} must be less than {} = {} {} ({} {})", label,
+                         ordering.smaller, smaller_value, smaller_spec.unit, ordering.larger,
+                         larger_value, larger_spec.unit, other_key,
+                         other ? "at " + other->where.label : std::string("by default"));
+    }
+    return std::nullopt;
+  }
+
+  std::string source_name_;
+  std::vector<std::optional<Location>> override_where_;  // Per schema key: the --set that set it.
+  std::vector<std::optional<Given>> given_;              // Per schema key: its checked value.
+  std::vector<Diagnostic> diagnostics_;
+};
+
+bool Parse(std::string_view toml_text, std::string_view source_name,
+           const std::vector<std::string>& overrides, Problem* problem, std::string* error) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source_name);
+  } catch (const toml::parse_error& e) {
+    *error = SyntaxErrorMessage(source_name, e);
+    return false;
+  }
+  Reader reader(source_name);
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    if (!reader.ApplyOverride(i, overrides[i], root, error)) {
+      return false;
+    }
+  }
+  if (std::optional<std::string> message = reader.Validate(root)) {
+    *error = std::move(*message);
+    return false;
+  }
+  *problem = reader.BuildProblem();
+  return true;
+}
+
+}  // namespace
+
+bool ParseProblemText(std::string_view toml_text, std::string_view source_name,
+                      const std::vector<std::string>& overrides, Problem* problem,
+                      std::string* error) {
+  // Bad input is reported, not thrown; only resource exhaustion can land here.
+  try {
+    return Parse(toml_text, source_name, overrides, problem, error);
+  } catch (const std::exception& e) {
+    *error = fmt::format("{}: {}", source_name, e.what());
+    return false;
+  }
+}
+
+bool LoadProblemFile(const std::filesystem::path& path, const std::vector<std::string>& overrides,
+                     Problem* problem, std::string* error) {
+  const std::string source_name = path.string();
+  const auto cannot_read = [&](int error_number) {
+    *error = fmt::format("cannot read {}: {}", source_name,
+                         std::generic_category().message(error_number));
+    return false;
+  };
+  // C stdio because it reliably sets errno, which gives the "No such file or directory" text.
+  errno = 0;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                       &std::fclose);
+  if (!file) {
+    return cannot_read(errno);
+  }
+  // Read one byte past the limit to tell "exactly at the limit" from "over it" without stat,
+  // which would not see through pipes.
+  std::string text(kMaxProblemFileBytes + 1, '\0');
+  const std::size_t size = std::fread(text.data(), 1, text.size(), file.get());
+  if (std::ferror(file.get())) {
+    return cannot_read(errno);
+  }
+  if (size > kMaxProblemFileBytes) {
+    *error = fmt::format("cannot read {}: larger than the {} bytes (1 MiB) limit for problem files",
+                         source_name, kMaxProblemFileBytes);
+    return false;
+  }
+  text.resize(size);
+  return ParseProblemText(text, source_name, overrides, problem, error);
+}
+
+}  // namespace boomerang

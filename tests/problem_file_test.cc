@@ -1,0 +1,718 @@
+#include "boomerang/problem_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace boomerang {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr std::string_view kFile = "problems/a.toml";
+
+struct Parsed {
+  bool ok = false;
+  Problem problem;
+  std::string error;
+};
+
+Parsed Parse(std::string_view text, const std::vector<std::string>& overrides = {}) {
+  Parsed parsed;
+  parsed.ok = ParseProblemText(text, kFile, overrides, &parsed.problem, &parsed.error);
+  return parsed;
+}
+
+// Parses text that must be refused and returns the message.
+std::string ErrorOf(std::string_view text, const std::vector<std::string>& overrides = {}) {
+  const Parsed parsed = Parse(text, overrides);
+  EXPECT_FALSE(parsed.ok) << "accepted:\n" << text;
+  EXPECT_FALSE(parsed.error.empty());
+  return parsed.error;
+}
+
+::testing::AssertionResult ContainsAll(const std::string& message,
+                                       std::initializer_list<std::string_view> parts) {
+  for (std::string_view part : parts) {
+    if (message.find(part) == std::string::npos) {
+      return ::testing::AssertionFailure() << "'" << message << "' lacks '" << part << "'";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+bool StartsWith(const std::string& text, std::string_view prefix) {
+  return text.starts_with(prefix);
+}
+
+// Every field but the name, exactly.
+void ExpectSameProblem(const Problem& a, const Problem& b) {
+  EXPECT_EQ(a.boomerang.arm_length, b.boomerang.arm_length);
+  EXPECT_EQ(a.boomerang.arm_width, b.boomerang.arm_width);
+  EXPECT_EQ(a.boomerang.thickness, b.boomerang.thickness);
+  EXPECT_EQ(a.boomerang.areal_density, b.boomerang.areal_density);
+  EXPECT_EQ(a.aerodynamics.model, b.aerodynamics.model);
+  EXPECT_EQ(a.aerodynamics.lift_coefficient, b.aerodynamics.lift_coefficient);
+  EXPECT_EQ(a.aerodynamics.drag_coefficient, b.aerodynamics.drag_coefficient);
+  EXPECT_EQ(a.aerodynamics.lift_curve, b.aerodynamics.lift_curve);
+  EXPECT_EQ(a.environment.air_density, b.environment.air_density);
+  EXPECT_EQ(a.environment.gravity, b.environment.gravity);
+  EXPECT_EQ(a.environment.wind_speed, b.environment.wind_speed);
+  EXPECT_EQ(a.environment.wind_from, b.environment.wind_from);
+  const ThrowParameters& ta = a.throw_parameters;
+  const ThrowParameters& tb = b.throw_parameters;
+  EXPECT_EQ(ta.release_height, tb.release_height);
+  EXPECT_EQ(ta.speed, tb.speed);
+  EXPECT_EQ(ta.elevation, tb.elevation);
+  EXPECT_EQ(ta.azimuth, tb.azimuth);
+  EXPECT_EQ(ta.layover, tb.layover);
+  EXPECT_EQ(ta.spin_rate, tb.spin_rate);
+  EXPECT_EQ(ta.spin_phase, tb.spin_phase);
+  EXPECT_EQ(ta.pitch, tb.pitch);
+  ASSERT_EQ(ta.attitude_zxz.has_value(), tb.attitude_zxz.has_value());
+  if (ta.attitude_zxz) {
+    EXPECT_EQ(*ta.attitude_zxz, *tb.attitude_zxz);
+  }
+  EXPECT_EQ(a.simulation.integrator, b.simulation.integrator);
+  EXPECT_EQ(a.simulation.time_step, b.simulation.time_step);
+  EXPECT_EQ(a.simulation.tolerance, b.simulation.tolerance);
+  EXPECT_EQ(a.simulation.max_time, b.simulation.max_time);
+  EXPECT_EQ(a.simulation.output_interval, b.simulation.output_interval);
+  EXPECT_EQ(a.simulation.max_steps, b.simulation.max_steps);
+  ASSERT_EQ(a.objective.catch_point.has_value(), b.objective.catch_point.has_value());
+  if (a.objective.catch_point) {
+    EXPECT_EQ(*a.objective.catch_point, *b.objective.catch_point);
+  }
+}
+
+// A scratch directory per test, removed afterwards.
+class ProblemFileOnDisk : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::path(::testing::TempDir()) /
+           (std::string("problem_file_test_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::filesystem::path Write(const std::string& name, const std::string& text) {
+    std::filesystem::path path = dir_ / name;
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+
+  std::filesystem::path dir_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Success
+
+TEST(ProblemFile, EmptyFileGivesTheProblemDefaults) {
+  const Parsed parsed = Parse("");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  ExpectSameProblem(parsed.problem, Problem{});
+  EXPECT_FALSE(parsed.problem.throw_parameters.attitude_zxz.has_value());
+  EXPECT_FALSE(parsed.problem.objective.catch_point.has_value());
+}
+
+TEST(ProblemFile, EmptySectionsGiveTheProblemDefaults) {
+  const Parsed parsed =
+      Parse("[boomerang]\n[aerodynamics]\n[environment]\n[throw]\n[simulation]\n[objective]\n");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  ExpectSameProblem(parsed.problem, Problem{});
+}
+
+TEST(ProblemFile, NameIsTheSourceStem) {
+  Problem problem;
+  std::string error;
+  ASSERT_TRUE(ParseProblemText("", "some/dir/paper_throw.toml", {}, &problem, &error)) << error;
+  EXPECT_EQ(problem.name, "paper_throw");
+  ASSERT_TRUE(ParseProblemText("", kFile, {}, &problem, &error)) << error;
+  EXPECT_EQ(problem.name, "a");
+}
+
+TEST(ProblemFile, KeysLeftOutTakeDefaultsWhateverTheProblemHeld) {
+  Problem problem;
+  problem.throw_parameters.speed = 99.0;
+  problem.objective.catch_point = Eigen::Vector3d(1, 2, 3);
+  std::string error;
+  ASSERT_TRUE(ParseProblemText("", kFile, {}, &problem, &error)) << error;
+  EXPECT_EQ(problem.throw_parameters.speed, Problem{}.throw_parameters.speed);
+  EXPECT_FALSE(problem.objective.catch_point.has_value());
+}
+
+TEST(ProblemFile, EveryKeyIsReadAndConverted) {
+  const Parsed parsed = Parse(R"(
+description = "every key, none at its default"
+
+[boomerang]
+shape = "two_wing"
+arm_length = 0.35
+arm_width = 0.045
+thickness = 0.005
+areal_density = 3.1
+
+[aerodynamics]
+model = "paper"
+lift_coefficient = -0.25
+drag_coefficient = 0.3
+lift_curve = "hess"
+
+[environment]
+air_density = 1.1
+gravity = 9.7
+wind_speed = 2.5
+wind_from_deg = 135
+
+[throw]
+release_height = 1.8
+speed = 27.5
+elevation_deg = 7.5
+azimuth_deg = -20
+layover_deg = 15
+spin_rev_per_s = 12.5
+spin_phase_deg = -90
+pitch_deg = 4
+
+[simulation]
+integrator = "rk4"
+time_step = 0.0005
+tolerance = 1e-10
+max_time = 12.5
+output_interval = 0.02
+max_steps = 12345
+
+[objective]
+catch_point = [0.5, -1.25, 1.6]
+)");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  const Problem& p = parsed.problem;
+  EXPECT_EQ(p.name, "a");
+  EXPECT_EQ(p.boomerang.arm_length, 0.35);
+  EXPECT_EQ(p.boomerang.arm_width, 0.045);
+  EXPECT_EQ(p.boomerang.thickness, 0.005);
+  EXPECT_EQ(p.boomerang.areal_density, 3.1);
+  EXPECT_EQ(p.aerodynamics.model, AerodynamicModel::kPaper);
+  EXPECT_EQ(p.aerodynamics.lift_coefficient, -0.25);
+  EXPECT_EQ(p.aerodynamics.drag_coefficient, 0.3);
+  EXPECT_EQ(p.aerodynamics.lift_curve, LiftCurve::kHess);
+  EXPECT_EQ(p.environment.air_density, 1.1);
+  EXPECT_EQ(p.environment.gravity, 9.7);
+  EXPECT_EQ(p.environment.wind_speed, 2.5);
+  EXPECT_DOUBLE_EQ(p.environment.wind_from, 135 * kDegree);
+  const ThrowParameters& t = p.throw_parameters;
+  EXPECT_EQ(t.release_height, 1.8);
+  EXPECT_EQ(t.speed, 27.5);
+  EXPECT_DOUBLE_EQ(t.elevation, 7.5 * kDegree);
+  EXPECT_DOUBLE_EQ(t.azimuth, -20 * kDegree);
+  EXPECT_DOUBLE_EQ(t.layover, 15 * kDegree);
+  EXPECT_DOUBLE_EQ(t.spin_rate, 12.5 * 2.0 * std::numbers::pi);
+  EXPECT_DOUBLE_EQ(t.spin_phase, -std::numbers::pi / 2.0);
+  EXPECT_DOUBLE_EQ(t.pitch, 4 * kDegree);
+  EXPECT_FALSE(t.attitude_zxz.has_value());
+  EXPECT_EQ(p.simulation.integrator, IntegratorType::kRk4);
+  EXPECT_EQ(p.simulation.time_step, 0.0005);
+  EXPECT_EQ(p.simulation.tolerance, 1e-10);
+  EXPECT_EQ(p.simulation.max_time, 12.5);
+  EXPECT_EQ(p.simulation.output_interval, 0.02);
+  EXPECT_EQ(p.simulation.max_steps, 12345);
+  ASSERT_TRUE(p.objective.catch_point.has_value());
+  EXPECT_EQ(*p.objective.catch_point, Eigen::Vector3d(0.5, -1.25, 1.6));
+}
+
+TEST(ProblemFile, IntegersAreAcceptedWhereNumbersAre) {
+  const Parsed parsed =
+      Parse("[throw]\nspeed = 30\nelevation_deg = 10\n[objective]\ncatch_point = [1, -2, 3]\n");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  EXPECT_EQ(parsed.problem.throw_parameters.speed, 30.0);
+  EXPECT_DOUBLE_EQ(parsed.problem.throw_parameters.elevation, 10 * kDegree);
+  EXPECT_EQ(*parsed.problem.objective.catch_point, Eigen::Vector3d(1, -2, 3));
+}
+
+TEST(ProblemFile, ClosedRangeEndsAreAccepted) {
+  for (const char* text :
+       {"[throw]\nspeed = 0", "[throw]\nspeed = 200", "[throw]\nelevation_deg = -90",
+        "[throw]\nelevation_deg = 90.0", "[boomerang]\nareal_density = 100",
+        "[simulation]\nmax_steps = 1", "[simulation]\nmax_steps = 1000000000",
+        "[simulation]\ntolerance = 1e-14", "[throw]\nattitude_zxz_deg = [-360, 180, 360]"}) {
+    const Parsed parsed = Parse(text);
+    EXPECT_TRUE(parsed.ok) << text << ": " << parsed.error;
+  }
+}
+
+TEST(ProblemFile, AttitudeZxzSetsTheOptionalInRadians) {
+  const Parsed parsed = Parse("[throw]\nattitude_zxz_deg = [30, 45.5, -90]\n");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  const std::optional<Eigen::Vector3d>& attitude = parsed.problem.throw_parameters.attitude_zxz;
+  ASSERT_TRUE(attitude.has_value());
+  EXPECT_DOUBLE_EQ(attitude->x(), 30 * kDegree);
+  EXPECT_DOUBLE_EQ(attitude->y(), 45.5 * kDegree);
+  EXPECT_DOUBLE_EQ(attitude->z(), -90 * kDegree);
+  EXPECT_EQ(parsed.problem.throw_parameters.layover, 0.0);
+}
+
+TEST(ProblemFile, DottedKeysAndInlineTablesAreTheSameKeys) {
+  const Parsed parsed = Parse("throw.speed = 31\nenvironment = { gravity = 9.5 }\n");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  EXPECT_EQ(parsed.problem.throw_parameters.speed, 31.0);
+  EXPECT_EQ(parsed.problem.environment.gravity, 9.5);
+}
+
+TEST(ProblemFile, ErrorLeavesTheProblemUntouched) {
+  Problem problem;
+  problem.name = "sentinel";
+  problem.throw_parameters.speed = 99.0;
+  problem.simulation.integrator = IntegratorType::kRk4;
+  Problem before = problem;
+  std::string error;
+  for (const char* text : {"[throw]\nspeed = 30\nelevation_deg = 100\n",  // a range error
+                           "[throw]\nspeed = 30\n[trow]\n",               // a structural error
+                           "[throw]\nspeed = \n"}) {                      // a syntax error
+    EXPECT_FALSE(ParseProblemText(text, kFile, {}, &problem, &error)) << text;
+    EXPECT_EQ(problem.name, "sentinel");
+    ExpectSameProblem(problem, before);
+  }
+  EXPECT_FALSE(ParseProblemText("", kFile, {"throw.speed=-1"}, &problem, &error));
+  EXPECT_EQ(problem.name, "sentinel");
+  ExpectSameProblem(problem, before);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Unknown keys and sections
+
+TEST(ProblemFile, UnknownKeyListsTheValidKeysAndSuggestsTheClosest) {
+  EXPECT_EQ(ErrorOf("[throw]\nspeed = 3\nsped = 3\n"),
+            "problems/a.toml:3: unknown key 'throw.sped' in [throw]; valid keys: release_height, "
+            "speed, elevation_deg, azimuth_deg, layover_deg, spin_rev_per_s, spin_phase_deg, "
+            "pitch_deg, attitude_zxz_deg; did you mean 'speed'?");
+}
+
+TEST(ProblemFile, UnknownKeyWithoutACloseMatchHasNoSuggestion) {
+  const std::string error = ErrorOf("[simulation]\nbananas = 1\n");
+  EXPECT_TRUE(ContainsAll(error, {"problems/a.toml:2:", "unknown key 'simulation.bananas'",
+                                  "in [simulation]", "valid keys: integrator, time_step"}));
+  EXPECT_EQ(error.find("did you mean"), std::string::npos) << error;
+}
+
+TEST(ProblemFile, KeyInTheWrongSectionSuggestsTheRightSection) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[throw]\ngravity = 9.81\n"),
+                          {"problems/a.toml:2:", "unknown key 'throw.gravity'",
+                           "did you mean 'environment.gravity'?"}));
+}
+
+TEST(ProblemFile, UnknownTopLevelKey) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("\nspeed = 3\n"),
+                          {"problems/a.toml:2:", "unknown top-level key 'speed'",
+                           "valid top-level keys: description", "did you mean 'throw.speed'?"}));
+}
+
+TEST(ProblemFile, UnknownSectionListsTheValidSections) {
+  EXPECT_EQ(ErrorOf("description = \"x\"\n\n[trow]\nspeed = 3\n"),
+            "problems/a.toml:3: unknown section [trow]; valid sections: boomerang, aerodynamics, "
+            "environment, throw, simulation, objective; did you mean [throw]?");
+}
+
+TEST(ProblemFile, NestingDeeperThanTheSchemaIsAnUnknownSection) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[throw]\nspeed = 3\n[throw.extra]\nx = 1\n"),
+                          {"problems/a.toml:3: unknown section [throw.extra]; valid sections: "
+                           "boomerang, aerodynamics"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[throw]\nextra = { x = 1 }\n"),
+                          {"problems/a.toml:2: unknown section [throw.extra]"}));
+}
+
+TEST(ProblemFile, SectionMustBeATable) {
+  EXPECT_EQ(ErrorOf("\nthrow = 5\n"),
+            "problems/a.toml:2: throw must be a section (a table), not an integer");
+}
+
+TEST(ProblemFile, FirstErrorInTheFileIsReported) {
+  // [boomerang] sorts before [throw], but the user reads the file from the top.
+  EXPECT_TRUE(StartsWith(ErrorOf("[throw]\nspeed = -1\n[boomerang]\narm_length = -1\n"),
+                         "problems/a.toml:2: throw.speed = -1"));
+  EXPECT_TRUE(StartsWith(ErrorOf("[throw]\nspeed = 1\nzzz = 1\naaa = 2\n"),
+                         "problems/a.toml:3: unknown key 'throw.zzz'"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Types and ranges
+
+TEST(ProblemFile, NumberGivenAsAString) {
+  const std::string error = ErrorOf("[throw]\n\n\nspeed = \"fast\"\n");
+  EXPECT_TRUE(StartsWith(error, "problems/a.toml:4: throw.speed must be a number, not a string"))
+      << error;
+  EXPECT_TRUE(ContainsAll(error, {"[0, 200] (m/s)"}));
+}
+
+TEST(ProblemFile, BooleanIsNeverANumber) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[environment]\nwind_speed = true\n"),
+                          {"problems/a.toml:2: environment.wind_speed must be a number, not a "
+                           "boolean",
+                           "[0, 50] (m/s)"}));
+}
+
+TEST(ProblemFile, KeyGivenAsATable) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[throw.speed]\n"),
+                          {"problems/a.toml:1: throw.speed must be a number, not a table"}));
+}
+
+TEST(ProblemFile, IntegerKeyRejectsAFloat) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[simulation]\nmax_steps = 2.5\n"),
+                          {"problems/a.toml:2: simulation.max_steps must be an integer, not a "
+                           "floating-point number",
+                           "[1, 1000000000]"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[simulation]\nmax_steps = 1000.0\n"),
+                          {"problems/a.toml:2: simulation.max_steps must be an integer"}));
+}
+
+TEST(ProblemFile, IntegerOutOfRange) {
+  EXPECT_EQ(ErrorOf("[simulation]\nmax_steps = 0\n"),
+            "problems/a.toml:2: simulation.max_steps = 0 is out of range: must be in [1, "
+            "1000000000]");
+  EXPECT_TRUE(
+      ContainsAll(ErrorOf("[simulation]\nmax_steps = 1000000001\n"),
+                  {"problems/a.toml:2: simulation.max_steps = 1000000001 is out of range"}));
+}
+
+TEST(ProblemFile, OutOfRangeBelowTheLowerEnd) {
+  EXPECT_EQ(ErrorOf("# a comment\n\n\n\n\n\n\n\n\n\n[throw]\nspeed = -3\n"),
+            "problems/a.toml:12: throw.speed = -3 is out of range: must be in [0, 200] (m/s)");
+}
+
+TEST(ProblemFile, OutOfRangeAboveTheUpperEnd) {
+  EXPECT_EQ(ErrorOf("[throw]\nspeed = 200.5\n"),
+            "problems/a.toml:2: throw.speed = 200.5 is out of range: must be in [0, 200] (m/s)");
+  EXPECT_EQ(ErrorOf("[throw]\nelevation_deg = 90.001\n"),
+            "problems/a.toml:2: throw.elevation_deg = 90.001 is out of range: must be in [-90, 90] "
+            "(deg)");
+}
+
+TEST(ProblemFile, DimensionlessRangeHasNoUnit) {
+  EXPECT_EQ(ErrorOf("[aerodynamics]\nlift_coefficient = 3.5\n"),
+            "problems/a.toml:2: aerodynamics.lift_coefficient = 3.5 is out of range: must be in "
+            "[-3, 3]");
+}
+
+TEST(ProblemFile, OpenIntervalEndIsExcluded) {
+  EXPECT_EQ(ErrorOf("[boomerang]\nareal_density = 0\n"),
+            "problems/a.toml:2: boomerang.areal_density = 0 is out of range: must be in (0, 100] "
+            "(kg/m^2)");
+  EXPECT_EQ(ErrorOf("[simulation]\ntime_step = 0.0\n"),
+            "problems/a.toml:2: simulation.time_step = 0 is out of range: must be in (0, 1] (s)");
+  EXPECT_TRUE(ContainsAll(ErrorOf("[simulation]\nmax_time = -1\n"), {"(0, 3600] (s)"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[simulation]\noutput_interval = 0\n"), {"(0, 60] (s)"}));
+}
+
+TEST(ProblemFile, NanIsNotFinite) {
+  const std::string error = ErrorOf("[throw]\nspeed = nan\n");
+  EXPECT_TRUE(StartsWith(error, "problems/a.toml:2: throw.speed = nan is not finite")) << error;
+  EXPECT_TRUE(ContainsAll(error, {"[0, 200] (m/s)"}));
+}
+
+TEST(ProblemFile, InfinityIsNotFinite) {
+  EXPECT_TRUE(StartsWith(ErrorOf("[throw]\nspeed = inf\n"),
+                         "problems/a.toml:2: throw.speed = inf is not finite"));
+  EXPECT_TRUE(StartsWith(ErrorOf("[throw]\nazimuth_deg = -inf\n"),
+                         "problems/a.toml:2: throw.azimuth_deg = -inf is not finite"));
+  EXPECT_TRUE(StartsWith(ErrorOf("[objective]\ncatch_point = [0, +inf, 1]\n"),
+                         "problems/a.toml:2: objective.catch_point[1] = inf is not finite"));
+}
+
+TEST(ProblemFile, ChoiceMustBeOneOfTheListedValues) {
+  EXPECT_EQ(ErrorOf("[simulation]\nintegrator = \"rk5\"\n"),
+            "problems/a.toml:2: simulation.integrator = \"rk5\" is not valid: must be one of "
+            "\"rk4\", \"dopri5\"; did you mean \"rk4\"?");
+  EXPECT_TRUE(ContainsAll(
+      ErrorOf("[boomerang]\nshape = \"three_wing\"\n"),
+      {"problems/a.toml:2: boomerang.shape = \"three_wing\" is not valid", "\"two_wing\""}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[aerodynamics]\nlift_curve = \"Hess\"\n"),
+                          {"aerodynamics.lift_curve", "\"constant\", \"hess\""}));
+}
+
+TEST(ProblemFile, ChoiceMustBeAString) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[simulation]\nintegrator = 4\n"),
+                          {"problems/a.toml:2: simulation.integrator must be a string, not an "
+                           "integer",
+                           "\"rk4\", \"dopri5\""}));
+}
+
+TEST(ProblemFile, DescriptionMustBeAString) {
+  EXPECT_TRUE(StartsWith(ErrorOf("description = 3\n"),
+                         "problems/a.toml:1: description must be a string, not an integer"));
+}
+
+TEST(ProblemFile, ArrayOfTheWrongLength) {
+  EXPECT_TRUE(StartsWith(ErrorOf("[objective]\ncatch_point = [1, 2]\n"),
+                         "problems/a.toml:2: objective.catch_point must be an array of 3 numbers "
+                         "[m], got 2"));
+  EXPECT_TRUE(ContainsAll(
+      ErrorOf("[throw]\nattitude_zxz_deg = [1, 2, 3, 4]\n"),
+      {"problems/a.toml:2: throw.attitude_zxz_deg must be an array of 3 numbers [deg], got 4",
+       "beta in [-360, 360], i in [0, 180], theta in [-360, 360]"}));
+}
+
+TEST(ProblemFile, ArrayGivenAsAScalar) {
+  EXPECT_TRUE(StartsWith(ErrorOf("[objective]\ncatch_point = 5\n"),
+                         "problems/a.toml:2: objective.catch_point must be an array of 3 numbers "
+                         "[m], not an integer"));
+}
+
+TEST(ProblemFile, ArrayElementOfTheWrongType) {
+  EXPECT_TRUE(
+      ContainsAll(ErrorOf("[objective]\ncatch_point = [1, \"x\", 3]\n"),
+                  {"problems/a.toml:2: objective.catch_point[1] must be a number, not a string",
+                   "[-10000, 10000] (m)"}));
+}
+
+TEST(ProblemFile, ArrayElementOutOfRangeNamesItsOwnLine) {
+  EXPECT_EQ(ErrorOf("[throw]\nattitude_zxz_deg = [\n  10,\n  200,\n  30,\n]\n"),
+            "problems/a.toml:4: throw.attitude_zxz_deg[1] = 200 is out of range: must be in [0, "
+            "180] (deg)");
+  EXPECT_EQ(ErrorOf("[objective]\ncatch_point = [0, 0, -10000.5]\n"),
+            "problems/a.toml:2: objective.catch_point[2] = -10000.5 is out of range: must be in "
+            "[-10000, 10000] (m)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checks across keys
+
+TEST(ProblemFile, AttitudeConflictsWithEachKeyThatSaysTheSameThing) {
+  for (const char* other : {"layover_deg", "spin_phase_deg", "pitch_deg"}) {
+    const std::string text =
+        std::string("[throw]\n") + other + " = 0\nattitude_zxz_deg = [0, 90, 0]\n";
+    EXPECT_TRUE(ContainsAll(
+        ErrorOf(text), {"problems/a.toml:3: throw.attitude_zxz_deg conflicts with throw.", other,
+                        "(problems/a.toml:2)"}));
+  }
+}
+
+TEST(ProblemFile, ArmWidthMustBeLessThanArmLength) {
+  EXPECT_EQ(ErrorOf("[boomerang]\narm_length = 0.1\narm_width = 0.2\n"),
+            "problems/a.toml:3: boomerang.arm_width = 0.2 m must be less than "
+            "boomerang.arm_length = 0.1 m (boomerang.arm_length at problems/a.toml:2)");
+  // Equal is not less.
+  EXPECT_TRUE(ContainsAll(ErrorOf("[boomerang]\narm_length = 0.1\narm_width = 0.1\n"),
+                          {"boomerang.arm_width", "boomerang.arm_length"}));
+}
+
+TEST(ProblemFile, CrossCheckAgainstADefaultPointsAtTheKeyGiven) {
+  EXPECT_EQ(ErrorOf("[boomerang]\narm_length = 0.03\n"),
+            "problems/a.toml:2: boomerang.arm_width = 0.05 m must be less than "
+            "boomerang.arm_length = 0.03 m (boomerang.arm_width by default)");
+  EXPECT_EQ(ErrorOf("[boomerang]\nthickness = 0.06\n"),
+            "problems/a.toml:2: boomerang.thickness = 0.06 m must be less than "
+            "boomerang.arm_width = 0.05 m (boomerang.arm_width by default)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Syntax and files
+
+TEST(ProblemFile, SyntaxErrorGivesLineAndColumn) {
+  const std::string error = ErrorOf("[throw]\nspeed = = 3\n");
+  EXPECT_TRUE(StartsWith(error, "problems/a.toml:2:9: ")) << error;
+  EXPECT_GT(error.size(), std::string_view("problems/a.toml:2:9: ").size());
+}
+
+TEST(ProblemFile, RepeatedKeyIsASyntaxErrorThatSaysSo) {
+  const std::string error = ErrorOf("[throw]\nspeed = 1\nspeed = 2\n");
+  EXPECT_TRUE(StartsWith(error, "problems/a.toml:3:")) << error;
+  EXPECT_TRUE(ContainsAll(error, {"speed", "repeated key"}));
+}
+
+TEST(ProblemFile, RepeatedTableIsASyntaxErrorThatSaysSo) {
+  const std::string error = ErrorOf("[throw]\nspeed = 1\n[throw]\n");
+  EXPECT_TRUE(StartsWith(error, "problems/a.toml:3:")) << error;
+  EXPECT_TRUE(ContainsAll(error, {"throw", "repeated table"}));
+}
+
+TEST_F(ProblemFileOnDisk, ReadsTheFileAndAppliesOverrides) {
+  const std::filesystem::path path =
+      Write("my_throw.toml", "[throw]\nspeed = 30\nelevation_deg = 5\n");
+  Problem problem;
+  std::string error;
+  ASSERT_TRUE(LoadProblemFile(path, {"throw.speed=31"}, &problem, &error)) << error;
+  EXPECT_EQ(problem.name, "my_throw");
+  EXPECT_EQ(problem.throw_parameters.speed, 31.0);
+  EXPECT_DOUBLE_EQ(problem.throw_parameters.elevation, 5 * kDegree);
+}
+
+TEST_F(ProblemFileOnDisk, MessagesNameTheFilePath) {
+  const std::filesystem::path path = Write("b.toml", "[throw]\nspeed = -3\n");
+  Problem problem;
+  std::string error;
+  ASSERT_FALSE(LoadProblemFile(path, {}, &problem, &error));
+  EXPECT_EQ(error,
+            path.string() + ":2: throw.speed = -3 is out of range: must be in [0, 200] (m/s)");
+}
+
+TEST_F(ProblemFileOnDisk, MissingFile) {
+  Problem problem;
+  std::string error;
+  const std::filesystem::path path = dir_ / "missing.toml";
+  ASSERT_FALSE(LoadProblemFile(path, {}, &problem, &error));
+  EXPECT_EQ(error, "cannot read " + path.string() + ": No such file or directory");
+}
+
+TEST_F(ProblemFileOnDisk, DirectoryIsNotAFile) {
+  Problem problem;
+  std::string error;
+  ASSERT_FALSE(LoadProblemFile(dir_, {}, &problem, &error));
+  EXPECT_EQ(error, "cannot read " + dir_.string() + ": Is a directory");
+}
+
+TEST_F(ProblemFileOnDisk, FileOverTheSizeLimitIsRefused) {
+  // Valid TOML throughout, so only the size can be the reason.
+  const std::string head = "[throw]\nspeed = 30\n";
+  std::string text = head + std::string(kMaxProblemFileBytes - head.size() - 1, '#') + "\n";
+  ASSERT_EQ(text.size(), kMaxProblemFileBytes);
+  Problem problem;
+  std::string error;
+  EXPECT_TRUE(LoadProblemFile(Write("at_limit.toml", text), {}, &problem, &error)) << error;
+  EXPECT_EQ(problem.throw_parameters.speed, 30.0);
+
+  text += "\n";
+  const std::filesystem::path path = Write("over_limit.toml", text);
+  ASSERT_FALSE(LoadProblemFile(path, {}, &problem, &error));
+  EXPECT_TRUE(ContainsAll(error, {path.string(), "1 MiB", "1048576 bytes"}));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Overrides
+
+TEST(ProblemFileOverride, ReplacesTheFileValue) {
+  const Parsed parsed = Parse("[throw]\nspeed = 30\npitch_deg = 3\n", {"throw.speed=22.5"});
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  EXPECT_EQ(parsed.problem.throw_parameters.speed, 22.5);
+  EXPECT_DOUBLE_EQ(parsed.problem.throw_parameters.pitch, 3 * kDegree);
+}
+
+TEST(ProblemFileOverride, AddsKeysAndSectionsTheFileLacks) {
+  const Parsed parsed =
+      Parse("", {"environment.wind_speed=3", "throw.spin_rev_per_s=-8", "description=hello"});
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  EXPECT_EQ(parsed.problem.environment.wind_speed, 3.0);
+  EXPECT_DOUBLE_EQ(parsed.problem.throw_parameters.spin_rate, -16.0 * std::numbers::pi);
+}
+
+TEST(ProblemFileOverride, ApplyInOrder) {
+  const Parsed parsed = Parse("", {"throw.speed=1", "throw.speed=2"});
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  EXPECT_EQ(parsed.problem.throw_parameters.speed, 2.0);
+}
+
+TEST(ProblemFileOverride, BareWordIsAString) {
+  const Parsed parsed = Parse("[simulation]\nintegrator = \"dopri5\"\n",
+                              {"simulation.integrator=rk4", "aerodynamics.lift_curve = hess"});
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  EXPECT_EQ(parsed.problem.simulation.integrator, IntegratorType::kRk4);
+  EXPECT_EQ(parsed.problem.aerodynamics.lift_curve, LiftCurve::kHess);
+}
+
+TEST(ProblemFileOverride, QuotedStringAndArray) {
+  const Parsed parsed =
+      Parse("", {"simulation.integrator=\"rk4\"", "objective.catch_point=[1,2,1.5]",
+                 "throw.attitude_zxz_deg=[10, 20, 30]"});
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  EXPECT_EQ(parsed.problem.simulation.integrator, IntegratorType::kRk4);
+  EXPECT_EQ(*parsed.problem.objective.catch_point, Eigen::Vector3d(1, 2, 1.5));
+  EXPECT_DOUBLE_EQ(parsed.problem.throw_parameters.attitude_zxz->y(), 20 * kDegree);
+}
+
+TEST(ProblemFileOverride, ValidationIsOnTheMergedTable) {
+  // The file alone is invalid; the override fixes it.
+  const Parsed parsed = Parse("[throw]\nspeed = -3\n", {"throw.speed=3"});
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  EXPECT_EQ(parsed.problem.throw_parameters.speed, 3.0);
+  // And a cross-check sees the override together with the file.
+  EXPECT_TRUE(
+      ContainsAll(ErrorOf("[boomerang]\narm_length = 0.3\n", {"boomerang.arm_width=0.3"}),
+                  {"--set boomerang.arm_width=0.3: boomerang.arm_width = 0.3 m must be less "
+                   "than boomerang.arm_length = 0.3 m (boomerang.arm_length at "
+                   "problems/a.toml:2)"}));
+}
+
+TEST(ProblemFileOverride, OutOfRangeNamesTheOverride) {
+  EXPECT_EQ(ErrorOf("[throw]\nspeed = 30\n", {"throw.speed=-3"}),
+            "--set throw.speed=-3: throw.speed = -3 is out of range: must be in [0, 200] (m/s)");
+}
+
+TEST(ProblemFileOverride, WrongTypeNamesTheOverride) {
+  EXPECT_TRUE(StartsWith(ErrorOf("", {"throw.speed=abc"}),
+                         "--set throw.speed=abc: throw.speed must be a number, not a string"));
+  EXPECT_TRUE(StartsWith(ErrorOf("", {"objective.catch_point=[1,2]"}),
+                         "--set objective.catch_point=[1,2]: objective.catch_point must be an "
+                         "array of 3 numbers [m], got 2"));
+}
+
+TEST(ProblemFileOverride, FileErrorsComeBeforeOverrideErrors) {
+  EXPECT_TRUE(StartsWith(ErrorOf("[throw]\n\n\npitch_deg = 100\n", {"throw.speed=-3"}),
+                         "problems/a.toml:4: throw.pitch_deg = 100"));
+}
+
+TEST(ProblemFileOverride, ConflictNamesTheOverrideAndTheFileLine) {
+  EXPECT_TRUE(
+      ContainsAll(ErrorOf("[throw]\nlayover_deg = 10\n", {"throw.attitude_zxz_deg=[0,90,0]"}),
+                  {"--set throw.attitude_zxz_deg=[0,90,0]: throw.attitude_zxz_deg "
+                   "conflicts with throw.layover_deg (problems/a.toml:2)"}));
+}
+
+TEST(ProblemFileOverride, UnknownKey) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("", {"throw.sped=3"}),
+                          {"--set throw.sped=3: unknown key 'throw.sped' in [throw]; valid keys: "
+                           "release_height, speed,",
+                           "did you mean 'speed'?"}));
+}
+
+TEST(ProblemFileOverride, UnknownSection) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("", {"trow.speed=3"}),
+                          {"--set trow.speed=3: unknown section [trow]; valid sections: boomerang, "
+                           "aerodynamics, environment, throw, simulation, objective"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("", {"throw.extra.speed=3"}),
+                          {"--set throw.extra.speed=3: unknown section [throw.extra]"}));
+}
+
+TEST(ProblemFileOverride, KeyWithoutASection) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("", {"speed=3"}), {"--set speed=3: unknown top-level key 'speed'",
+                                                     "did you mean 'throw.speed'?"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("", {"throw=3"}),
+                          {"--set throw=3: [throw] is a section, not a key", "speed"}));
+}
+
+TEST(ProblemFileOverride, BadForms) {
+  EXPECT_TRUE(StartsWith(ErrorOf("", {"throw.speed"}), "--set throw.speed: missing '='"));
+  EXPECT_TRUE(StartsWith(ErrorOf("", {"=3"}), "--set =3: empty key"));
+  EXPECT_TRUE(StartsWith(ErrorOf("", {" =3"}), "--set  =3: empty key"));
+  EXPECT_TRUE(StartsWith(ErrorOf("", {"throw..speed=3"}),
+                         "--set throw..speed=3: malformed key 'throw..speed'"));
+  EXPECT_TRUE(StartsWith(ErrorOf("", {".speed=3"}), "--set .speed=3: malformed key '.speed'"));
+  EXPECT_TRUE(StartsWith(ErrorOf("", {"throw.speed="}),
+                         "--set throw.speed=: no value after '=' for throw.speed"));
+  EXPECT_TRUE(StartsWith(ErrorOf("", {"objective.catch_point=[1,2"}),
+                         "--set objective.catch_point=[1,2: cannot parse '[1,2' as a TOML value"));
+  EXPECT_TRUE(StartsWith(ErrorOf("", {"throw.speed=3\nazimuth_deg = 4"}),
+                         "--set throw.speed=3\nazimuth_deg = 4: '3\nazimuth_deg = 4' is not a "
+                         "single TOML value"));
+}
+
+TEST(ProblemFileOverride, ValueMaySplitAtTheFirstEqualsOnly) {
+  // The key ends at the first '='; the rest, '=' included, is the value.
+  EXPECT_TRUE(StartsWith(ErrorOf("", {"description=a=b"}),
+                         "--set description=a=b: cannot parse 'a=b' as a TOML value"));
+  const Parsed parsed = Parse("", {"description=\"a=b\""});
+  EXPECT_TRUE(parsed.ok) << parsed.error;
+}
+
+TEST(ProblemFileOverride, SectionThatIsNotATableInTheFile) {
+  EXPECT_EQ(ErrorOf("throw = 5\n", {"throw.speed=3"}),
+            "problems/a.toml:1: throw must be a section (a table), not an integer");
+}
+
+}  // namespace
+}  // namespace boomerang
