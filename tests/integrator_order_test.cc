@@ -33,14 +33,17 @@ FixedStepRun Integrate(const BoomerangDynamics& dynamics, const State& x0, int n
   sys(x, &f);
   DenseSegment<double, kStateSize> segment;
   FixedStepRun run;
+  DormandPrince5<double, kStateSize> dopri5;
   for (int k = 0; k < n; ++k) {
     run.at_last_step_start = x;
+    const State x_start = x, f_start = f;
     if (rk4) {
-      RungeKutta4<double, kStateSize>().Step(sys, k * h, h, &x, &f, &segment);
+      RungeKutta4<double, kStateSize>().Step(sys, h, &x, &f);
+      segment.SetHermite(k * h, h, x_start, x, f_start, f);
     } else {
       State x_new, f_new;
-      DormandPrince5<double, kStateSize>().TryStep(sys, k * h, h, 1.0, x, f, &x_new, &f_new,
-                                                   &segment);
+      dopri5.TryStep(sys, h, 1.0, x, f, &x_new, &f_new);
+      dopri5.DenseOutput(k * h, h, x, x_new, f_new, &segment);
       x = x_new;
       f = f_new;
     }

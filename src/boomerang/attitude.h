@@ -29,14 +29,24 @@ Matrix3<T> CrossMatrix(const Vector3<T>& x) {
   return m;
 }
 
-// R_bi = (eta^2 - eps^T eps) I3 + 2 eps eps^T - 2 eta [eps×]  (model.md [7]). Q must be unit;
-// the dynamics normalise before calling so that a slightly drifted Q still gives a rotation.
+// R_bi = (eta^2 - eps^T eps) I3 + 2 eps eps^T - 2 eta [eps×]  (model.md [7]). For a unit Q this
+// is a rotation; the formula is homogeneous of degree 2, so for any Q it is |Q|^2 times the
+// rotation of Q / |Q| (the dynamics use that to avoid a square root).
 template <typename T>
 Matrix3<T> RotationBodyFromInertial(const Quaternion4<T>& q) {
-  const Vector3<T> e = q.template head<3>();
-  const T eta = q(3);
-  Matrix3<T> r = (eta * eta - e.squaredNorm()) * Matrix3<T>::Identity() + T(2) * e * e.transpose() -
-                 T(2) * eta * CrossMatrix<T>(e);
+  // [7] written out entry by entry: the right-hand side calls this every evaluation, and the
+  // expanded form is a third of the cost of assembling [eps×] and the outer product.
+  const T& e1 = q(0);
+  const T& e2 = q(1);
+  const T& e3 = q(2);
+  const T& eta = q(3);
+  const T diagonal = eta * eta - (e1 * e1 + e2 * e2 + e3 * e3);
+  const T e12 = T(2) * e1 * e2, e13 = T(2) * e1 * e3, e23 = T(2) * e2 * e3;
+  const T n1 = T(2) * eta * e1, n2 = T(2) * eta * e2, n3 = T(2) * eta * e3;
+  Matrix3<T> r;
+  r << diagonal + T(2) * e1 * e1, e12 + n3, e13 - n2,  //
+      e12 - n3, diagonal + T(2) * e2 * e2, e23 + n1,   //
+      e13 + n2, e23 - n1, diagonal + T(2) * e3 * e3;
   return r;
 }
 

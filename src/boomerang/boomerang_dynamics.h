@@ -35,9 +35,9 @@ class BoomerangDynamics {
   template <typename T>
   void operator()(const StateVector<T>& x, StateVector<T>* dxdt) const {
     const Quaternion4<T> q = AttitudeQuaternion(x);
-    // Normalising here keeps R_bi a rotation even while the integrator lets |Q| drift by its
-    // tolerance between renormalisations.
-    const Matrix3<T> r_bi = RotationBodyFromInertial<T>(q / q.norm());
+    // Dividing by |Q|^2 keeps R_bi a rotation even while the integrator lets |Q| drift by its
+    // tolerance between renormalisations ([7] is homogeneous of degree 2 in Q).
+    const Matrix3<T> r_bi = RotationBodyFromInertial<T>(q) * (T(1) / q.squaredNorm());
     const Vector3<T> v_inertial = VelocityInertial(x);
     const Vector3<T> omega_body = OmegaBody(x);
     const Vector3<T> v_air_body = r_bi * (v_inertial - wind_inertial_.cast<T>());

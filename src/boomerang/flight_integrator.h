@@ -64,7 +64,9 @@ DenseSegment<double, kStateSize> ScalarParts(const DenseSegment<T, kStateSize>& 
   return d;
 }
 
-inline double HorizontalRange(const StateVector<double>& x) { return std::hypot(x(0), x(1)); }
+inline double HorizontalRange(const StateVector<double>& x) {
+  return std::sqrt(x(0) * x(0) + x(1) * x(1));  // no overflow at field scales; hypot is slow
+}
 
 // The event functions, as functions of a (double) state.
 enum class EventKind { kApex, kRangePeak, kDistanceRate, kGround };
@@ -113,14 +115,19 @@ class FlightIntegrator {
     InitialiseTracking(x, xd0);
     if (!xd0.allFinite()) return Finish(0.0, x, FlightEndReason::kNonFiniteState);
     if (xd0(2) <= 0.0) return Finish(0.0, x, FlightEndReason::kReleasedBelowGround);
-    if (run_options_.record_samples) result.samples.push_back({0.0, xd0});
+    if (run_options_.record_samples) {
+      const double expected = options_.max_time / options_.output_interval + 2.0;
+      result.samples.reserve(static_cast<size_t>(std::min(expected, 1e6)));
+      result.samples.push_back({0.0, xd0});
+    }
 
     State f;
     sys(x, &f);
     double t = 0.0;
     const double max_time = options_.max_time;
     double h = std::min(options_.time_step, max_time);
-    bool last_rejected = false;
+    DormandPrince5<T, kStateSize> dopri5;
+    StepSizeController controller;
     Segment segment;
     State x_new, f_new;
     while (true) {
@@ -130,35 +137,42 @@ class FlightIntegrator {
       double step = std::min(h, max_time - t);
       // Do not leave a sliver of a step before max_time.
       if (max_time - (t + step) < 1e-9 * step) step = max_time - t;
-      if (options_.integrator == IntegratorType::kRk4) {
+      const bool rk4 = options_.integrator == IntegratorType::kRk4;
+      if (rk4) {
         x_new = x;
         f_new = f;
-        RungeKutta4<T, kStateSize>().Step(sys, t, step, &x_new, &f_new, &segment);
+        RungeKutta4<T, kStateSize>().Step(sys, step, &x_new, &f_new);
       } else {
-        const double error_norm = DormandPrince5<T, kStateSize>().TryStep(
-            sys, t, step, options_.tolerance, x, f, &x_new, &f_new, &segment);
-        if (!(error_norm <= 1.0)) {  // also catches NaN
+        const double error_norm =
+            dopri5.TryStep(sys, step, options_.tolerance, x, f, &x_new, &f_new);
+        const bool accepted = error_norm <= 1.0;  // false for NaN too
+        h = controller.Next(step, error_norm, accepted);
+        if (!accepted) {
           ++result.rejected_steps;
-          h = std::isfinite(error_norm)
-                  ? DormandPrince5<T, kStateSize>::NextStepSize(step, error_norm, true)
-                  : 0.2 * step;
-          last_rejected = true;
           if (h < kMinStepSize * std::max(1.0, t)) {
             return Finish(t, x, FlightEndReason::kStepSizeTooSmall);
           }
           continue;
         }
-        h = DormandPrince5<T, kStateSize>::NextStepSize(step, error_norm, last_rejected);
-        last_rejected = false;
       }
       ++result.steps;
+      const double t_new = (step == max_time - t) ? max_time : t + step;
+      // The dense output describes the step as integrated, before the renormalisation below, and
+      // is only built for steps that hold an event or a sample.
+      const State x_end = x_new;
+      const auto dense = [&]() -> const Segment& {
+        if (rk4) {
+          segment.SetHermite(t, t_new - t, x, x_end, f, f_new);
+        } else {
+          dopri5.DenseOutput(t, t_new - t, x, x_end, f_new, &segment);
+        }
+        return segment;
+      };
       Normalize(&x_new);
       const StateVector<double> xd_new = internal::ScalarParts<T>(x_new);
       if (!xd_new.allFinite()) return Finish(t, x, FlightEndReason::kNonFiniteState);
 
-      const double t_new = (step == max_time - t) ? max_time : t + step;
-      segment.h = t_new - t;  // exact end time for the dense output
-      if (ProcessSegment(segment, xd_new, x_new)) return run_;
+      if (ProcessStep(t, t_new, xd_new, x_new, dense)) return run_;
       t = t_new;
       x = x_new;
       f = f_new;
@@ -225,19 +239,39 @@ class FlightIntegrator {
   };
 
   // Handles everything that happens inside one accepted step; true when the flight ended.
-  bool ProcessSegment(const Segment& segment, const StateVector<double>& xd_new,
-                      const State& x_new) {
+  // `dense` builds the step's DenseSegment<T> on demand: sign changes are found from the end
+  // values alone, and only a step with an event or an output sample needs the interpolant.
+  template <typename DenseOutput>
+  bool ProcessStep(double t0, double t1, const StateVector<double>& xd_new, const State& x_new,
+                   const DenseOutput& dense) {
     FlightResult& result = run_.result;
-    const DenseSegment<double, kStateSize> sd = internal::ScalarParts<T>(segment);
-    const double t0 = sd.t0, t1 = sd.t1();
+    bool crossed[kEventCount];
+    bool any_crossed = false;
+    double new_sign[kEventCount];
+    for (int k = 0; k < kEventCount; ++k) {
+      const double v1 =
+          internal::EventValue(static_cast<internal::EventKind>(k), xd_new, catch_point_);
+      new_sign[k] = v1 > 0.0 ? 1.0 : (v1 < 0.0 ? -1.0 : previous_sign_[k]);
+      crossed[k] = new_sign[k] != previous_sign_[k];
+      any_crossed = any_crossed || crossed[k];
+    }
+    const bool sample_due = run_options_.record_samples && NextSampleTime(t0) <= t1;
+    if (!any_crossed && !sample_due) {
+      UpdateMaxHeight(xd_new, x_new);
+      UpdateRange(xd_new, x_new);
+      previous_xd_ = xd_new;
+      return false;
+    }
 
+    const Segment& segment = dense();
+    const DenseSegment<double, kStateSize> sd = internal::ScalarParts<T>(segment);
     PendingEvent events[kEventCount];
     int count = 0;
     for (int k = 0; k < kEventCount; ++k) {
       const auto kind = static_cast<internal::EventKind>(k);
       const double v1 = internal::EventValue(kind, xd_new, catch_point_);
-      const double sign1 = v1 > 0.0 ? 1.0 : (v1 < 0.0 ? -1.0 : previous_sign_[k]);
-      if (sign1 != previous_sign_[k]) {
+      const double sign1 = new_sign[k];
+      if (crossed[k]) {
         const double v0 = internal::EventValue(kind, previous_xd_, catch_point_);
         const auto g = [&](double t) { return internal::EventValue(kind, sd.At(t), catch_point_); };
         // The start value may be an exact zero carried over from the previous step's end.
@@ -356,12 +390,19 @@ class FlightIntegrator {
     rp.airspeed = (xd.segment<3>(3) - dynamics_.wind_inertial()).norm();
   }
 
+  // The first output time after t0. Sample k sits at k * dt exactly (no accumulated rounding).
+  double NextSampleTime(double t0) const {
+    const double dt = options_.output_interval;
+    double k = std::floor(t0 / dt) + 1.0;
+    if (k * dt <= t0) k += 1.0;
+    return k * dt;
+  }
+
   void RecordSamples(const DenseSegment<double, kStateSize>& sd, double t0, double t_end,
                      bool ended) {
     if (!run_options_.record_samples) return;
     auto& samples = run_.result.samples;
     const double dt = options_.output_interval;
-    // Sample k sits at k * dt exactly (no accumulated rounding).
     long k = static_cast<long>(std::floor(t0 / dt)) + 1;
     for (;; ++k) {
       const double tk = static_cast<double>(k) * dt;

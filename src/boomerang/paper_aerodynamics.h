@@ -25,20 +25,19 @@ struct AerodynamicLoads {
 // division by s occurs when s -> 0: each piece is a polynomial ∫ ±(a + s x)^2 dx.
 template <typename T>
 T SignedSquareIntegral(const T& a, const T& s, double length) {
-  auto square_integral = [&](const T& x0, const T& x1) {
-    // ∫_{x0}^{x1} (a + s x)^2 dx = [a^2 x + a s x^2 + s^2 x^3 / 3].
-    auto antiderivative = [&](const T& x) { return x * (a * a + x * (a * s + x * s * s / T(3))); };
-    return antiderivative(x1) - antiderivative(x0);
+  // [a^2 x + a s x^2 + s^2 x^3 / 3] from 0 to x.
+  const auto square_integral_from_0 = [&a, &s](const T& x) {
+    return x * (a * a + x * (a * s + x * (s * s) * (1.0 / 3.0)));
   };
   const double u0 = ScalarPart(a);
   const double u1 = ScalarPart(a) + ScalarPart(s) * length;
-  const T zero(0), big_l(length);
-  if (u0 >= 0.0 && u1 >= 0.0) return square_integral(zero, big_l);
-  if (u0 <= 0.0 && u1 <= 0.0) return -square_integral(zero, big_l);
+  if (u0 >= 0.0 && u1 >= 0.0) return square_integral_from_0(T(length));
+  if (u0 <= 0.0 && u1 <= 0.0) return -square_integral_from_0(T(length));
   const T root = -a / s;  // inside (0, L): s cannot be 0 when the signs differ.
-  const T first = square_integral(zero, root);
-  const T second = square_integral(root, big_l);
-  return u0 > 0.0 ? first - second : second - first;
+  const T first = square_integral_from_0(root);
+  const T whole = square_integral_from_0(T(length));
+  // u0 > 0: +∫_0^root - ∫_root^L = 2 first - whole; u0 < 0: the opposite.
+  return u0 > 0.0 ? T(2) * first - whole : whole - T(2) * first;
 }
 
 class PaperAerodynamics {

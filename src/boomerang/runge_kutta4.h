@@ -14,22 +14,18 @@ class RungeKutta4 {
  public:
   using Vector = Eigen::Matrix<T, N, 1>;
 
-  // Advances x by h from t and fills the segment's Hermite interpolant. f0 = sys(x) on entry and
-  // sys(x_new) on exit, so each step costs four evaluations (the fifth is the next step's first).
+  // Advances x by h. f = sys(x) on entry and sys(x_new) on exit, so each step costs four
+  // evaluations (the fifth is the next step's first) and the caller holds both end slopes for
+  // the Hermite dense output (DenseSegment::SetHermite).
   template <typename System>
-  void Step(const System& sys, double t, double h, Vector* x, Vector* f0,
-            DenseSegment<T, N>* segment) const {
+  void Step(const System& sys, double h, Vector* x, Vector* f) const {
     const T th(h), half(0.5 * h);
     Vector k2, k3, k4;
-    sys(Vector(*x + half * *f0), &k2);
+    sys(Vector(*x + half * *f), &k2);
     sys(Vector(*x + half * k2), &k3);
     sys(Vector(*x + th * k3), &k4);
-    const Vector x_new = *x + (th / T(6)) * (*f0 + T(2) * k2 + T(2) * k3 + k4);
-    Vector f_new;
-    sys(x_new, &f_new);
-    segment->SetHermite(t, h, *x, x_new, *f0, f_new);
-    *x = x_new;
-    *f0 = f_new;
+    *x += (th / T(6)) * (*f + T(2) * k2 + T(2) * k3 + k4);
+    sys(*x, f);
   }
 };
 

@@ -1,0 +1,75 @@
+// Speed of the simulator's kernels: one right-hand side, one 5 s flight with each integrator.
+// Run: build/bench/simulation_benchmark  (figures in docs/performance.md).
+#include <benchmark/benchmark.h>
+
+#include "boomerang/boomerang_dynamics.h"
+#include "boomerang/simulation.h"
+#include "boomerang/throw_state.h"
+#include "boomerang/units.h"
+
+namespace boomerang {
+namespace {
+
+// The paper's standard throw, released high enough to fly the whole 5 s.
+Problem FiveSecondProblem() {
+  Problem p;
+  p.throw_parameters.speed = 25.0;
+  p.throw_parameters.elevation = DegreesToRadians(20.0);
+  p.throw_parameters.spin_rate = RevPerSecondToRadPerSecond(10.0);
+  p.throw_parameters.release_height = 50.0;
+  p.throw_parameters.attitude_zxz =
+      Eigen::Vector3d(DegreesToRadians(180.0), DegreesToRadians(10.0), DegreesToRadians(90.0));
+  p.simulation.max_time = 5.0;
+  return p;
+}
+
+void BM_RightHandSide(benchmark::State& state) {
+  const Problem p = FiveSecondProblem();
+  const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
+  StateVector<double> x = InitialState(p.throw_parameters);
+  StateVector<double> dxdt;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    dynamics.operator()<double>(x, &dxdt);
+    benchmark::DoNotOptimize(dxdt);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RightHandSide);
+
+void RunFlight(benchmark::State& state, const Problem& p, bool record_samples) {
+  FlightRunOptions options;
+  options.record_samples = record_samples;
+  long evaluations = 0, steps = 0;
+  for (auto _ : state) {
+    const FlightResult r = Simulate(p, options);
+    evaluations = r.rhs_evaluations;
+    steps = r.steps;
+    benchmark::DoNotOptimize(r.return_point.position);
+  }
+  state.counters["rhs_evaluations"] = static_cast<double>(evaluations);
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["ns_per_evaluation"] =
+      benchmark::Counter(static_cast<double>(evaluations) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_FlightDopri5Tolerance1e8(benchmark::State& state) {
+  RunFlight(state, FiveSecondProblem(), state.range(0) != 0);
+}
+BENCHMARK(BM_FlightDopri5Tolerance1e8)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("samples")
+    ->Unit(benchmark::kMicrosecond);
+
+void BM_FlightRk4Step1ms(benchmark::State& state) {
+  Problem p = FiveSecondProblem();
+  p.simulation.integrator = IntegratorType::kRk4;
+  p.simulation.time_step = 1e-3;
+  RunFlight(state, p, state.range(0) != 0);
+}
+BENCHMARK(BM_FlightRk4Step1ms)->Arg(0)->Arg(1)->ArgName("samples")->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace boomerang

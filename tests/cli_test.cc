@@ -1,0 +1,173 @@
+// The command line end to end: the binary is run as a user would run it.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "boomerang/problem_file.h"
+#include "boomerang/simulation.h"
+
+namespace boomerang {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int exit_status = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs the CLI with the given arguments (already shell-quoted where needed).
+CommandResult RunCli(const std::string& arguments) {
+  const fs::path err_file = fs::path(::testing::TempDir()) / "boomerang_cli_stderr.txt";
+  const std::string command =
+      std::string(BOOMERANG_CLI) + " " + arguments + " 2>" + err_file.string();
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  std::stringstream ss;
+  ss << err.rdbuf();
+  result.err = ss.str();
+  return result;
+}
+
+std::string ProblemPath(const std::string& name) {
+  return std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + name;
+}
+
+Problem Load(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  Problem p;
+  std::string error;
+  EXPECT_TRUE(LoadProblemFile(ProblemPath(name), overrides, &p, &error)) << error;
+  return p;
+}
+
+fs::path TempPath(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "boomerang_cli_test";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+TEST(Cli, SimulateJsonHasTheDocumentedFieldsAndTheLibrarysNumbers) {
+  const CommandResult r = RunCli("simulate " + ProblemPath("paper_standard.toml") + " --json");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"mass", "cg_offset", "inertia", "flight_time", "max_height", "max_range",
+                          "end_reason", "return", "landing_point"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* key : {"time", "point", "miss_vector", "miss_distance", "speed"}) {
+    EXPECT_TRUE(j["return"].contains(key)) << key;
+  }
+  ASSERT_EQ(j["inertia"].size(), 3u);
+  ASSERT_EQ(j["inertia"][0].size(), 3u);
+  // The CLI adds nothing to the physics: its numbers are the library's, to the last digit
+  // (JSON doubles round-trip exactly).
+  const FlightResult flight = Simulate(Load("paper_standard.toml"));
+  EXPECT_EQ(j["flight_time"].get<double>(), flight.flight_time);
+  EXPECT_EQ(j["max_height"].get<double>(), flight.max_height);
+  EXPECT_EQ(j["return"]["miss_distance"].get<double>(), flight.return_point.miss_distance);
+  EXPECT_EQ(j["end_reason"].get<std::string>(), "landed");
+  EXPECT_EQ(j["landing_point"][0].get<double>(), (*flight.landing_point)(0));
+}
+
+TEST(Cli, SetOverridesAKeyOfTheFile) {
+  const CommandResult r = RunCli("simulate " + ProblemPath("paper_standard.toml") +
+                                 " --json --set throw.speed=22 --set simulation.integrator=rk4");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const Problem p = Load("paper_standard.toml", {"throw.speed=22", "simulation.integrator=rk4"});
+  EXPECT_EQ(p.throw_parameters.speed, 22.0);
+  EXPECT_EQ(p.simulation.integrator, IntegratorType::kRk4);
+  EXPECT_EQ(j["flight_time"].get<double>(), Simulate(p).flight_time);
+  EXPECT_NE(j["flight_time"].get<double>(), Simulate(Load("paper_standard.toml")).flight_time);
+}
+
+TEST(Cli, WordsByDefault) {
+  const CommandResult r = RunCli("simulate " + ProblemPath("paper_standard.toml"));
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("went out"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("from the catch point"), std::string::npos) << r.out;
+}
+
+TEST(Cli, CsvHasAHeaderWithUnitsAndOneRowPerSample) {
+  const fs::path csv = TempPath("flight.csv");
+  fs::remove(csv);
+  const CommandResult r =
+      RunCli("simulate " + ProblemPath("paper_standard.toml") + " --csv " + csv.string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t_s,x_m,y_m,z_m,vx_mps", 0), 0u) << header;
+  EXPECT_NE(header.find("inclination_deg"), std::string::npos);
+  const FlightResult flight = Simulate(Load("paper_standard.toml"));
+  size_t rows = 0;
+  std::string line, last;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, flight.samples.size());
+  EXPECT_DOUBLE_EQ(std::stod(last.substr(0, last.find(','))), flight.flight_time);
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 16);
+}
+
+TEST(Cli, BadInputExitsWithStatus2AndNamesTheKey) {
+  const CommandResult r =
+      RunCli("simulate " + ProblemPath("paper_standard.toml") + " --set throw.speed=-1");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("throw.speed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[0, 200]"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+
+  const fs::path bad = TempPath("bad.toml");
+  std::ofstream(bad) << "[throw]\nspeed = 20\nspin_rev_per_s = \"fast\"\n";
+  const CommandResult b = RunCli("simulate " + bad.string());
+  EXPECT_EQ(b.exit_status, 2);
+  EXPECT_NE(b.err.find(bad.string() + ":3:"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("throw.spin_rev_per_s"), std::string::npos) << b.err;
+
+  EXPECT_EQ(RunCli("simulate").exit_status, 2);
+  EXPECT_EQ(
+      RunCli("simulate " + ProblemPath("paper_standard.toml") + " --no-such-flag").exit_status, 2);
+  EXPECT_EQ(RunCli("fly " + ProblemPath("paper_standard.toml")).exit_status, 2);
+}
+
+TEST(Cli, AFailedRunLeavesNoFileAndKeepsAnExistingOne) {
+  const fs::path csv = TempPath("kept.csv");
+  std::ofstream(csv) << "previous content\n";
+  // Bad input: the run stops before anything is written.
+  EXPECT_EQ(RunCli("simulate " + ProblemPath("paper_standard.toml") +
+                   " --set throw.speed=nan --csv " + csv.string())
+                .exit_status,
+            2);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "previous content");
+  // An unwritable destination: status 2, a message naming it, nothing left behind.
+  const fs::path missing_dir = TempPath("no_such_dir") / "flight.csv";
+  const CommandResult r =
+      RunCli("simulate " + ProblemPath("paper_standard.toml") + " --csv " + missing_dir.string());
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find(missing_dir.string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(missing_dir.parent_path()));
+}
+
+}  // namespace
+}  // namespace boomerang
