@@ -22,6 +22,13 @@ find_package(fmt 9 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
+# Debian ships two NLopt package configs under the same name (nlopt, nlopt_cxx); take the C++
+# one (libnlopt-cxx-dev), which provides nlopt.hpp and NLopt::nlopt_cxx.
+find_path(BOOMERANG_NLOPT_CXX_DIR NLoptConfig.cmake
+          PATH_SUFFIXES lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx lib/cmake/nlopt_cxx)
+find_package(NLopt 2.7 REQUIRED CONFIG PATHS ${BOOMERANG_NLOPT_CXX_DIR} NO_DEFAULT_PATH)
+find_package(Threads REQUIRED)
 
 # Warnings for our own targets only.
 add_library(boomerang_warnings INTERFACE)

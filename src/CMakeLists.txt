@@ -3,9 +3,15 @@
 add_library(boomerang
   boomerang/boomerang_dynamics.cc
   boomerang/flight_result.cc
+  boomerang/global_search.cc
+  boomerang/local_polish.cc
+  boomerang/optimization_summary.cc
+  boomerang/optimizer.cc
+  boomerang/optimizer_options.cc
   boomerang/problem.cc
   boomerang/problem_file.cc
   boomerang/simulation.cc
+  boomerang/throw_objective.cc
   boomerang/throw_state.cc
   boomerang/trajectory_csv.cc
   boomerang/two_wing_geometry.cc
@@ -16,8 +22,8 @@ target_include_directories(boomerang PUBLIC
   $<INSTALL_INTERFACE:include>)
 # fmt is public because the templated flight integrator formats its end messages.
 target_link_libraries(boomerang
-  PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE boomerang_warnings tomlplusplus::tomlplusplus)
+  PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads
+  PRIVATE boomerang_warnings tomlplusplus::tomlplusplus Ceres::ceres NLopt::nlopt_cxx)
 target_compile_features(boomerang PUBLIC cxx_std_20)
 
 # The command line, as a library of its commands (tested directly) and a thin main.
@@ -25,7 +31,9 @@ add_library(boomerang_cli_commands STATIC
   cli/atomic_file.cc
   cli/flight_json.cc
   cli/flight_summary_text.cc
+  cli/optimize_command.cc
   cli/simulate_command.cc
+  cli/throw_advice_text.cc
 )
 target_include_directories(boomerang_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(boomerang_cli_commands

@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "boomerang/units.h"
+
 namespace boomerang {
 namespace {
 
@@ -317,7 +319,8 @@ TEST(ProblemFile, UnknownTopLevelKey) {
 TEST(ProblemFile, UnknownSectionListsTheValidSections) {
   EXPECT_EQ(ErrorOf("description = \"x\"\n\n[trow]\nspeed = 3\n"),
             "problems/a.toml:3: unknown section [trow]; valid sections: boomerang, aerodynamics, "
-            "environment, throw, simulation, objective; did you mean [throw]?");
+            "environment, throw, simulation, objective, optimize, optimize.bounds; did you mean "
+            "[throw]?");
 }
 
 TEST(ProblemFile, NestingDeeperThanTheSchemaIsAnUnknownSection) {
@@ -712,6 +715,101 @@ TEST(ProblemFileOverride, ValueMaySplitAtTheFirstEqualsOnly) {
 TEST(ProblemFileOverride, SectionThatIsNotATableInTheFile) {
   EXPECT_EQ(ErrorOf("throw = 5\n", {"throw.speed=3"}),
             "problems/a.toml:1: throw must be a section (a table), not an integer");
+}
+
+}  // namespace
+}  // namespace boomerang
+
+namespace boomerang {
+namespace {
+
+// [optimize] and [optimize.bounds]: bounds in file units become SI bounds of the right parameter.
+TEST(ProblemFileOptimize, BoundsAndSettingsAreReadAndConverted) {
+  Problem p;
+  std::string error;
+  ASSERT_TRUE(ParseProblemText(
+      "[optimize]\nmin_range = 15\nmax_height = 12.5\nglobal_algorithm = \"GN_ISRES\"\n"
+      "seed = 7\nlocal = \"none\"\ntolerance = 0.002\n"
+      "[optimize.bounds]\nspeed = [15, 30]\nlayover_deg = [0.0, 60.0]\n"
+      "spin_rev_per_s = [8, 12]\n",
+      "problems/o.toml", {}, &p, &error))
+      << error;
+  EXPECT_EQ(p.optimization.min_range, 15.0);
+  ASSERT_TRUE(p.optimization.max_height.has_value());
+  EXPECT_EQ(*p.optimization.max_height, 12.5);
+  EXPECT_FALSE(p.optimization.min_flight_time.has_value());
+  EXPECT_EQ(p.optimizer.global_algorithm, GlobalAlgorithm::kIsres);
+  EXPECT_EQ(p.optimizer.seed, 7u);
+  EXPECT_EQ(p.optimizer.local, LocalStage::kNone);
+  EXPECT_EQ(p.optimizer.tolerance, 0.002);
+  const auto& speed = p.optimization.bounds[static_cast<int>(ThrowParameter::kSpeed)];
+  ASSERT_TRUE(speed.has_value());
+  EXPECT_EQ(speed->lower, 15.0);
+  EXPECT_EQ(speed->upper, 30.0);
+  const auto& layover = p.optimization.bounds[static_cast<int>(ThrowParameter::kLayover)];
+  ASSERT_TRUE(layover.has_value());
+  EXPECT_NEAR(layover->upper, 60.0 * kPi / 180.0, 1e-15);
+  const auto& spin = p.optimization.bounds[static_cast<int>(ThrowParameter::kSpinRate)];
+  EXPECT_NEAR(spin->lower, 8.0 * 2.0 * kPi, 1e-13);
+  EXPECT_FALSE(p.optimization.bounds[static_cast<int>(ThrowParameter::kPitch)].has_value());
+  EXPECT_EQ(p.optimization.FreeParameterCount(), 3);
+}
+
+TEST(ProblemFileOptimize, EveryListedGlobalAlgorithmIsAcceptedAndAnUnknownOneListsThem) {
+  for (std::string_view name : GlobalAlgorithmNames()) {
+    Problem p;
+    std::string error;
+    EXPECT_TRUE(ParseProblemText("", "problems/o.toml",
+                                 {"optimize.global_algorithm=" + std::string(name)}, &p, &error))
+        << name << ": " << error;
+    EXPECT_EQ(ToString(p.optimizer.global_algorithm), name);
+  }
+  for (const char* required : {"GN_DIRECT_L", "GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "G_MLSL_LDS"}) {
+    GlobalAlgorithm a;
+    EXPECT_TRUE(StringToGlobalAlgorithm(required, &a)) << required;
+  }
+  Problem p;
+  std::string error;
+  EXPECT_FALSE(ParseProblemText("[optimize]\nglobal_algorithm = \"GN_DIRECT\"\n", "problems/o.toml",
+                                {}, &p, &error));
+  for (std::string_view name : GlobalAlgorithmNames()) {
+    EXPECT_NE(error.find(name), std::string::npos) << error;
+  }
+  EXPECT_NE(error.find("problems/o.toml:2"), std::string::npos) << error;
+}
+
+TEST(ProblemFileOptimize, BoundsMustBeTwoIncreasingNumbersInRange) {
+  Problem p;
+  std::string error;
+  EXPECT_FALSE(
+      ParseProblemText("[optimize.bounds]\nspeed = [30, 15]\n", "problems/o.toml", {}, &p, &error));
+  EXPECT_NE(
+      error.find("problems/o.toml:2: optimize.bounds.speed = [30, 15] must have lower < upper"),
+      std::string::npos)
+      << error;
+  EXPECT_FALSE(
+      ParseProblemText("[optimize.bounds]\nspeed = [20, 20]\n", "problems/o.toml", {}, &p, &error));
+  EXPECT_NE(error.find("leave it out"), std::string::npos) << error;
+  EXPECT_FALSE(
+      ParseProblemText("[optimize.bounds]\nspeed = [15]\n", "problems/o.toml", {}, &p, &error));
+  EXPECT_NE(error.find("array [lower, upper] of 2 numbers (m/s), got 1"), std::string::npos)
+      << error;
+  EXPECT_FALSE(ParseProblemText("[optimize.bounds]\nspeed = [15, 500]\n", "problems/o.toml", {}, &p,
+                                &error));
+  EXPECT_NE(error.find("[0, 200]"), std::string::npos) << error;
+  EXPECT_FALSE(
+      ParseProblemText("[optimize.bounds]\nsped = [15, 20]\n", "problems/o.toml", {}, &p, &error));
+  EXPECT_NE(error.find("did you mean 'speed'?"), std::string::npos) << error;
+}
+
+TEST(ProblemFileOptimize, AttitudeZxzCannotHaveFreeLayover) {
+  Problem p;
+  std::string error;
+  EXPECT_FALSE(ParseProblemText(
+      "[throw]\nattitude_zxz_deg = [180, 10, 90]\n[optimize.bounds]\nlayover_deg = [0, 60]\n",
+      "problems/o.toml", {}, &p, &error));
+  EXPECT_NE(error.find("optimize.bounds.layover_deg"), std::string::npos) << error;
+  EXPECT_NE(error.find("throw.attitude_zxz_deg"), std::string::npos) << error;
 }
 
 }  // namespace

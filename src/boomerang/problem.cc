@@ -8,6 +8,12 @@ Eigen::Vector3d Environment::WindVelocityInertial() const {
   return -wind_speed * Eigen::Vector3d(std::cos(wind_from), std::sin(wind_from), 0.0);
 }
 
+int OptimizationSpec::FreeParameterCount() const {
+  int count = 0;
+  for (const auto& b : bounds) count += b.has_value() ? 1 : 0;
+  return count;
+}
+
 Eigen::Vector3d Problem::CatchPoint() const {
   return objective.catch_point.value_or(Eigen::Vector3d(0.0, 0.0, throw_parameters.release_height));
 }

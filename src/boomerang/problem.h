@@ -6,8 +6,11 @@
 #define BOOMERANG_PROBLEM_H_
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
+
+#include "boomerang/optimizer_options.h"
 
 namespace boomerang {
 
@@ -58,6 +61,20 @@ struct ThrowParameters {
   std::optional<Eigen::Vector3d> attitude_zxz;
 };
 
+// The eight continuous throw parameters, in SI and radians, as one indexable vector: the
+// optimizer frees any subset of them.
+enum class ThrowParameter {
+  kReleaseHeight,
+  kSpeed,
+  kElevation,
+  kAzimuth,
+  kLayover,
+  kSpinRate,
+  kSpinPhase,
+  kPitch,
+};
+inline constexpr int kThrowParameterCount = 8;
+
 enum class IntegratorType {
   kRk4,             // Classical fourth-order Runge-Kutta with a fixed step.
   kDormandPrince5,  // Adaptive Dormand-Prince 5(4), error control and dense output.
@@ -75,6 +92,28 @@ struct SimulationOptions {
 struct Objective {
   // Where the thrower wants to catch it [m]; by default the release point (0, 0, h0).
   std::optional<Eigen::Vector3d> catch_point;
+  // Weight [s] of the ground speed at the return point in the optimizer's residuals: > 0 asks for
+  // a gentle return, traded against the miss at (weight x speed) metres per metre of miss.
+  double catch_speed_weight = 0.0;
+};
+
+// A closed interval of one free throw parameter, in SI units and radians.
+struct ParameterBounds {
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+// What the optimizer may change and what a throw must satisfy to count (model.md §8).
+struct OptimizationSpec {
+  // One entry per ThrowParameter; a parameter with bounds is free, one without keeps its
+  // [throw] value exactly (it is not handed to the optimizers at all).
+  std::array<std::optional<ParameterBounds>, kThrowParameterCount> bounds;
+  double min_range = 10.0;                // The outbound leg must reach this far [m].
+  std::optional<double> max_height;       // The flight must stay below [m].
+  std::optional<double> min_flight_time;  // The return must take at least [s].
+  std::optional<double> max_catch_speed;  // Ground speed at the return point at most [m/s].
+
+  int FreeParameterCount() const;
 };
 
 struct Problem {
@@ -86,6 +125,8 @@ struct Problem {
   ThrowParameters throw_parameters;
   SimulationOptions simulation;
   Objective objective;
+  OptimizationSpec optimization;
+  OptimizerOptions optimizer;  // How to search: the file's [optimize] solver settings.
 
   // The catch point, with the default applied.
   Eigen::Vector3d CatchPoint() const;

@@ -17,17 +17,19 @@
 #include <tuple>
 #include <utility>
 
+#include "boomerang/optimizer_options.h"
 #include "boomerang/units.h"
 
 namespace boomerang {
 namespace {
 
 enum class Kind {
-  kNumber,   // A float or an integer (never a boolean), finite, in range.
-  kInteger,  // An integer only: a count, where 2.5 would be a mistake rather than a value.
-  kChoice,   // One of a fixed list of strings.
-  kText,     // Any string.
-  kVector3,  // An array of exactly three numbers, each with its own range.
+  kNumber,    // A float or an integer (never a boolean), finite, in range.
+  kInteger,   // An integer only: a count, where 2.5 would be a mistake rather than a value.
+  kChoice,    // One of a fixed list of strings.
+  kText,      // Any string.
+  kVector3,   // An array of exactly three numbers, each with its own range.
+  kInterval,  // An array [lower, upper] of two numbers in one range, with lower < upper.
 };
 
 // A closed or half-open interval; messages print an open end with ( and a closed one with [.
@@ -112,6 +114,22 @@ KeySpec Text(std::string_view section, std::string_view name, Setter set) {
   return spec;
 }
 
+// A number whose absence means "not set" (an optional constraint): no default.
+KeySpec OptionalNumber(std::string_view section, std::string_view name, std::string_view unit,
+                       Range range, Setter set) {
+  KeySpec spec = Number(section, name, unit, range, 0.0, set);
+  spec.default_value.reset();
+  return spec;
+}
+
+// A free parameter's bounds: absent means the parameter is fixed.
+KeySpec Interval(std::string_view section, std::string_view name, std::string_view unit,
+                 Range range, Setter set) {
+  KeySpec spec = OptionalNumber(section, name, unit, range, set);
+  spec.kind = Kind::kInterval;
+  return spec;
+}
+
 // Vectors have no default: the Problem field is an optional whose absence means something.
 KeySpec Vector3(std::string_view section, std::string_view name, std::string_view unit,
                 std::array<std::string_view, 3> element_names, std::array<Range, 3> ranges,
@@ -125,6 +143,14 @@ KeySpec Vector3(std::string_view section, std::string_view name, std::string_vie
   spec.element_names = element_names;
   spec.set = set;
   return spec;
+}
+
+constexpr double kDegree = kPi / 180.0;
+constexpr double kRevolution = 2.0 * kPi;  // rad per rev
+
+void SetBounds(Problem& p, ThrowParameter parameter, const Value& v, double to_si) {
+  p.optimization.bounds[static_cast<int>(parameter)] =
+      ParameterBounds{v.vector.x() * to_si, v.vector.y() * to_si};
 }
 
 // The schema: one line per key, in the order the documentation and the messages list them.
@@ -215,6 +241,61 @@ std::vector<KeySpec> MakeSchema() {
       Vector3("objective", "catch_point", "m", {"x", "y", "z"},
               {Closed(-10000, 10000), Closed(-10000, 10000), Closed(-10000, 10000)},
               [](P& p, const V& v) { p.objective.catch_point = v.vector; }),
+      Number("objective", "catch_speed_weight", "s", Closed(0, 100), 0.0,
+             [](P& p, const V& v) { p.objective.catch_speed_weight = v.number; }),
+
+      // [optimize]: constraints (into Problem::optimization) and solver settings (into
+      // Problem::optimizer, the OptimizerOptions the CLI passes to Optimize).
+      Number("optimize", "min_range", "m", Closed(0, 1000), 10.0,
+             [](P& p, const V& v) { p.optimization.min_range = v.number; }),
+      OptionalNumber("optimize", "max_height", "m", AboveZero(1000),
+                     [](P& p, const V& v) { p.optimization.max_height = v.number; }),
+      OptionalNumber("optimize", "min_flight_time", "s", Closed(0, 3600),
+                     [](P& p, const V& v) { p.optimization.min_flight_time = v.number; }),
+      OptionalNumber("optimize", "max_catch_speed", "m/s", Closed(0, 200),
+                     [](P& p, const V& v) { p.optimization.max_catch_speed = v.number; }),
+      Choice(
+          "optimize", "global_algorithm", GlobalAlgorithmNames(), "GN_DIRECT_L",
+          [](P& p, const V& v) { StringToGlobalAlgorithm(v.text, &p.optimizer.global_algorithm); }),
+      Choice("optimize", "mlsl_local_algorithm", MlslLocalAlgorithmNames(), "LN_BOBYQA",
+             [](P& p, const V& v) {
+               StringToMlslLocalAlgorithm(v.text, &p.optimizer.mlsl_local_algorithm);
+             }),
+      Integer("optimize", "max_evaluations", Closed(1, 100'000'000), 1500,
+              [](P& p, const V& v) { p.optimizer.max_evaluations = static_cast<long>(v.integer); }),
+      Number("optimize", "max_time_s", "s", AboveZero(86400), 60.0,
+             [](P& p, const V& v) { p.optimizer.max_time_s = v.number; }),
+      Integer("optimize", "seed", Closed(0, 9'007'199'254'740'992.0), 1,
+              [](P& p, const V& v) { p.optimizer.seed = static_cast<std::uint64_t>(v.integer); }),
+      Choice("optimize", "local", {"ceres", "none"}, "ceres",
+             [](P& p, const V& v) { StringToLocalStage(v.text, &p.optimizer.local); }),
+      Integer(
+          "optimize", "max_local_iterations", Closed(1, 10000), 50,
+          [](P& p, const V& v) { p.optimizer.max_local_iterations = static_cast<int>(v.integer); }),
+      Number("optimize", "tolerance", "m", AboveZero(100), 0.01,
+             [](P& p, const V& v) { p.optimizer.tolerance = v.number; }),
+      Integer("optimize", "num_starts", Closed(1, 64), 2,
+              [](P& p, const V& v) { p.optimizer.num_starts = static_cast<int>(v.integer); }),
+      Integer("optimize", "num_threads", Closed(1, 256), 2,
+              [](P& p, const V& v) { p.optimizer.num_threads = static_cast<int>(v.integer); }),
+
+      // [optimize.bounds]: [lower, upper] in the units of the [throw] key of the same name.
+      Interval("optimize.bounds", "release_height", "m", Closed(0, 1000),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kReleaseHeight, v, 1.0); }),
+      Interval("optimize.bounds", "speed", "m/s", Closed(0, 200),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kSpeed, v, 1.0); }),
+      Interval("optimize.bounds", "elevation_deg", "deg", Closed(-90, 90),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kElevation, v, kDegree); }),
+      Interval("optimize.bounds", "azimuth_deg", "deg", Closed(-360, 360),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kAzimuth, v, kDegree); }),
+      Interval("optimize.bounds", "layover_deg", "deg", Closed(-180, 180),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kLayover, v, kDegree); }),
+      Interval("optimize.bounds", "spin_rev_per_s", "rev/s", Closed(-100, 100),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kSpinRate, v, kRevolution); }),
+      Interval("optimize.bounds", "spin_phase_deg", "deg", Closed(-360, 360),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kSpinPhase, v, kDegree); }),
+      Interval("optimize.bounds", "pitch_deg", "deg", Closed(-90, 90),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kPitch, v, kDegree); }),
   };
 }
 
@@ -236,6 +317,11 @@ const std::vector<Conflict>& Conflicts() {
        {"throw.layover_deg", "throw.spin_phase_deg", "throw.pitch_deg"},
        "both give the attitude at release; use either attitude_zxz_deg or layover_deg, "
        "spin_phase_deg and pitch_deg"},
+      {"throw.attitude_zxz_deg",
+       {"optimize.bounds.layover_deg", "optimize.bounds.spin_phase_deg",
+        "optimize.bounds.pitch_deg"},
+       "with attitude_zxz_deg the layover, spin phase and pitch have no effect, so they cannot "
+       "be free; give the attitude by layover_deg, spin_phase_deg and pitch_deg to optimize it"},
   };
   return conflicts;
 }
@@ -774,6 +860,36 @@ class Reader {
         if (!ok) {
           return std::nullopt;
         }
+        return value;
+      }
+      case Kind::kInterval: {
+        const std::string shape =
+            fmt::format("{} must be an array [lower, upper] of 2 numbers{}", key,
+                        spec.unit.empty() ? "" : fmt::format(" ({})", spec.unit));
+        const toml::array* array = node.as_array();
+        if (array == nullptr || array->size() != 2) {
+          Report(where, fmt::format("{}, {}; each in {}", shape,
+                                    array == nullptr ? fmt::format("not {}", TypeName(node.type()))
+                                                     : fmt::format("got {}", array->size()),
+                                    RangeText(spec.ranges[0], spec.unit)));
+          return std::nullopt;
+        }
+        double ends[2];
+        for (std::size_t i = 0; i < 2; ++i) {
+          const toml::node& element = *array->get(i);
+          const Location element_where = where.rank == 0 ? FileLocation(element.source()) : where;
+          const std::optional<double> number = ReadNumber(element, fmt::format("{}[{}]", key, i),
+                                                          spec.ranges[0], spec.unit, element_where);
+          if (!number) return std::nullopt;
+          ends[i] = *number;
+        }
+        if (!(ends[0] < ends[1])) {
+          Report(where, fmt::format("{} = [{}, {}] must have lower < upper (to keep a parameter "
+                                    "fixed, leave it out of [optimize.bounds])",
+                                    key, ends[0], ends[1]));
+          return std::nullopt;
+        }
+        value.vector = Eigen::Vector3d(ends[0], ends[1], 0.0);
         return value;
       }
     }

@@ -14,20 +14,6 @@
 
 namespace boomerang {
 
-// The eight continuous throw parameters, in SI and radians, as one indexable vector: the
-// optimizer frees any subset of them.
-enum class ThrowParameter {
-  kReleaseHeight,
-  kSpeed,
-  kElevation,
-  kAzimuth,
-  kLayover,
-  kSpinRate,
-  kSpinPhase,
-  kPitch,
-};
-inline constexpr int kThrowParameterCount = 8;
-
 template <typename T>
 using ThrowVector = std::array<T, kThrowParameterCount>;
 

@@ -1,6 +1,7 @@
 #include "cli/flight_json.h"
 
 #include "boomerang/two_wing_geometry.h"
+#include "boomerang/units.h"
 
 namespace boomerang::cli {
 namespace {
@@ -39,6 +40,47 @@ nlohmann::ordered_json FlightSummaryJson(const Problem& problem, const FlightRes
   j["steps"] = {{"accepted", flight.steps},
                 {"rejected", flight.rejected_steps},
                 {"rhs_evaluations", flight.rhs_evaluations}};
+  return j;
+}
+
+nlohmann::ordered_json ThrowJson(const ThrowParameters& t) {
+  nlohmann::ordered_json j;
+  j["release_height"] = t.release_height;
+  j["speed"] = t.speed;
+  j["elevation_deg"] = RadiansToDegrees(t.elevation);
+  j["azimuth_deg"] = RadiansToDegrees(t.azimuth);
+  if (t.attitude_zxz) {
+    j["attitude_zxz_deg"] = {RadiansToDegrees((*t.attitude_zxz)(0)),
+                             RadiansToDegrees((*t.attitude_zxz)(1)),
+                             RadiansToDegrees((*t.attitude_zxz)(2))};
+  } else {
+    j["layover_deg"] = RadiansToDegrees(t.layover);
+    j["spin_phase_deg"] = RadiansToDegrees(t.spin_phase);
+    j["pitch_deg"] = RadiansToDegrees(t.pitch);
+  }
+  j["spin_rev_per_s"] = RadPerSecondToRevPerSecond(t.spin_rate);
+  return j;
+}
+
+nlohmann::ordered_json OptimizationJson(const OptimizationSummary& s) {
+  nlohmann::ordered_json j;
+  j["throw"] = ThrowJson(s.best_throw);
+  j["miss_distance"] = s.miss_distance;
+  j["converged"] = s.IsSolutionUsable();
+  j["flight"] = FlightSummaryJson(s.problem, s.flight);
+  j["constraint_violations"] = s.constraint_violations;
+  j["termination"] = {{"type", std::string(ToString(s.termination_type))},
+                      {"message", s.message},
+                      {"global", s.global_termination},
+                      {"local", s.local_termination}};
+  j["evaluations"] = {{"global", s.global_evaluations}, {"local", s.local_evaluations}};
+  nlohmann::ordered_json history = nlohmann::ordered_json::array();
+  for (const MissHistoryEntry& h : s.history) {
+    history.push_back(
+        {{"stage", h.stage}, {"evaluation", h.evaluation}, {"best_miss", h.best_miss}});
+  }
+  j["history"] = history;
+  j["wall_time_s"] = s.wall_time_s;
   return j;
 }
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "boomerang/flight_result.h"
+#include "boomerang/optimization_summary.h"
 #include "boomerang/problem.h"
 
 namespace boomerang::cli {
@@ -13,6 +14,13 @@ namespace boomerang::cli {
 // end_reason, message, return {kind, time, point, miss_vector, miss_distance, speed, airspeed},
 // landing_point (null if it did not land), catch_point, steps. SI units throughout.
 nlohmann::ordered_json FlightSummaryJson(const Problem& problem, const FlightResult& flight);
+
+// The throw with the same keys and units as the [throw] section of a problem file.
+nlohmann::ordered_json ThrowJson(const ThrowParameters& throw_parameters);
+
+// `optimize --json`: throw, miss_distance, flight (as simulate --json), termination,
+// evaluations {global, local}, history, wall_time_s.
+nlohmann::ordered_json OptimizationJson(const OptimizationSummary& summary);
 
 }  // namespace boomerang::cli
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/optimize_command.h"
 #include "cli/simulate_command.h"
 
 int main(int argc, char** argv) {
@@ -25,6 +26,21 @@ int main(int argc, char** argv) {
                    "Override a key of the file, e.g. --set throw.speed=22")
       ->take_all();
 
+  boomerang::cli::OptimizeArguments optimize;
+  CLI::App* optimize_command = app.add_subcommand(
+      "optimize", "Find how to throw so that the boomerang comes back to the catch point");
+  optimize_command->add_option("file", optimize.problem_file, "Problem file (TOML)")->required();
+  optimize_command->add_flag("--json", optimize.json, "Print one JSON object instead of words");
+  optimize_command->add_option("--csv", optimize.csv_path,
+                               "Write the best throw's trajectory as CSV to this path");
+  optimize_command
+      ->add_option("--set", optimize.overrides,
+                   "Override a key of the file, e.g. --set optimize.tolerance=0.001")
+      ->take_all();
+  optimize_command->add_option("--seed", optimize.seed,
+                               "Seed of the stochastic global algorithms (optimize.seed)");
+  optimize_command->add_flag("--quiet", optimize.quiet, "No progress on stderr");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -39,5 +55,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (simulate_command->parsed()) return boomerang::cli::RunSimulate(simulate);
+  if (optimize_command->parsed()) return boomerang::cli::RunOptimize(optimize);
   return 2;
 }

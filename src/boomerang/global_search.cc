@@ -1,0 +1,164 @@
+#include "boomerang/global_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <nlopt.hpp>
+
+namespace boomerang::internal {
+namespace {
+
+nlopt::algorithm ToNlopt(GlobalAlgorithm a) {
+  switch (a) {
+    case GlobalAlgorithm::kDirectL:
+      return nlopt::GN_DIRECT_L;
+    case GlobalAlgorithm::kCrs2Lm:
+      return nlopt::GN_CRS2_LM;
+    case GlobalAlgorithm::kIsres:
+      return nlopt::GN_ISRES;
+    case GlobalAlgorithm::kEsch:
+      return nlopt::GN_ESCH;
+    case GlobalAlgorithm::kMlslLds:
+      return nlopt::G_MLSL_LDS;
+    case GlobalAlgorithm::kNone:
+      break;
+  }
+  return nlopt::GN_DIRECT_L;
+}
+
+nlopt::algorithm ToNlopt(MlslLocalAlgorithm a) {
+  switch (a) {
+    case MlslLocalAlgorithm::kBobyqa:
+      return nlopt::LN_BOBYQA;
+    case MlslLocalAlgorithm::kNelderMead:
+      return nlopt::LN_NELDERMEAD;
+    case MlslLocalAlgorithm::kSbplx:
+      return nlopt::LN_SBPLX;
+  }
+  return nlopt::LN_BOBYQA;
+}
+
+std::string ResultName(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stopval_reached";
+    case nlopt::FTOL_REACHED:
+      return "ftol_reached";
+    case nlopt::XTOL_REACHED:
+      return "xtol_reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "maxeval_reached";
+    case nlopt::MAXTIME_REACHED:
+      return "maxtime_reached";
+    case nlopt::FAILURE:
+      return "failure";
+    case nlopt::INVALID_ARGS:
+      return "invalid_args";
+    case nlopt::OUT_OF_MEMORY:
+      return "out_of_memory";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "roundoff_limited";
+    case nlopt::FORCED_STOP:
+      return "forced_stop";
+    default:
+      break;
+  }
+  return "unknown";
+}
+
+struct SearchContext {
+  const ThrowObjective* objective;
+  const std::function<bool(double)>* on_evaluation;
+  nlopt::opt* opt;
+  GlobalSearchResult* result;
+  long max_evaluations;
+  bool stop_requested = false;
+};
+
+double ObjectiveFunction(unsigned n, const double* x, double* gradient, void* data) {
+  (void)gradient;  // derivative-free algorithms only
+  auto* ctx = static_cast<SearchContext*>(data);
+  GlobalSearchResult& r = *ctx->result;
+  // MLSL's local searches do not count against maxeval; guard the budget here as well.
+  if (r.evaluations >= ctx->max_evaluations) {
+    ctx->opt->force_stop();
+    return r.best_cost;
+  }
+  const ObjectiveEvaluation e = ctx->objective->Evaluate(x);
+  ++r.evaluations;
+  // NLopt has no way to say "cannot evaluate" and misbehaves on non-finite values (NLopt #279,
+  // #639); ThrowObjective's penalty keeps every value finite, and this is the last guard.
+  const double cost = std::isfinite(e.cost) ? e.cost : std::numeric_limits<double>::max() / 4;
+  if (r.best.empty() || cost < r.best_cost) {
+    r.best.assign(x, x + n);
+    r.best_cost = cost;
+    r.best_miss = e.miss_distance;
+    r.history.emplace_back(r.evaluations, e.miss_distance);
+  }
+  if (!(*ctx->on_evaluation)(r.best_miss)) {
+    ctx->stop_requested = true;
+    ctx->opt->force_stop();
+  }
+  return cost;
+}
+
+}  // namespace
+
+GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const OptimizerOptions& options,
+                                   const std::vector<double>& lower,
+                                   const std::vector<double>& upper, std::vector<double> start,
+                                   long max_evaluations, double max_time_s, std::uint64_t seed,
+                                   const std::function<bool(double)>& on_evaluation) {
+  GlobalSearchResult result;
+  const unsigned n = static_cast<unsigned>(lower.size());
+  for (unsigned i = 0; i < n; ++i) start[i] = std::clamp(start[i], lower[i], upper[i]);
+  nlopt::opt opt(ToNlopt(options.global_algorithm), n);
+  // The RNG of NLopt's stochastic algorithms is thread-local in NLopt 2.7, so each start seeds
+  // its own and starts on other threads do not disturb it.
+  nlopt::srand(static_cast<unsigned long>(seed));
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_maxeval(static_cast<int>(std::min<long>(max_evaluations, 1L << 30)));
+  opt.set_maxtime(max_time_s);
+  // A miss well inside the tolerance is as good as the global stage needs to get.
+  const double stop_miss = 0.1 * options.tolerance;
+  opt.set_stopval(0.5 * stop_miss * stop_miss);
+  if (options.global_algorithm == GlobalAlgorithm::kMlslLds) {
+    nlopt::opt local(ToNlopt(options.mlsl_local_algorithm), n);
+    local.set_xtol_rel(1e-6);
+    local.set_maxeval(static_cast<int>(std::max<long>(20, max_evaluations / 10)));
+    opt.set_local_optimizer(local);
+  }
+  SearchContext ctx{&objective, &on_evaluation, &opt, &result, max_evaluations};
+  opt.set_min_objective(ObjectiveFunction, &ctx);
+  double value = 0.0;
+  try {
+    result.termination = ResultName(opt.optimize(start, value));
+  } catch (const nlopt::roundoff_limited&) {
+    result.termination = "roundoff_limited";
+  } catch (const nlopt::forced_stop&) {
+    result.termination = "forced_stop";
+  } catch (const std::exception& e) {
+    // NLopt reports invalid arguments and internal failures by exceptions; they become a
+    // termination reason, never a crash.
+    result.termination = std::string("failure: ") + e.what();
+  }
+  if (ctx.stop_requested) {
+    result.forced_stop = true;
+    result.termination = "forced_stop";
+  } else if (result.termination == "forced_stop" && result.evaluations >= max_evaluations) {
+    result.termination = "maxeval_reached";
+  }
+  if (result.best.empty()) {
+    result.best = start;
+    const ObjectiveEvaluation e = objective.Evaluate(start.data());
+    ++result.evaluations;
+    result.best_cost = e.cost;
+    result.best_miss = e.miss_distance;
+  }
+  return result;
+}
+
+}  // namespace boomerang::internal

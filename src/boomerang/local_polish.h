@@ -1,0 +1,38 @@
+// The optimizer's second stage: Levenberg-Marquardt (Ceres) on the residuals of ThrowObjective,
+// with Jacobians by automatic differentiation through the templated simulator. This is the only
+// translation unit that instantiates the simulator on ceres::Jet.
+#ifndef BOOMERANG_LOCAL_POLISH_H_
+#define BOOMERANG_LOCAL_POLISH_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "boomerang/throw_objective.h"
+
+namespace boomerang::internal {
+
+struct LocalPolishResult {
+  std::vector<double> best;  // Free parameter values after the polish.
+  double cost = 0.0;
+  long evaluations = 0;     // Residual plus Jacobian evaluations.
+  std::string termination;  // Ceres' summary message.
+  bool usable = false;      // Ceres' IsSolutionUsable().
+  bool forced_stop = false;
+};
+
+// Polishes `start` within the objective's bounds. `on_iteration(miss)` is called after each
+// Levenberg-Marquardt iteration and returns false to abort.
+LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vector<double>& start,
+                                 int max_iterations, double max_time_s,
+                                 const std::function<bool(double)>& on_iteration);
+
+// The residuals and their Jacobian (row-major, num_residuals x num_free) at `free_values`, by
+// automatic differentiation: the quantity the local stage uses, exposed for tests.
+void EvaluateResidualJacobian(const ThrowObjective& objective,
+                              const std::vector<double>& free_values,
+                              std::vector<double>* residuals, std::vector<double>* jacobian);
+
+}  // namespace boomerang::internal
+
+#endif  // BOOMERANG_LOCAL_POLISH_H_

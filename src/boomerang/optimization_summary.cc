@@ -1,0 +1,68 @@
+#include "boomerang/optimization_summary.h"
+
+#include <fmt/format.h>
+
+#include "boomerang/throw_state.h"
+#include "boomerang/units.h"
+
+namespace boomerang {
+
+std::string OptimizationSummary::BriefReport() const {
+  return fmt::format(
+      "boomerang optimize: {} after {} global + {} local evaluations in {:.2f} s, "
+      "miss {:.3g} m",
+      ToString(termination_type), global_evaluations, local_evaluations, wall_time_s,
+      miss_distance);
+}
+
+std::string OptimizationSummary::FullReport() const {
+  const ThrowParameters& t = best_throw;
+  std::string s;
+  s += "Boomerang optimization report\n";
+  s += fmt::format("  termination        {} ({})\n", ToString(termination_type), message);
+  s += "Throw (free parameters marked *)\n";
+  const ThrowVector<double> v = ToThrowVector(t);
+  for (int i = 0; i < kThrowParameterCount; ++i) {
+    const auto p = static_cast<ThrowParameter>(i);
+    double value = v[i];
+    std::string unit = "m";
+    switch (p) {
+      case ThrowParameter::kReleaseHeight:
+        unit = "m";
+        break;
+      case ThrowParameter::kSpeed:
+        unit = "m/s";
+        break;
+      case ThrowParameter::kSpinRate:
+        value = RadPerSecondToRevPerSecond(value);
+        unit = "rev/s";
+        break;
+      default:
+        value = RadiansToDegrees(value);
+        unit = "deg";
+        break;
+    }
+    const bool free = problem.optimization.bounds[i].has_value();
+    s += fmt::format("  {:1}{:<17} {:>10.4f} {}\n", free ? "*" : "", ThrowParameterKey(p), value,
+                     unit);
+  }
+  s += "Flight (re-simulated with the problem's [simulation] settings)\n";
+  s += fmt::format("  miss distance      {:.4g} m at t = {:.3f} s ({})\n", miss_distance,
+                   flight.return_point.time, ToString(flight.return_point.kind));
+  s += fmt::format("  outbound range     {:.2f} m\n", flight.outbound_range);
+  s += fmt::format("  max height         {:.2f} m\n", flight.max_height);
+  s += fmt::format("  catch speed        {:.2f} m/s\n", flight.return_point.ground_speed);
+  s += fmt::format("  end                {}\n", flight.message);
+  if (!constraint_violations.empty()) {
+    s += fmt::format("  constraints        violated: {}\n", constraint_violations);
+  }
+  s += "Search\n";
+  s += fmt::format("  global stage       {} evaluations, {}\n", global_evaluations,
+                   global_termination);
+  s += fmt::format("  local stage        {} evaluations, {}\n", local_evaluations,
+                   local_termination);
+  s += fmt::format("  wall time          {:.3f} s\n", wall_time_s);
+  return s;
+}
+
+}  // namespace boomerang

@@ -1,0 +1,295 @@
+#include "boomerang/optimizer.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "boomerang/global_search.h"
+#include "boomerang/local_polish.h"
+#include "boomerang/simulation.h"
+#include "boomerang/throw_objective.h"
+
+namespace boomerang {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Serialises progress reports from the worker threads and remembers a stop request.
+class ProgressReporter {
+ public:
+  ProgressReporter(const OptimizerOptions& options, Clock::time_point start)
+      : callback_(options.progress), start_(start) {}
+
+  // Returns false once a stop was requested (by the callback, now or before).
+  bool Report(std::string_view stage, long evaluations, double best_miss) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (stopped_) return false;
+    if (callback_) {
+      OptimizationProgress p{stage, evaluations, best_miss, SecondsSince(start_)};
+      if (!callback_(p)) stopped_ = true;
+    }
+    return !stopped_;
+  }
+  bool stopped() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return stopped_;
+  }
+
+ private:
+  std::function<bool(const OptimizationProgress&)> callback_;
+  Clock::time_point start_;
+  std::mutex mutex_;
+  bool stopped_ = false;
+};
+
+// Runs job(i) for i in [0, count) on up to `threads` threads. Each job writes only its own slot,
+// so the results do not depend on the number of threads or on scheduling.
+template <typename Job>
+void RunParallel(int count, int threads, const Job& job) {
+  std::atomic<int> next{0};
+  const auto worker = [&]() {
+    for (int i = next++; i < count; i = next++) job(i);
+  };
+  const int n = std::min(count, threads);
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+}
+
+struct Candidate {
+  std::vector<double> free_values;
+  ObjectiveEvaluation evaluation;  // with the problem's own [simulation] settings
+  internal::LocalPolishResult polish;
+  bool meets_everything = false;
+};
+
+bool Better(const Candidate& a, const Candidate& b) {
+  if (a.meets_everything != b.meets_everything) return a.meets_everything;
+  return a.evaluation.cost < b.evaluation.cost;
+}
+
+}  // namespace
+
+std::string_view ToString(TerminationType type) {
+  switch (type) {
+    case TerminationType::kConverged:
+      return "converged";
+    case TerminationType::kNoConvergence:
+      return "no_convergence";
+    case TerminationType::kForcedStop:
+      return "forced_stop";
+    case TerminationType::kFailure:
+      return "failure";
+  }
+  return "unknown";
+}
+
+bool IsValidForOptimization(const Problem& problem, std::string* error) {
+  auto fail = [&](const std::string& why) {
+    if (error != nullptr) *error = why;
+    return false;
+  };
+  if (!IsValid(problem, error)) return false;
+  const OptimizationSpec& spec = problem.optimization;
+  if (spec.FreeParameterCount() == 0) {
+    return fail("no throw parameter is free: give at least one range in [optimize.bounds]");
+  }
+  for (int i = 0; i < kThrowParameterCount; ++i) {
+    const auto& b = spec.bounds[i];
+    if (!b) continue;
+    const auto key = ThrowParameterKey(static_cast<ThrowParameter>(i));
+    if (!std::isfinite(b->lower) || !std::isfinite(b->upper) || !(b->lower < b->upper)) {
+      return fail(fmt::format(
+          "optimize.bounds.{} must be finite with lower < upper (to fix a parameter, leave it out "
+          "of [optimize.bounds])",
+          key));
+    }
+  }
+  if (problem.throw_parameters.attitude_zxz) {
+    for (ThrowParameter p :
+         {ThrowParameter::kLayover, ThrowParameter::kSpinPhase, ThrowParameter::kPitch}) {
+      if (spec.bounds[static_cast<int>(p)]) {
+        return fail(fmt::format(
+            "optimize.bounds.{} has no effect when the attitude is given by attitude_zxz",
+            ThrowParameterKey(p)));
+      }
+    }
+  }
+  const auto finite_or_unset = [](const std::optional<double>& v) {
+    return !v || std::isfinite(*v);
+  };
+  if (!std::isfinite(spec.min_range) || !finite_or_unset(spec.max_height) ||
+      !finite_or_unset(spec.min_flight_time) || !finite_or_unset(spec.max_catch_speed)) {
+    return fail("optimize constraints must be finite");
+  }
+  if (!std::isfinite(problem.objective.catch_speed_weight) ||
+      problem.objective.catch_speed_weight < 0.0) {
+    return fail("objective.catch_speed_weight must be finite and >= 0");
+  }
+  return true;
+}
+
+OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& options) {
+  const Clock::time_point start_time = Clock::now();
+  std::string error;
+  if (!IsValidForOptimization(problem, &error)) throw std::invalid_argument("Optimize: " + error);
+  if (!options.IsValid(&error)) throw std::invalid_argument("Optimize: " + error);
+
+  SimulationOptions global_simulation = problem.simulation;
+  global_simulation.tolerance =
+      std::max(problem.simulation.tolerance, options.global_stage_tolerance);
+  const ThrowObjective global_objective(problem, global_simulation);
+  const ThrowObjective final_objective(problem, problem.simulation);
+  const std::vector<double> start =
+      global_objective.FreeValues(ToThrowVector(problem.throw_parameters));
+  ProgressReporter reporter(options, start_time);
+  const auto time_left = [&]() {
+    return std::max(0.0, options.max_time_s - SecondsSince(start_time));
+  };
+
+  OptimizationSummary summary;
+  const int starts = options.num_starts;
+
+  // Stage 1: independent global searches. DIRECT is deterministic, so its starts search slabs
+  // of the box along the first free parameter; the stochastic algorithms search the whole box
+  // with seeds seed, seed + 1, ...
+  std::vector<internal::GlobalSearchResult> global(starts);
+  std::atomic<long> global_evaluations{0};
+  if (options.global_algorithm != GlobalAlgorithm::kNone) {
+    const long budget = std::max<long>(1, options.max_evaluations / starts);
+    RunParallel(starts, options.num_threads, [&](int k) {
+      ThrowObjective objective = global_objective;  // each thread its own (it caches a flight)
+      std::vector<double> lower = objective.lower_bounds(), upper = objective.upper_bounds();
+      if (options.global_algorithm == GlobalAlgorithm::kDirectL && starts > 1) {
+        const double width = (upper[0] - lower[0]) / starts;
+        const double lo = lower[0];
+        lower[0] = lo + width * k;
+        upper[0] = k + 1 == starts ? upper[0] : lo + width * (k + 1);
+      }
+      const auto on_evaluation = [&](double best_miss) {
+        const long total = ++global_evaluations;
+        return reporter.Report("global", total, best_miss);
+      };
+      global[k] =
+          internal::RunGlobalSearch(objective, options, lower, upper, start, budget, time_left(),
+                                    options.seed + static_cast<unsigned>(k), on_evaluation);
+    });
+  } else {
+    global.assign(1, internal::GlobalSearchResult{});
+    global[0].best = start;
+    global[0].termination = "skipped";
+  }
+  for (const auto& g : global) summary.global_evaluations += g.evaluations;
+
+  // The global history, merged as if the starts had run in lock step, so it is deterministic.
+  {
+    double best = std::numeric_limits<double>::infinity();
+    long longest = 0;
+    for (const auto& g : global) {
+      if (!g.history.empty()) longest = std::max(longest, g.history.back().first);
+    }
+    std::vector<size_t> next(global.size(), 0);
+    for (long e = 1; e <= longest; ++e) {
+      for (size_t k = 0; k < global.size(); ++k) {
+        const auto& h = global[k].history;
+        while (next[k] < h.size() && h[next[k]].first == e) {
+          if (h[next[k]].second < best) {
+            best = h[next[k]].second;
+            summary.history.push_back({"global", e * static_cast<long>(global.size()), best});
+          }
+          ++next[k];
+        }
+      }
+    }
+  }
+
+  // Stage 2: polish every start's best with Ceres (in parallel), then judge each candidate by
+  // the problem's own integrator settings.
+  std::vector<Candidate> candidates(global.size());
+  std::atomic<long> local_iterations{0};
+  RunParallel(static_cast<int>(global.size()), options.num_threads, [&](int k) {
+    Candidate& c = candidates[k];
+    c.free_values = global[k].best;
+    ThrowObjective objective = final_objective;
+    if (options.local == LocalStage::kCeres && !reporter.stopped()) {
+      const auto on_iteration = [&](double miss) {
+        return reporter.Report("local", ++local_iterations, miss);
+      };
+      c.polish = internal::RunLocalPolish(objective, c.free_values, options.max_local_iterations,
+                                          time_left(), on_iteration);
+      c.free_values = c.polish.best;
+    }
+    c.evaluation = objective.Evaluate(c.free_values.data());
+    c.meets_everything = !c.evaluation.failed && c.evaluation.miss_distance <= options.tolerance &&
+                         DescribeConstraintViolations(problem.optimization, c.evaluation).empty();
+  });
+  size_t best_index = 0;
+  for (size_t k = 1; k < candidates.size(); ++k) {
+    if (Better(candidates[k], candidates[best_index])) best_index = k;
+  }
+  const Candidate& best = candidates[best_index];
+  for (const Candidate& c : candidates) summary.local_evaluations += c.polish.evaluations;
+  summary.global_termination = global[std::min(best_index, global.size() - 1)].termination;
+  summary.local_termination =
+      options.local == LocalStage::kCeres ? best.polish.termination : "skipped";
+  summary.history.push_back({"local", summary.local_evaluations, best.evaluation.miss_distance});
+
+  // The answer: the best throw flown with the problem's own settings, the whole flight.
+  summary.problem = problem;
+  SetFromThrowVector(final_objective.FullThrow(best.free_values.data()),
+                     &summary.problem.throw_parameters);
+  summary.best_throw = summary.problem.throw_parameters;
+  summary.flight = Simulate(summary.problem);
+  summary.miss_distance = summary.flight.return_point.miss_distance;
+  summary.constraint_violations =
+      DescribeConstraintViolations(problem.optimization, best.evaluation);
+
+  bool forced = reporter.stopped();
+  for (const auto& g : global) forced = forced || g.forced_stop;
+  if (best.meets_everything) {
+    summary.termination_type = TerminationType::kConverged;
+    summary.message = fmt::format(
+        "found a throw that returns within {:.3g} m of the catch point "
+        "(miss {:.3g} m)",
+        options.tolerance, summary.miss_distance);
+  } else if (forced) {
+    summary.termination_type = TerminationType::kForcedStop;
+    summary.message =
+        fmt::format("stopped on request; best miss so far {:.3g} m", summary.miss_distance);
+  } else if (best.evaluation.failed) {
+    summary.termination_type = TerminationType::kFailure;
+    summary.message = "no throw in the bounds could be simulated: " + summary.flight.message;
+  } else {
+    summary.termination_type = TerminationType::kNoConvergence;
+    std::string why;
+    if (summary.miss_distance > options.tolerance) {
+      why = fmt::format("the best throw misses by {:.3g} m (tolerance {:.3g} m)",
+                        summary.miss_distance, options.tolerance);
+      if (summary.flight.return_point.kind == ReturnKind::kLandedFirst) {
+        why += ": it lands before it comes back";
+      } else if (summary.flight.return_point.kind == ReturnKind::kEndedFirst) {
+        why += ": it has not come back when the simulation ends";
+      }
+    }
+    if (!summary.constraint_violations.empty()) {
+      why += (why.empty() ? "" : "; and ") + summary.constraint_violations;
+    }
+    summary.message = "no returning throw found: " + why;
+  }
+  summary.wall_time_s = SecondsSince(start_time);
+  return summary;
+}
+
+}  // namespace boomerang

@@ -1,0 +1,104 @@
+#include "boomerang/optimizer_options.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace boomerang {
+namespace {
+
+constexpr std::array<std::pair<GlobalAlgorithm, std::string_view>, 6> kGlobalNames = {{
+    {GlobalAlgorithm::kDirectL, "GN_DIRECT_L"},
+    {GlobalAlgorithm::kCrs2Lm, "GN_CRS2_LM"},
+    {GlobalAlgorithm::kIsres, "GN_ISRES"},
+    {GlobalAlgorithm::kEsch, "GN_ESCH"},
+    {GlobalAlgorithm::kMlslLds, "G_MLSL_LDS"},
+    {GlobalAlgorithm::kNone, "none"},
+}};
+
+constexpr std::array<std::pair<MlslLocalAlgorithm, std::string_view>, 3> kMlslLocalNames = {{
+    {MlslLocalAlgorithm::kBobyqa, "LN_BOBYQA"},
+    {MlslLocalAlgorithm::kNelderMead, "LN_NELDERMEAD"},
+    {MlslLocalAlgorithm::kSbplx, "LN_SBPLX"},
+}};
+
+template <typename Enum, size_t N>
+std::string_view Name(const std::array<std::pair<Enum, std::string_view>, N>& table, Enum value) {
+  for (const auto& [e, name] : table) {
+    if (e == value) return name;
+  }
+  return "unknown";
+}
+
+template <typename Enum, size_t N>
+bool Parse(const std::array<std::pair<Enum, std::string_view>, N>& table, std::string_view name,
+           Enum* value) {
+  for (const auto& [e, n] : table) {
+    if (n == name) {
+      *value = e;
+      return true;
+    }
+  }
+  return false;
+}
+
+template <typename Enum, size_t N>
+std::vector<std::string_view> Names(const std::array<std::pair<Enum, std::string_view>, N>& t) {
+  std::vector<std::string_view> names;
+  for (const auto& entry : t) names.push_back(entry.second);
+  return names;
+}
+
+}  // namespace
+
+std::string_view ToString(GlobalAlgorithm a) { return Name(kGlobalNames, a); }
+bool StringToGlobalAlgorithm(std::string_view name, GlobalAlgorithm* a) {
+  return Parse(kGlobalNames, name, a);
+}
+std::vector<std::string_view> GlobalAlgorithmNames() { return Names(kGlobalNames); }
+
+std::string_view ToString(MlslLocalAlgorithm a) { return Name(kMlslLocalNames, a); }
+bool StringToMlslLocalAlgorithm(std::string_view name, MlslLocalAlgorithm* a) {
+  return Parse(kMlslLocalNames, name, a);
+}
+std::vector<std::string_view> MlslLocalAlgorithmNames() { return Names(kMlslLocalNames); }
+
+std::string_view ToString(LocalStage stage) {
+  return stage == LocalStage::kCeres ? "ceres" : "none";
+}
+bool StringToLocalStage(std::string_view name, LocalStage* stage) {
+  if (name == "ceres") {
+    *stage = LocalStage::kCeres;
+  } else if (name == "none") {
+    *stage = LocalStage::kNone;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool OptimizerOptions::IsValid(std::string* error) const {
+  auto fail = [&](std::string why) {
+    if (error != nullptr) *error = std::move(why);
+    return false;
+  };
+  if (max_evaluations < 1)
+    return fail(fmt::format("max_evaluations must be >= 1, not {}", max_evaluations));
+  if (!(max_time_s > 0.0) || !std::isfinite(max_time_s)) {
+    return fail(fmt::format("max_time_s must be positive and finite, not {}", max_time_s));
+  }
+  if (max_local_iterations < 1) return fail("max_local_iterations must be >= 1");
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+    return fail(fmt::format("tolerance must be positive and finite, not {}", tolerance));
+  }
+  if (num_starts < 1 || num_starts > 64) return fail("num_starts must be in [1, 64]");
+  if (num_threads < 1 || num_threads > 256) return fail("num_threads must be in [1, 256]");
+  if (!(global_stage_tolerance > 0.0) || !(global_stage_tolerance <= 1e-2)) {
+    return fail("global_stage_tolerance must be in (0, 1e-2]");
+  }
+  return true;
+}
+
+}  // namespace boomerang

@@ -1,0 +1,83 @@
+// How the launch-condition optimizer searches (Ceres' Solver::Options style): every field has a
+// default that works for the shipped problems and a comment on its trade-off.
+#ifndef BOOMERANG_OPTIMIZER_OPTIONS_H_
+#define BOOMERANG_OPTIMIZER_OPTIONS_H_
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace boomerang {
+
+// NLopt's global algorithms offered for the first stage, by their NLopt names.
+enum class GlobalAlgorithm {
+  kDirectL,  // GN_DIRECT_L: deterministic, locally biased DIRECT; needs no seed.
+  kCrs2Lm,   // GN_CRS2_LM: controlled random search with local mutation.
+  kIsres,    // GN_ISRES: improved stochastic ranking evolution strategy.
+  kEsch,     // GN_ESCH: evolutionary strategy.
+  kMlslLds,  // G_MLSL_LDS: multi-level single linkage on a low-discrepancy sequence, with
+             // local searches by local_algorithm.
+  kNone,     // No global stage: polish the [throw] values directly.
+};
+std::string_view ToString(GlobalAlgorithm algorithm);
+// False (and *algorithm unchanged) for a name that is not one of GlobalAlgorithmNames().
+bool StringToGlobalAlgorithm(std::string_view name, GlobalAlgorithm* algorithm);
+std::vector<std::string_view> GlobalAlgorithmNames();
+
+// NLopt local algorithms that G_MLSL_LDS may use for its local searches.
+enum class MlslLocalAlgorithm { kBobyqa, kNelderMead, kSbplx };
+std::string_view ToString(MlslLocalAlgorithm algorithm);
+bool StringToMlslLocalAlgorithm(std::string_view name, MlslLocalAlgorithm* algorithm);
+std::vector<std::string_view> MlslLocalAlgorithmNames();
+
+enum class LocalStage {
+  kCeres,  // Levenberg-Marquardt on the miss vector with exact (autodiff) Jacobians.
+  kNone,   // Report the global stage's best throw as it is.
+};
+std::string_view ToString(LocalStage stage);
+bool StringToLocalStage(std::string_view name, LocalStage* stage);
+
+// What the optimizer tells an observer while it works (for progress displays).
+struct OptimizationProgress {
+  std::string_view stage;  // "global" or "local"
+  long evaluations = 0;    // Simulations so far in this stage (all starts together).
+  double best_miss = 0.0;  // Best miss distance so far [m].
+  double elapsed_s = 0.0;  // Wall time since Optimize started [s].
+};
+
+struct OptimizerOptions {
+  GlobalAlgorithm global_algorithm = GlobalAlgorithm::kDirectL;
+  MlslLocalAlgorithm mlsl_local_algorithm = MlslLocalAlgorithm::kBobyqa;
+  // Simulations the global stage may spend, over all its starts. More finds narrower basins;
+  // each costs about a millisecond on the paper's boomerang.
+  long max_evaluations = 1500;
+  // Wall-clock limit for the whole optimization [s]; the stages stop early when it passes.
+  double max_time_s = 60.0;
+  // Seeds the stochastic global algorithms (and nothing else): same seed, same answer.
+  std::uint64_t seed = 1;
+  LocalStage local = LocalStage::kCeres;
+  // Levenberg-Marquardt iterations per polished candidate.
+  int max_local_iterations = 50;
+  // The miss [m] that counts as a return: below it (with every constraint met) the answer is
+  // converged and the command exits 0.
+  double tolerance = 0.01;
+  // Independent global starts (stochastic algorithms: seeds seed, seed+1, ...; DIRECT: slabs of
+  // the box along the first free parameter), each polished by Ceres. They run on up to
+  // num_threads threads; the answer does not depend on num_threads, only on num_starts.
+  int num_starts = 2;
+  int num_threads = 2;
+  // Integrator tolerance of the global stage's simulations, looser than the problem's own for
+  // speed; the local stage and the final report use the problem's [simulation] settings.
+  double global_stage_tolerance = 1e-6;
+  // Called (never concurrently) as the search progresses; may be empty. Returning false stops
+  // the optimization (termination type kForcedStop).
+  std::function<bool(const OptimizationProgress&)> progress;
+
+  bool IsValid(std::string* error) const;
+};
+
+}  // namespace boomerang
+
+#endif  // BOOMERANG_OPTIMIZER_OPTIONS_H_

@@ -1,0 +1,114 @@
+#include "boomerang/throw_objective.h"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "boomerang/simulation.h"
+
+namespace boomerang {
+namespace {
+
+Problem CheckedProblem(const Problem& problem) {
+  std::string error;
+  if (!IsValid(problem, &error)) throw std::invalid_argument("ThrowObjective: " + error);
+  if (problem.optimization.FreeParameterCount() == 0) {
+    throw std::invalid_argument("ThrowObjective: no free throw parameter (optimize.bounds)");
+  }
+  for (int i = 0; i < kThrowParameterCount; ++i) {
+    const auto& b = problem.optimization.bounds[i];
+    if (b && !(b->lower < b->upper)) {
+      throw std::invalid_argument(fmt::format(
+          "ThrowObjective: bounds of {} must have lower < upper (a fixed parameter is one "
+          "without bounds)",
+          ThrowParameterKey(static_cast<ThrowParameter>(i))));
+    }
+  }
+  if (problem.throw_parameters.attitude_zxz) {
+    for (ThrowParameter p :
+         {ThrowParameter::kLayover, ThrowParameter::kSpinPhase, ThrowParameter::kPitch}) {
+      if (problem.optimization.bounds[static_cast<int>(p)]) {
+        throw std::invalid_argument(fmt::format(
+            "ThrowObjective: {} cannot be free when the attitude is given by attitude_zxz",
+            ThrowParameterKey(p)));
+      }
+    }
+  }
+  return problem;
+}
+
+}  // namespace
+
+ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& simulation)
+    : problem_(CheckedProblem(problem)),
+      simulation_(simulation),
+      dynamics_(problem.boomerang, problem.aerodynamics, problem.environment),
+      catch_point_(problem.CatchPoint()) {
+  for (int i = 0; i < kThrowParameterCount; ++i) {
+    const auto& b = problem.optimization.bounds[i];
+    if (!b) continue;
+    free_.push_back(static_cast<ThrowParameter>(i));
+    lower_.push_back(b->lower);
+    upper_.push_back(b->upper);
+  }
+  const OptimizationSpec& spec = problem.optimization;
+  num_residuals_ = 3 + (problem.objective.catch_speed_weight > 0.0 ? 1 : 0) + 1 +
+                   (spec.max_height ? 1 : 0) + (spec.min_flight_time ? 1 : 0) +
+                   (spec.max_catch_speed ? 1 : 0);
+}
+
+ThrowVector<double> ThrowObjective::FullThrow(const double* free_values) const {
+  ThrowVector<double> full = ToThrowVector(problem_.throw_parameters);
+  for (size_t k = 0; k < free_.size(); ++k) full[static_cast<int>(free_[k])] = free_values[k];
+  return full;
+}
+
+std::vector<double> ThrowObjective::FreeValues(const ThrowVector<double>& full) const {
+  std::vector<double> values;
+  for (ThrowParameter p : free_) values.push_back(full[static_cast<int>(p)]);
+  return values;
+}
+
+ObjectiveEvaluation ThrowObjective::Evaluate(const double* free_values) const {
+  ObjectiveEvaluation e;
+  e.residuals.assign(num_residuals_, 0.0);
+  const bool ok = Residuals<double>(FullThrow(free_values), e.residuals.data());
+  e.failed = !ok;
+  double sum = 0.0;
+  for (double r : e.residuals) sum += r * r;
+  e.cost = 0.5 * sum;
+  e.miss_distance = std::sqrt(e.residuals[0] * e.residuals[0] + e.residuals[1] * e.residuals[1] +
+                              e.residuals[2] * e.residuals[2]);
+  const FlightResult& r = last_result_;
+  e.end_reason = r.end_reason;
+  e.return_kind = r.return_point.kind;
+  e.outbound_range = r.outbound_range;
+  e.max_height = r.max_height;
+  e.return_time = r.return_point.time;
+  e.catch_speed = r.return_point.ground_speed;
+  return e;
+}
+
+std::string DescribeConstraintViolations(const OptimizationSpec& spec,
+                                         const ObjectiveEvaluation& e) {
+  std::string text;
+  auto add = [&](const std::string& s) { text += (text.empty() ? "" : "; ") + s; };
+  if (e.outbound_range < spec.min_range) {
+    add(fmt::format("it goes out only {:.2f} m (min_range {:.2f} m)", e.outbound_range,
+                    spec.min_range));
+  }
+  if (spec.max_height && e.max_height > *spec.max_height) {
+    add(fmt::format("it climbs to {:.2f} m (max_height {:.2f} m)", e.max_height, *spec.max_height));
+  }
+  if (spec.min_flight_time && e.return_time < *spec.min_flight_time) {
+    add(fmt::format("it returns after {:.2f} s (min_flight_time {:.2f} s)", e.return_time,
+                    *spec.min_flight_time));
+  }
+  if (spec.max_catch_speed && e.catch_speed > *spec.max_catch_speed) {
+    add(fmt::format("it arrives at {:.2f} m/s (max_catch_speed {:.2f} m/s)", e.catch_speed,
+                    *spec.max_catch_speed));
+  }
+  return text;
+}
+
+}  // namespace boomerang

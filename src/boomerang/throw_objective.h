@@ -1,0 +1,125 @@
+// The simulator wrapped as a function of the throw (model.md §8): residuals whose sum of squares
+// the optimizer drives to zero. One templated code path serves NLopt (double) and Ceres
+// (ceres::Jet, exact Jacobians through the integrator and the located return time).
+//
+// Residuals, in metres:
+//   [0, 3)  the miss vector P(t*) - C (its three components, not its norm, which is not
+//           differentiable at zero);
+//   then    catch_speed_weight * |V(t*)|, when the weight is positive;
+//   then    one squared-hinge term per constraint, max(0, violation) * scale: the outbound range
+//           below min_range, the peak above max_height, the return time below min_flight_time
+//           (scaled by 10 m/s), the catch speed above max_catch_speed (scaled by 1 s).
+// A flight that cannot be integrated (non-finite state, collapsed step, step budget) gets the
+// finite penalty kFailurePenalty in each miss component, so every evaluation is finite.
+#ifndef BOOMERANG_THROW_OBJECTIVE_H_
+#define BOOMERANG_THROW_OBJECTIVE_H_
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "boomerang/boomerang_dynamics.h"
+#include "boomerang/flight_integrator.h"
+#include "boomerang/problem.h"
+#include "boomerang/scalar.h"
+#include "boomerang/throw_state.h"
+
+namespace boomerang {
+
+inline constexpr double kFailurePenalty = 1e3;            // [m] per miss component
+inline constexpr double kFlightTimeResidualScale = 10.0;  // [m/s]
+inline constexpr double kCatchSpeedResidualScale = 1.0;   // [s]
+
+// One evaluation in double, with what a person needs to know about it.
+struct ObjectiveEvaluation {
+  std::vector<double> residuals;
+  double cost = 0.0;           // 1/2 sum of squared residuals (Ceres' convention)
+  double miss_distance = 0.0;  // |P(t*) - C| [m]
+  FlightEndReason end_reason = FlightEndReason::kReachedMaxTime;
+  ReturnKind return_kind = ReturnKind::kEndedFirst;
+  bool failed = false;  // The flight could not be integrated: penalty applied.
+  double outbound_range = 0.0, max_height = 0.0, return_time = 0.0, catch_speed = 0.0;
+};
+
+class ThrowObjective {
+ public:
+  // Precondition: IsValid(problem) and at least one free parameter with lower < upper;
+  // throws std::invalid_argument otherwise. The flights use `simulation` (the optimizer passes
+  // a looser tolerance for its global stage).
+  ThrowObjective(const Problem& problem, const SimulationOptions& simulation);
+
+  int num_residuals() const { return num_residuals_; }
+  const std::vector<ThrowParameter>& free_parameters() const { return free_; }
+  int num_free() const { return static_cast<int>(free_.size()); }
+  const Problem& problem() const { return problem_; }
+  // The bounds of the free parameters, in the order of free_parameters().
+  const std::vector<double>& lower_bounds() const { return lower_; }
+  const std::vector<double>& upper_bounds() const { return upper_; }
+
+  // The whole throw for given free values (fixed ones from the problem's [throw]).
+  ThrowVector<double> FullThrow(const double* free_values) const;
+  std::vector<double> FreeValues(const ThrowVector<double>& full) const;
+
+  ObjectiveEvaluation Evaluate(const double* free_values) const;
+
+  // The residuals for a whole throw vector in any scalar type; false if the flight failed
+  // (the penalty is then written).
+  template <typename T>
+  bool Residuals(const ThrowVector<T>& full_throw, T* residuals) const {
+    const StateVector<T> x0 = InitialState<T>(full_throw, problem_.throw_parameters.attitude_zxz);
+    FlightRunOptions run_options;
+    run_options.record_samples = false;
+    run_options.stop_at_return = true;
+    FlightIntegrator<T> integrator(dynamics_, catch_point_, simulation_, run_options);
+    const FlightRun<T> run = integrator.Run(x0);
+    last_result_ = run.result;
+    for (int i = 0; i < num_residuals_; ++i) residuals[i] = T(0);
+    if (!run.result.IsPhysical()) {
+      for (int i = 0; i < 3; ++i) residuals[i] = T(kFailurePenalty);
+      return false;
+    }
+    for (int i = 0; i < 3; ++i) residuals[i] = run.return_position(i) - T(catch_point_(i));
+    int k = 3;
+    const OptimizationSpec& spec = problem_.optimization;
+    using std::sqrt;
+    const T speed_squared = run.return_velocity.squaredNorm();
+    // sqrt has an infinite derivative at 0; a catch at rest is a speed of 0 in any direction.
+    const T catch_speed = ScalarPart(speed_squared) > 0.0 ? T(sqrt(speed_squared)) : T(0);
+    if (problem_.objective.catch_speed_weight > 0.0) {
+      residuals[k++] = T(problem_.objective.catch_speed_weight) * catch_speed;
+    }
+    const auto hinge = [](const T& violation, double scale) {
+      return ScalarPart(violation) > 0.0 ? violation * T(scale) : T(0);
+    };
+    residuals[k++] = hinge(T(spec.min_range) - run.outbound_range, 1.0);
+    if (spec.max_height) residuals[k++] = hinge(run.max_height - T(*spec.max_height), 1.0);
+    if (spec.min_flight_time) {
+      residuals[k++] = hinge(T(*spec.min_flight_time) - run.return_time, kFlightTimeResidualScale);
+    }
+    if (spec.max_catch_speed) {
+      residuals[k++] = hinge(catch_speed - T(*spec.max_catch_speed), kCatchSpeedResidualScale);
+    }
+    return true;
+  }
+
+  // The flight of the last Residuals call (for diagnostics; not thread-safe across calls).
+  const FlightResult& last_result() const { return last_result_; }
+
+ private:
+  Problem problem_;
+  SimulationOptions simulation_;
+  BoomerangDynamics dynamics_;
+  Eigen::Vector3d catch_point_;
+  std::vector<ThrowParameter> free_;
+  std::vector<double> lower_, upper_;
+  int num_residuals_ = 0;
+  mutable FlightResult last_result_;
+};
+
+// Why a throw's constraints fail, in words ("" when they all hold), from a double evaluation.
+std::string DescribeConstraintViolations(const OptimizationSpec& spec,
+                                         const ObjectiveEvaluation& evaluation);
+
+}  // namespace boomerang
+
+#endif  // BOOMERANG_THROW_OBJECTIVE_H_

@@ -1,0 +1,26 @@
+// `boomerang optimize FILE [--json] [--csv PATH] [--set KEY=VALUE]... [--seed N] [--quiet]`
+#ifndef BOOMERANG_CLI_OPTIMIZE_COMMAND_H_
+#define BOOMERANG_CLI_OPTIMIZE_COMMAND_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace boomerang::cli {
+
+struct OptimizeArguments {
+  std::string problem_file;
+  bool json = false;
+  std::string csv_path;
+  std::vector<std::string> overrides;
+  std::optional<std::uint64_t> seed;
+  bool quiet = false;
+};
+
+// Returns the exit status: 0 a returning throw was found, 1 none was, 2 bad input.
+int RunOptimize(const OptimizeArguments& arguments);
+
+}  // namespace boomerang::cli
+
+#endif  // BOOMERANG_CLI_OPTIMIZE_COMMAND_H_
