@@ -7,6 +7,7 @@ add_executable(boomerang_tests
   boomerang_dynamics_test.cc
   cli_test.cc
   integrator_order_test.cc
+  optimizer_test.cc
   paper_aerodynamics_test.cc
   paper_reproduction_test.cc
   problem_file_test.cc

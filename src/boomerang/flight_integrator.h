@@ -372,6 +372,8 @@ class FlightIntegrator {
     } else if (kind == ReturnKind::kLandedFirst) {
       if (v(2) != 0.0) delta = -(xt(2) - T(xd(2))) / T(v(2));
     }
+    // The outbound leg ends here: its range includes the return point itself.
+    UpdateRange(xd, xt);
     run_.return_time = T(te) + delta;
     run_.return_position = xt.template segment<3>(0) + v.cast<T>() * delta;
     run_.return_velocity = xt.template segment<3>(3) + a.cast<T>() * delta;

@@ -89,8 +89,9 @@ class PaperAerodynamics {
     if (!hess_lift_curve_) return T(lift_coefficient_);
     using std::sqrt;
     const T speed_squared = v_air_body.squaredNorm();
-    // At rest relative to the air alpha is undefined and the lift is zero anyway; returning C_L0
-    // keeps the value and its derivatives finite there.
+    // With G at rest relative to the air alpha is undefined (the spinning arms still lift);
+    // C_L0 keeps the value and its derivatives finite there, and the jump is confined to
+    // airspeeds below 1e-12 m/s. Like the paper's [15], this lift curve has no stall.
     if (ScalarPart(speed_squared) < 1e-24) return T(lift_coefficient_);
     return T(lift_coefficient_) - T(2.0 * 3.141592653589793) * v_air_body(2) / sqrt(speed_squared);
   }

@@ -22,7 +22,7 @@ class TwoWingGeometry {
   explicit TwoWingGeometry(const TwoWingShape& shape);
 
   // Why a shape cannot be a boomerang (non-positive or non-finite sizes, a chord not smaller than
-  // the arm, a thickness not smaller than the chord, a centre of gravity off the lifting spans).
+  // the arm, a thickness not smaller than the chord, a centre of gravity inside the elbow).
   static bool IsValid(const TwoWingShape& shape, std::string* error);
 
   const TwoWingShape& shape() const { return shape_; }

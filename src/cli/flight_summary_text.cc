@@ -17,8 +17,12 @@ std::string FlightSummaryText(const Problem& problem, const FlightResult& flight
       problem.name.empty() ? "flight" : problem.name, geometry.mass() * 1e3, t.speed,
       RadiansToDegrees(t.elevation), RadiansToDegrees(t.azimuth),
       RadPerSecondToRevPerSecond(t.spin_rate), t.release_height);
-  s += fmt::format("It went out {:.1f} m, climbed to {:.1f} m and {}.\n", flight.max_range,
+  s += fmt::format("It went out {:.1f} m, climbed to {:.1f} m and {}.\n", flight.outbound_range,
                    flight.max_height, flight.message);
+  if (flight.max_range > flight.outbound_range + 0.05) {
+    s += fmt::format("After coming back it flew on, as far as {:.1f} m from the thrower.\n",
+                     flight.max_range);
+  }
   const ReturnPoint& rp = flight.return_point;
   switch (rp.kind) {
     case ReturnKind::kClosestApproach:

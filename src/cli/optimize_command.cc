@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <iostream>
 
@@ -33,15 +35,20 @@ int RunOptimize(const OptimizeArguments& arguments) {
   Clock::time_point last_print{};
   bool printed = false;
   if (!arguments.quiet) {
-    // A line on stderr, rewritten at most ten times a second.
-    options.progress = [&](const OptimizationProgress& p) {
+    // On a terminal one line, rewritten ten times a second; into a file or a pipe, a line a
+    // second, so that logs stay readable.
+    const bool terminal = ::isatty(STDERR_FILENO) != 0;
+    const auto interval = terminal ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
+    options.progress = [&, terminal, interval](const OptimizationProgress& p) {
       const Clock::time_point now = Clock::now();
-      if (now - last_print >= std::chrono::milliseconds(100)) {
+      if (now - last_print >= interval) {
         last_print = now;
-        printed = true;
-        std::cerr << fmt::format(
-                         "\r{:<6} stage: {:>6} evaluations, best miss {:>10.4g} m, {:6.2f} s",
-                         p.stage, p.evaluations, p.best_miss, p.elapsed_s)
+        printed = terminal;
+        const bool local = p.stage == "local";
+        std::cerr << fmt::format("{}{:<6} stage: {:>6} {}, best miss {:>10.4g} m, {:6.2f} s{}",
+                                 terminal ? "\r" : "", p.stage, p.evaluations,
+                                 local ? "iterations " : "evaluations", p.best_miss, p.elapsed_s,
+                                 terminal ? "" : "\n")
                   << std::flush;
       }
       return true;

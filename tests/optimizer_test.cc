@@ -1,0 +1,246 @@
+// The launch-condition optimizer: it finds returning throws, says so honestly when there are
+// none, keeps fixed parameters fixed, is deterministic, and its Jacobians are exact.
+#include "boomerang/optimizer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "boomerang/local_polish.h"
+#include "boomerang/problem_file.h"
+#include "boomerang/simulation.h"
+#include "boomerang/throw_objective.h"
+#include "boomerang/units.h"
+
+namespace boomerang {
+namespace {
+
+Problem Load(const std::string& name) {
+  Problem p;
+  std::string error;
+  const std::string path = std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + name;
+  EXPECT_TRUE(LoadProblemFile(path, {}, &p, &error)) << error;
+  return p;
+}
+
+// A small problem built in code: the paper's boomerang, three free parameters.
+Problem ThreeParameterProblem() {
+  Problem p;
+  p.throw_parameters.speed = 25.0;
+  p.throw_parameters.elevation = DegreesToRadians(10.0);
+  p.throw_parameters.layover = DegreesToRadians(70.0);
+  p.throw_parameters.spin_rate = RevPerSecondToRadPerSecond(10.0);
+  p.throw_parameters.pitch = DegreesToRadians(1.5);
+  p.throw_parameters.spin_phase = DegreesToRadians(-20.0);
+  auto& b = p.optimization.bounds;
+  b[static_cast<int>(ThrowParameter::kSpeed)] = ParameterBounds{10.0, 35.0};
+  b[static_cast<int>(ThrowParameter::kElevation)] = ParameterBounds{0.0, DegreesToRadians(40.0)};
+  b[static_cast<int>(ThrowParameter::kLayover)] = ParameterBounds{0.0, DegreesToRadians(90.0)};
+  return p;
+}
+
+TEST(OptimizerOptions, DefaultsAreValidAndBadValuesAreNamed) {
+  std::string error;
+  EXPECT_TRUE(OptimizerOptions().IsValid(&error)) << error;
+  OptimizerOptions o;
+  o.tolerance = -1.0;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("tolerance"), std::string::npos);
+  o = OptimizerOptions();
+  o.max_evaluations = 0;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("max_evaluations"), std::string::npos);
+}
+
+TEST(Optimizer, MisuseThrowsWithTheDocumentedPrecondition) {
+  Problem p = ThreeParameterProblem();
+  p.optimization.bounds = {};
+  EXPECT_THROW(Optimize(p, OptimizerOptions()), std::invalid_argument);
+  std::string error;
+  EXPECT_FALSE(IsValidForOptimization(p, &error));
+  EXPECT_NE(error.find("optimize.bounds"), std::string::npos) << error;
+  p = ThreeParameterProblem();
+  p.optimization.bounds[static_cast<int>(ThrowParameter::kSpeed)] = ParameterBounds{20.0, 20.0};
+  EXPECT_FALSE(IsValidForOptimization(p, &error));
+  EXPECT_NE(error.find("lower < upper"), std::string::npos) << error;
+}
+
+// The README's default problem: the re-simulated miss is within the tolerance and the outbound
+// leg reaches min_range. The reported miss is that of an independent simulation of the answer
+// with the file's own integrator settings.
+TEST(Optimizer, FindsAReturningThrowForThePapersBoomerangInCalmAir) {
+  const Problem problem = Load("paper_calm.toml");
+  const OptimizationSummary s = Optimize(problem, problem.optimizer);
+  ASSERT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
+  EXPECT_LE(s.miss_distance, problem.optimizer.tolerance);
+  EXPECT_GE(s.flight.outbound_range, problem.optimization.min_range);
+  EXPECT_EQ(s.flight.return_point.kind, ReturnKind::kClosestApproach);
+  Problem check = problem;
+  check.throw_parameters = s.best_throw;
+  const FlightResult independent = Simulate(check);
+  EXPECT_EQ(independent.return_point.miss_distance, s.miss_distance);
+  EXPECT_GT(s.global_evaluations, 0);
+  EXPECT_FALSE(s.history.empty());
+  for (size_t i = 1; i < s.history.size(); ++i) {
+    if (s.history[i].stage == s.history[i - 1].stage) {
+      EXPECT_LE(s.history[i].best_miss, s.history[i - 1].best_miss) << "the best only improves";
+    }
+  }
+  EXPECT_NE(s.BriefReport().find("converged"), std::string::npos);
+  EXPECT_NE(s.FullReport().find("*speed"), std::string::npos) << s.FullReport();
+}
+
+// Every value of the throw not listed in the bounds is the [throw] value, bit for bit.
+TEST(Optimizer, FixedParametersStayExactlyFixed) {
+  const Problem problem = ThreeParameterProblem();
+  OptimizerOptions options;
+  options.max_evaluations = 200;
+  const OptimizationSummary s = Optimize(problem, options);
+  const ThrowParameters& in = problem.throw_parameters;
+  const ThrowParameters& out = s.best_throw;
+  EXPECT_EQ(out.release_height, in.release_height);
+  EXPECT_EQ(out.azimuth, in.azimuth);
+  EXPECT_EQ(out.spin_rate, in.spin_rate);
+  EXPECT_EQ(out.spin_phase, in.spin_phase);
+  EXPECT_EQ(out.pitch, in.pitch);
+  // The free ones moved, within their bounds.
+  const auto& b = problem.optimization.bounds;
+  EXPECT_GE(out.speed, b[static_cast<int>(ThrowParameter::kSpeed)]->lower);
+  EXPECT_LE(out.speed, b[static_cast<int>(ThrowParameter::kSpeed)]->upper);
+  EXPECT_NE(out.speed, in.speed);
+}
+
+// Same seed, same answer; and the answer does not depend on the number of threads.
+TEST(Optimizer, IsDeterministicForAGivenSeedWhateverTheThreads) {
+  const Problem problem = ThreeParameterProblem();
+  OptimizerOptions options;
+  options.global_algorithm = GlobalAlgorithm::kCrs2Lm;
+  options.max_evaluations = 200;
+  options.seed = 42;
+  const OptimizationSummary a = Optimize(problem, options);
+  const OptimizationSummary b = Optimize(problem, options);
+  options.num_threads = 1;
+  const OptimizationSummary c = Optimize(problem, options);
+  EXPECT_EQ(ToThrowVector(a.best_throw), ToThrowVector(b.best_throw));
+  EXPECT_EQ(ToThrowVector(a.best_throw), ToThrowVector(c.best_throw));
+  EXPECT_EQ(a.miss_distance, c.miss_distance);
+  EXPECT_EQ(a.global_evaluations, c.global_evaluations);
+}
+
+TEST(Optimizer, EveryListedGlobalAlgorithmRuns) {
+  const Problem problem = ThreeParameterProblem();
+  for (std::string_view name : GlobalAlgorithmNames()) {
+    OptimizerOptions options;
+    ASSERT_TRUE(StringToGlobalAlgorithm(name, &options.global_algorithm));
+    options.max_evaluations = 60;
+    options.local = LocalStage::kNone;
+    const OptimizationSummary s = Optimize(problem, options);
+    EXPECT_NE(s.termination_type, TerminationType::kFailure) << name << ": " << s.message;
+    EXPECT_TRUE(std::isfinite(s.miss_distance)) << name;
+    if (options.global_algorithm != GlobalAlgorithm::kNone) {
+      EXPECT_GT(s.global_evaluations, 0) << name;
+      EXPECT_LE(s.global_evaluations, options.max_evaluations) << name;
+    }
+  }
+}
+
+// Without air the horizontal velocity is constant: a throw that goes 10 m out cannot come back.
+TEST(Optimizer, AnUnanswerableProblemIsAnAnswerWithAReason) {
+  const Problem problem = Load("vacuum_no_return.toml");
+  const OptimizationSummary s = Optimize(problem, problem.optimizer);
+  EXPECT_EQ(s.termination_type, TerminationType::kNoConvergence);
+  EXPECT_FALSE(s.IsSolutionUsable());
+  EXPECT_GT(s.miss_distance, problem.optimizer.tolerance);
+  EXPECT_NE(s.message.find("no returning throw"), std::string::npos) << s.message;
+  EXPECT_TRUE(std::isfinite(s.miss_distance));
+}
+
+TEST(Optimizer, AProgressCallbackCanStopTheSearch) {
+  const Problem problem = ThreeParameterProblem();
+  OptimizerOptions options;
+  long calls = 0;
+  options.progress = [&](const OptimizationProgress& p) {
+    EXPECT_TRUE(p.stage == "global" || p.stage == "local");
+    return ++calls < 25;
+  };
+  const OptimizationSummary s = Optimize(problem, options);
+  EXPECT_EQ(s.termination_type, TerminationType::kForcedStop) << s.message;
+  EXPECT_LT(s.global_evaluations, 40);
+}
+
+// The objective is finite for absurd throws too (no spin, no speed, 100 m/s, spin backwards).
+TEST(ThrowObjective, IsFiniteForAbsurdThrows) {
+  Problem p = ThreeParameterProblem();
+  p.optimization.bounds[static_cast<int>(ThrowParameter::kSpinRate)] = ParameterBounds{-700, 700};
+  p.optimization.bounds[static_cast<int>(ThrowParameter::kSpeed)] = ParameterBounds{0.0, 100.0};
+  const ThrowObjective objective(p, p.simulation);
+  // Free order: speed, elevation, layover, spin.
+  for (const std::vector<double>& x : std::vector<std::vector<double>>{
+           {0.0, 0.0, 0.0, 0.0}, {100.0, 1.5, 1.5, 700.0}, {25.0, -1.0, 0.3, -60.0},
+           {0.0, 1.5, 0.0, 600.0}}) {
+    const ObjectiveEvaluation e = objective.Evaluate(x.data());
+    for (double r : e.residuals) EXPECT_TRUE(std::isfinite(r));
+    EXPECT_TRUE(std::isfinite(e.cost));
+  }
+}
+
+// The autodiff Jacobian against central differences. At simulation tolerance 1e-12 the flights'
+// global error is below about 1e-10 m, so central differences with step h carry noise below
+// 2e-10 / h plus truncation h^2 |f'''| / 6; with h = 1e-4 (m/s, rad) both stay below 1e-5 for
+// derivatives of order 10-100 m per unit, hence the bound 1e-5 (1 + |J|) per entry.
+// Checked at a throw that comes back past the hand (the return time t* is a root of
+// (P - C)·V, so its derivative enters through the implicit function theorem) and at one that
+// lands first (t* is the root of Z = 0).
+void ExpectJacobianMatchesCentralDifferences(const Problem& p, ReturnKind expected_kind) {
+  const ThrowObjective objective(p, p.simulation);
+  const std::vector<double> x = objective.FreeValues(ToThrowVector(p.throw_parameters));
+  std::vector<double> residuals, jacobian;
+  internal::EvaluateResidualJacobian(objective, x, &residuals, &jacobian);
+  const ObjectiveEvaluation at_x = objective.Evaluate(x.data());
+  ASSERT_EQ(at_x.return_kind, expected_kind);
+  const int m = objective.num_residuals(), n = objective.num_free();
+  for (int i = 0; i < m; ++i) EXPECT_NEAR(residuals[i], at_x.residuals[i], 1e-12);
+  ASSERT_GT(std::abs(residuals[4]), 0.0) << "the max_height hinge should be active";
+  const double h = 1e-4;
+  for (int k = 0; k < n; ++k) {
+    std::vector<double> plus = x, minus = x;
+    plus[k] += h;
+    minus[k] -= h;
+    const ObjectiveEvaluation ep = objective.Evaluate(plus.data());
+    const ObjectiveEvaluation em = objective.Evaluate(minus.data());
+    ASSERT_EQ(ep.return_kind, expected_kind);
+    ASSERT_EQ(em.return_kind, expected_kind);
+    for (int i = 0; i < m; ++i) {
+      const double numeric = (ep.residuals[i] - em.residuals[i]) / (2 * h);
+      const double exact = jacobian[i * n + k];
+      EXPECT_NEAR(exact, numeric, 1e-5 * (1.0 + std::abs(numeric)))
+          << "residual " << i << " parameter " << ThrowParameterKey(objective.free_parameters()[k]);
+    }
+  }
+}
+
+Problem JacobianProblem() {
+  Problem p = ThreeParameterProblem();
+  p.simulation.tolerance = 1e-12;
+  p.optimization.bounds[static_cast<int>(ThrowParameter::kAzimuth)] = ParameterBounds{-1.0, 1.0};
+  p.optimization.bounds[static_cast<int>(ThrowParameter::kSpinRate)] = ParameterBounds{30, 100};
+  p.optimization.max_height = 5.0;  // active: the hinge residual and its derivative are non-zero
+  return p;
+}
+
+TEST(ThrowObjective, AutodiffJacobianMatchesCentralDifferencesAtAClosestApproach) {
+  Problem p = JacobianProblem();
+  p.throw_parameters.speed = 14.0;
+  p.throw_parameters.elevation = DegreesToRadians(14.0);
+  p.throw_parameters.layover = DegreesToRadians(88.0);
+  p.throw_parameters.pitch = 0.0;
+  p.throw_parameters.spin_phase = 0.0;
+  ExpectJacobianMatchesCentralDifferences(p, ReturnKind::kClosestApproach);
+}
+
+TEST(ThrowObjective, AutodiffJacobianMatchesCentralDifferencesAtALanding) {
+  ExpectJacobianMatchesCentralDifferences(JacobianProblem(), ReturnKind::kLandedFirst);
+}
+
+}  // namespace
+}  // namespace boomerang
