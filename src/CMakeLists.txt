@@ -23,7 +23,8 @@ target_include_directories(boomerang PUBLIC
 # fmt is public because the templated flight integrator formats its end messages.
 target_link_libraries(boomerang
   PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads
-  PRIVATE boomerang_warnings tomlplusplus::tomlplusplus Ceres::ceres NLopt::nlopt_cxx)
+  PRIVATE $<BUILD_INTERFACE:boomerang_warnings> tomlplusplus::tomlplusplus Ceres::ceres
+          NLopt::nlopt_cxx)
 target_compile_features(boomerang PUBLIC cxx_std_20)
 
 # The command line, as a library of its commands (tested directly) and a thin main.
@@ -44,3 +45,25 @@ add_executable(boomerang_cli cli/main.cc)
 set_target_properties(boomerang_cli PROPERTIES OUTPUT_NAME boomerang
                       RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(boomerang_cli PRIVATE boomerang_cli_commands boomerang_warnings CLI11::CLI11)
+
+# Installation: the library, its headers and a package config, so that outside projects can
+# find_package(boomerang) and link boomerang::boomerang (tests/find_package_test.sh does).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(boomerang PROPERTIES EXPORT_NAME boomerang)
+install(TARGETS boomerang EXPORT boomerangTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY boomerang/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/boomerang
+        FILES_MATCHING PATTERN "*.h")
+install(TARGETS boomerang_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(BOOMERANG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/boomerang)
+install(EXPORT boomerangTargets NAMESPACE boomerang:: DESTINATION ${BOOMERANG_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/boomerangConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/boomerangConfig.cmake
+                              INSTALL_DESTINATION ${BOOMERANG_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/boomerangConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/boomerangConfig.cmake
+              ${PROJECT_BINARY_DIR}/boomerangConfigVersion.cmake
+        DESTINATION ${BOOMERANG_CMAKE_DIR})

@@ -22,3 +22,13 @@ target_compile_definitions(boomerang_tests PRIVATE
   BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BOOMERANG_CLI="$<TARGET_FILE:boomerang_cli>")
 gtest_discover_tests(boomerang_tests DISCOVERY_TIMEOUT 60)
+
+# The ~50-line example of docs/examples, built in this tree and run...
+add_executable(hello_optimize ${PROJECT_SOURCE_DIR}/docs/examples/hello_optimize.cpp)
+target_link_libraries(hello_optimize PRIVATE boomerang::boomerang)
+add_test(NAME HelloOptimizeExample COMMAND hello_optimize)
+# ...and built again as an outside project against the installed tree.
+add_test(NAME FindPackageAgainstTheInstalledTree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/find_package_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/find_package_test)
+set_tests_properties(FindPackageAgainstTheInstalledTree PROPERTIES TIMEOUT 600)
