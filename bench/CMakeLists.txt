@@ -1,8 +1,12 @@
 find_package(benchmark REQUIRED)
+find_package(GTest REQUIRED)
 
 add_executable(simulation_benchmark simulation_benchmark.cc)
 target_link_libraries(simulation_benchmark PRIVATE boomerang boomerang_warnings
-                      benchmark::benchmark_main)
+                      benchmark::benchmark_main GTest::gtest)
+# The reference problems of the tests (tests/test_problems.h), so both measure the same flights.
+target_include_directories(simulation_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(simulation_benchmark PRIVATE BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(optimizer_benchmark optimizer_benchmark.cc)
 target_link_libraries(optimizer_benchmark PRIVATE boomerang boomerang_warnings

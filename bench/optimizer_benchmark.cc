@@ -33,7 +33,12 @@ void BM_OptimizeCalmProblem(benchmark::State& state) {
   state.counters["local_evaluations"] = static_cast<double>(summary.local_evaluations);
   state.counters["converged"] = summary.IsSolutionUsable() ? 1.0 : 0.0;
 }
-BENCHMARK(BM_OptimizeCalmProblem)->Arg(1)->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_OptimizeCalmProblem)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace boomerang

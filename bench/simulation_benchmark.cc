@@ -6,19 +6,15 @@
 #include "boomerang/simulation.h"
 #include "boomerang/throw_state.h"
 #include "boomerang/units.h"
+#include "test_problems.h"
 
 namespace boomerang {
 namespace {
 
 // The paper's standard throw, released high enough to fly the whole 5 s.
 Problem FiveSecondProblem() {
-  Problem p;
-  p.throw_parameters.speed = 25.0;
-  p.throw_parameters.elevation = DegreesToRadians(20.0);
-  p.throw_parameters.spin_rate = RevPerSecondToRadPerSecond(10.0);
+  Problem p = testing::PaperStandardProblem();
   p.throw_parameters.release_height = 50.0;
-  p.throw_parameters.attitude_zxz =
-      Eigen::Vector3d(DegreesToRadians(180.0), DegreesToRadians(10.0), DegreesToRadians(90.0));
   p.simulation.max_time = 5.0;
   return p;
 }

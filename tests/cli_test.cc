@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "boomerang/problem_file.h"
 #include "boomerang/simulation.h"
+#include "test_problems.h"
 
 namespace boomerang {
 namespace {
@@ -49,13 +49,6 @@ std::string ProblemPath(const std::string& name) {
   return std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + name;
 }
 
-Problem Load(const std::string& name, const std::vector<std::string>& overrides = {}) {
-  Problem p;
-  std::string error;
-  EXPECT_TRUE(LoadProblemFile(ProblemPath(name), overrides, &p, &error)) << error;
-  return p;
-}
-
 fs::path TempPath(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / "boomerang_cli_test";
   fs::create_directories(dir);
@@ -77,7 +70,7 @@ TEST(Cli, SimulateJsonHasTheDocumentedFieldsAndTheLibrarysNumbers) {
   ASSERT_EQ(j["inertia"][0].size(), 3u);
   // The CLI adds nothing to the physics: its numbers are the library's, to the last digit
   // (JSON doubles round-trip exactly).
-  const FlightResult flight = Simulate(Load("paper_standard.toml"));
+  const FlightResult flight = Simulate(testing::LoadShippedProblem("paper_standard.toml"));
   EXPECT_EQ(j["flight_time"].get<double>(), flight.flight_time);
   EXPECT_EQ(j["max_height"].get<double>(), flight.max_height);
   EXPECT_EQ(j["return"]["miss_distance"].get<double>(), flight.return_point.miss_distance);
@@ -90,11 +83,13 @@ TEST(Cli, SetOverridesAKeyOfTheFile) {
                                  " --json --set throw.speed=22 --set simulation.integrator=rk4");
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  const Problem p = Load("paper_standard.toml", {"throw.speed=22", "simulation.integrator=rk4"});
+  const Problem p = testing::LoadShippedProblem("paper_standard.toml",
+                                                {"throw.speed=22", "simulation.integrator=rk4"});
   EXPECT_EQ(p.throw_parameters.speed, 22.0);
   EXPECT_EQ(p.simulation.integrator, IntegratorType::kRk4);
   EXPECT_EQ(j["flight_time"].get<double>(), Simulate(p).flight_time);
-  EXPECT_NE(j["flight_time"].get<double>(), Simulate(Load("paper_standard.toml")).flight_time);
+  EXPECT_NE(j["flight_time"].get<double>(),
+            Simulate(testing::LoadShippedProblem("paper_standard.toml")).flight_time);
 }
 
 TEST(Cli, WordsByDefault) {
@@ -115,7 +110,7 @@ TEST(Cli, CsvHasAHeaderWithUnitsAndOneRowPerSample) {
   std::getline(in, header);
   EXPECT_EQ(header.rfind("t_s,x_m,y_m,z_m,vx_mps", 0), 0u) << header;
   EXPECT_NE(header.find("inclination_deg"), std::string::npos);
-  const FlightResult flight = Simulate(Load("paper_standard.toml"));
+  const FlightResult flight = Simulate(testing::LoadShippedProblem("paper_standard.toml"));
   size_t rows = 0;
   std::string line, last;
   while (std::getline(in, line)) {

@@ -7,21 +7,13 @@
 #include <cmath>
 
 #include "boomerang/local_polish.h"
-#include "boomerang/problem_file.h"
 #include "boomerang/simulation.h"
 #include "boomerang/throw_objective.h"
 #include "boomerang/units.h"
+#include "test_problems.h"
 
 namespace boomerang {
 namespace {
-
-Problem Load(const std::string& name) {
-  Problem p;
-  std::string error;
-  const std::string path = std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + name;
-  EXPECT_TRUE(LoadProblemFile(path, {}, &p, &error)) << error;
-  return p;
-}
 
 // A small problem built in code: the paper's boomerang, three free parameters.
 Problem ThreeParameterProblem() {
@@ -69,7 +61,7 @@ TEST(Optimizer, MisuseThrowsWithTheDocumentedPrecondition) {
 // leg reaches min_range. The reported miss is that of an independent simulation of the answer
 // with the file's own integrator settings.
 TEST(Optimizer, FindsAReturningThrowForThePapersBoomerangInCalmAir) {
-  const Problem problem = Load("paper_calm.toml");
+  const Problem problem = testing::LoadShippedProblem("paper_calm.toml");
   const OptimizationSummary s = Optimize(problem, problem.optimizer);
   ASSERT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
   EXPECT_LE(s.miss_distance, problem.optimizer.tolerance);
@@ -88,6 +80,18 @@ TEST(Optimizer, FindsAReturningThrowForThePapersBoomerangInCalmAir) {
   }
   EXPECT_NE(s.BriefReport().find("converged"), std::string::npos);
   EXPECT_NE(s.FullReport().find("*speed"), std::string::npos) << s.FullReport();
+}
+
+// By default the catch point is the release point, so with a free release height the target
+// moves with it: the miss the search drives to zero is the one reported.
+TEST(Optimizer, TheDefaultCatchPointFollowsAFreeReleaseHeight) {
+  const Problem problem =
+      testing::LoadShippedProblem("paper_calm.toml", {"optimize.bounds.release_height=[1.0, 2.0]"});
+  const OptimizationSummary s = Optimize(problem, problem.optimizer);
+  ASSERT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
+  EXPECT_LE(s.miss_distance, problem.optimizer.tolerance);
+  EXPECT_EQ(s.problem.CatchPoint()(2), s.best_throw.release_height);
+  EXPECT_NE(s.best_throw.release_height, problem.throw_parameters.release_height);
 }
 
 // Every value of the throw not listed in the bounds is the [throw] value, bit for bit.
@@ -146,7 +150,7 @@ TEST(Optimizer, EveryListedGlobalAlgorithmRuns) {
 
 // Without air the horizontal velocity is constant: a throw that goes 10 m out cannot come back.
 TEST(Optimizer, AnUnanswerableProblemIsAnAnswerWithAReason) {
-  const Problem problem = Load("vacuum_no_return.toml");
+  const Problem problem = testing::LoadShippedProblem("vacuum_no_return.toml");
   const OptimizationSummary s = Optimize(problem, problem.optimizer);
   EXPECT_EQ(s.termination_type, TerminationType::kNoConvergence);
   EXPECT_FALSE(s.IsSolutionUsable());
@@ -175,9 +179,10 @@ TEST(ThrowObjective, IsFiniteForAbsurdThrows) {
   p.optimization.bounds[static_cast<int>(ThrowParameter::kSpeed)] = ParameterBounds{0.0, 100.0};
   const ThrowObjective objective(p, p.simulation);
   // Free order: speed, elevation, layover, spin.
-  for (const std::vector<double>& x : std::vector<std::vector<double>>{
-           {0.0, 0.0, 0.0, 0.0}, {100.0, 1.5, 1.5, 700.0}, {25.0, -1.0, 0.3, -60.0},
-           {0.0, 1.5, 0.0, 600.0}}) {
+  for (const std::vector<double>& x : std::vector<std::vector<double>>{{0.0, 0.0, 0.0, 0.0},
+                                                                       {100.0, 1.5, 1.5, 700.0},
+                                                                       {25.0, -1.0, 0.3, -60.0},
+                                                                       {0.0, 1.5, 0.0, 600.0}}) {
     const ObjectiveEvaluation e = objective.Evaluate(x.data());
     for (double r : e.residuals) EXPECT_TRUE(std::isfinite(r));
     EXPECT_TRUE(std::isfinite(e.cost));

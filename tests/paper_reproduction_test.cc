@@ -3,19 +3,13 @@
 // flight the way the paper reports.
 #include <gtest/gtest.h>
 
-#include "boomerang/problem_file.h"
 #include "boomerang/simulation.h"
+#include "test_problems.h"
 
 namespace boomerang {
 namespace {
 
-FlightResult Fly(const std::string& name) {
-  Problem p;
-  std::string error;
-  const std::string path = std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + name;
-  EXPECT_TRUE(LoadProblemFile(path, {}, &p, &error)) << error;
-  return Simulate(p);
-}
+FlightResult Fly(const std::string& name) { return Simulate(testing::LoadShippedProblem(name)); }
 
 class PaperFigure9 : public ::testing::Test {
  protected:

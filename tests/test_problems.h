@@ -3,7 +3,13 @@
 #ifndef BOOMERANG_TESTS_TEST_PROBLEMS_H_
 #define BOOMERANG_TESTS_TEST_PROBLEMS_H_
 
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
 #include "boomerang/problem.h"
+#include "boomerang/problem_file.h"
 #include "boomerang/units.h"
 
 namespace boomerang::testing {
@@ -30,6 +36,17 @@ inline Problem TorqueFreeProblem() {
   p.environment.air_density = 0.0;
   p.environment.gravity = 0.0;
   p.throw_parameters.release_height = 100.0;
+  return p;
+}
+
+// A problem shipped in problems/, read as the CLI reads it (for the tests whose subject is a
+// shipped file: the README's default problem, the paper's Figure 9).
+inline Problem LoadShippedProblem(const std::string& file_name,
+                                  const std::vector<std::string>& overrides = {}) {
+  Problem p;
+  std::string error;
+  const std::string path = std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + file_name;
+  EXPECT_TRUE(LoadProblemFile(path, overrides, &p, &error)) << error;
   return p;
 }
 

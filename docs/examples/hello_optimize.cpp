@@ -15,8 +15,8 @@ int main() {
 
   Problem problem;  // the defaults are the paper's boomerang and air (model.md §3, §4)
   problem.name = "hello";
-  problem.throw_parameters.speed = 25.0;                              // m/s
-  problem.throw_parameters.elevation = DegreesToRadians(10.0);        // SI and radians inside
+  problem.throw_parameters.speed = 25.0;                        // m/s
+  problem.throw_parameters.elevation = DegreesToRadians(10.0);  // SI and radians inside
   problem.throw_parameters.layover = DegreesToRadians(60.0);
   problem.throw_parameters.spin_rate = RevPerSecondToRadPerSecond(10.0);
 

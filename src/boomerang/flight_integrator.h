@@ -93,10 +93,14 @@ class FlightIntegrator {
   using State = StateVector<T>;
   using Segment = DenseSegment<T, kStateSize>;
 
-  FlightIntegrator(const BoomerangDynamics& dynamics, const Eigen::Vector3d& catch_point,
+  // catch_point is in T because it may depend on the parameters being differentiated (by default
+  // it is the release point, whose height the optimizer may vary); events use its scalar part.
+  FlightIntegrator(const BoomerangDynamics& dynamics, const Vector3<T>& catch_point,
                    const SimulationOptions& options, const FlightRunOptions& run_options)
       : dynamics_(dynamics),
-        catch_point_(catch_point),
+        catch_point_(ScalarPart(catch_point(0)), ScalarPart(catch_point(1)),
+                     ScalarPart(catch_point(2))),
+        catch_point_t_(catch_point),
         options_(options),
         run_options_(run_options) {}
 
@@ -365,7 +369,7 @@ class FlightIntegrator {
     const Eigen::Vector3d p = xd.segment<3>(0), v = xd.segment<3>(3), a = slope.segment<3>(3);
     T delta(0);
     if (kind == ReturnKind::kClosestApproach) {
-      const Vector3<T> c = catch_point_.cast<T>();
+      const Vector3<T>& c = catch_point_t_;
       const T g = (xt.template segment<3>(0) - c).dot(xt.template segment<3>(3));
       const double g_t = v.squaredNorm() + (p - catch_point_).dot(a);
       if (g_t != 0.0) delta = -(g - T(ScalarPart(g))) / T(g_t);
@@ -469,6 +473,7 @@ class FlightIntegrator {
 
   const BoomerangDynamics& dynamics_;
   Eigen::Vector3d catch_point_;
+  Vector3<T> catch_point_t_;
   SimulationOptions options_;
   FlightRunOptions run_options_;
   FlightRun<T> run_;

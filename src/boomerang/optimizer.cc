@@ -21,6 +21,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A constraint is met when its residual is within this fraction of the miss tolerance (10 um by
+// default): Levenberg-Marquardt puts binding constraints exactly on their limit, where rounding
+// alone would otherwise decide.
+constexpr double kConstraintSlack = 1e-3;
+
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -233,7 +238,9 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
     }
     c.evaluation = objective.Evaluate(c.free_values.data());
     c.meets_everything = !c.evaluation.failed && c.evaluation.miss_distance <= options.tolerance &&
-                         DescribeConstraintViolations(problem.optimization, c.evaluation).empty();
+                         DescribeConstraintViolations(problem.optimization, c.evaluation,
+                                                      kConstraintSlack * options.tolerance)
+                             .empty();
   });
   size_t best_index = 0;
   for (size_t k = 1; k < candidates.size(); ++k) {
@@ -253,8 +260,8 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   summary.best_throw = summary.problem.throw_parameters;
   summary.flight = Simulate(summary.problem);
   summary.miss_distance = summary.flight.return_point.miss_distance;
-  summary.constraint_violations =
-      DescribeConstraintViolations(problem.optimization, best.evaluation);
+  summary.constraint_violations = DescribeConstraintViolations(
+      problem.optimization, best.evaluation, kConstraintSlack * options.tolerance);
 
   bool forced = reporter.stopped();
   for (const auto& g : global) forced = forced || g.forced_stop;

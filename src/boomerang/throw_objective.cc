@@ -42,8 +42,7 @@ Problem CheckedProblem(const Problem& problem) {
 ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& simulation)
     : problem_(CheckedProblem(problem)),
       simulation_(simulation),
-      dynamics_(problem.boomerang, problem.aerodynamics, problem.environment),
-      catch_point_(problem.CatchPoint()) {
+      dynamics_(problem.boomerang, problem.aerodynamics, problem.environment) {
   for (int i = 0; i < kThrowParameterCount; ++i) {
     const auto& b = problem.optimization.bounds[i];
     if (!b) continue;
@@ -89,22 +88,24 @@ ObjectiveEvaluation ThrowObjective::Evaluate(const double* free_values) const {
   return e;
 }
 
-std::string DescribeConstraintViolations(const OptimizationSpec& spec,
-                                         const ObjectiveEvaluation& e) {
+std::string DescribeConstraintViolations(const OptimizationSpec& spec, const ObjectiveEvaluation& e,
+                                         double slack) {
   std::string text;
   auto add = [&](const std::string& s) { text += (text.empty() ? "" : "; ") + s; };
-  if (e.outbound_range < spec.min_range) {
+  if (spec.min_range - e.outbound_range > slack) {
     add(fmt::format("it goes out only {:.2f} m (min_range {:.2f} m)", e.outbound_range,
                     spec.min_range));
   }
-  if (spec.max_height && e.max_height > *spec.max_height) {
+  if (spec.max_height && e.max_height - *spec.max_height > slack) {
     add(fmt::format("it climbs to {:.2f} m (max_height {:.2f} m)", e.max_height, *spec.max_height));
   }
-  if (spec.min_flight_time && e.return_time < *spec.min_flight_time) {
+  if (spec.min_flight_time &&
+      (*spec.min_flight_time - e.return_time) * kFlightTimeResidualScale > slack) {
     add(fmt::format("it returns after {:.2f} s (min_flight_time {:.2f} s)", e.return_time,
                     *spec.min_flight_time));
   }
-  if (spec.max_catch_speed && e.catch_speed > *spec.max_catch_speed) {
+  if (spec.max_catch_speed &&
+      (e.catch_speed - *spec.max_catch_speed) * kCatchSpeedResidualScale > slack) {
     add(fmt::format("it arrives at {:.2f} m/s (max_catch_speed {:.2f} m/s)", e.catch_speed,
                     *spec.max_catch_speed));
   }

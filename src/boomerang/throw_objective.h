@@ -70,7 +70,12 @@ class ThrowObjective {
     FlightRunOptions run_options;
     run_options.record_samples = false;
     run_options.stop_at_return = true;
-    FlightIntegrator<T> integrator(dynamics_, catch_point_, simulation_, run_options);
+    // The catch point follows a free release height when it defaults to the release point.
+    const Vector3<T> catch_point =
+        problem_.objective.catch_point
+            ? Vector3<T>(problem_.objective.catch_point->cast<T>())
+            : Vector3<T>(T(0), T(0), full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
+    FlightIntegrator<T> integrator(dynamics_, catch_point, simulation_, run_options);
     const FlightRun<T> run = integrator.Run(x0);
     last_result_ = run.result;
     for (int i = 0; i < num_residuals_; ++i) residuals[i] = T(0);
@@ -78,7 +83,7 @@ class ThrowObjective {
       for (int i = 0; i < 3; ++i) residuals[i] = T(kFailurePenalty);
       return false;
     }
-    for (int i = 0; i < 3; ++i) residuals[i] = run.return_position(i) - T(catch_point_(i));
+    for (int i = 0; i < 3; ++i) residuals[i] = run.return_position(i) - catch_point(i);
     int k = 3;
     const OptimizationSpec& spec = problem_.optimization;
     using std::sqrt;
@@ -109,7 +114,6 @@ class ThrowObjective {
   Problem problem_;
   SimulationOptions simulation_;
   BoomerangDynamics dynamics_;
-  Eigen::Vector3d catch_point_;
   std::vector<ThrowParameter> free_;
   std::vector<double> lower_, upper_;
   int num_residuals_ = 0;
@@ -117,8 +121,10 @@ class ThrowObjective {
 };
 
 // Why a throw's constraints fail, in words ("" when they all hold), from a double evaluation.
+// A constraint counts as violated when its residual (in metres, as above) exceeds `slack`: the
+// local stage drives binding constraints onto their limit, where rounding alone decides the side.
 std::string DescribeConstraintViolations(const OptimizationSpec& spec,
-                                         const ObjectiveEvaluation& evaluation);
+                                         const ObjectiveEvaluation& evaluation, double slack = 0.0);
 
 }  // namespace boomerang
 

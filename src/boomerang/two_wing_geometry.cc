@@ -55,10 +55,11 @@ bool TwoWingGeometry::IsValid(const TwoWingShape& s, std::string* error) {
   // b <= 0 puts G inside the elbow square (l > 0.618 L): the paper's lifting spans x > 0 and
   // y > 0 would then start inside the elbow, and its model no longer describes the shape.
   if (CgOffset(s) <= 0.0) {
-    return fail(fmt::format("arm_width {} m is too wide for arm_length {} m: the centre of "
-                            "gravity falls inside the elbow (arm_width must be below 0.618 "
-                            "arm_length)",
-                            s.arm_width, s.arm_length));
+    return fail(
+        fmt::format("arm_width {} m is too wide for arm_length {} m: the centre of "
+                    "gravity falls inside the elbow (arm_width must be below 0.618 "
+                    "arm_length)",
+                    s.arm_width, s.arm_length));
   }
   if (s.thickness >= s.arm_width) {
     return fail(fmt::format("thickness {} m must be smaller than arm_width {} m", s.thickness,

@@ -1,7 +1,6 @@
 #include "cli/optimize_command.h"
 
 #include <fmt/format.h>
-
 #include <unistd.h>
 
 #include <chrono>
@@ -38,7 +37,8 @@ int RunOptimize(const OptimizeArguments& arguments) {
     // On a terminal one line, rewritten ten times a second; into a file or a pipe, a line a
     // second, so that logs stay readable.
     const bool terminal = ::isatty(STDERR_FILENO) != 0;
-    const auto interval = terminal ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
+    const auto interval =
+        terminal ? std::chrono::milliseconds(100) : std::chrono::milliseconds(1000);
     options.progress = [&, terminal, interval](const OptimizationProgress& p) {
       const Clock::time_point now = Clock::now();
       if (now - last_print >= interval) {

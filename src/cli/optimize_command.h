@@ -14,7 +14,7 @@ struct OptimizeArguments {
   bool json = false;
   std::string csv_path;
   std::vector<std::string> overrides;
-  std::optional<std::uint64_t> seed;
+  std::optional<std::int64_t> seed;  // signed, so that -1 is an error, not 2^64 - 1
   bool quiet = false;
 };
 
