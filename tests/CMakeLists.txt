@@ -14,7 +14,7 @@ add_executable(boomerang_tests
   throw_state_test.cc
   two_wing_geometry_test.cc
 )
-target_link_libraries(boomerang_tests PRIVATE boomerang boomerang_warnings GTest::gtest_main
+target_link_libraries(boomerang_tests PRIVATE boomerang boomerang_warnings GTest::gtest_main fmt::fmt
                       nlohmann_json::nlohmann_json)
 # The CLI tests run the real binary.
 add_dependencies(boomerang_tests boomerang_cli)

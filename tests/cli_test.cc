@@ -1,4 +1,5 @@
 // The command line end to end: the binary is run as a user would run it.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -162,6 +163,57 @@ TEST(Cli, AFailedRunLeavesNoFileAndKeepsAnExistingOne) {
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_NE(r.err.find(missing_dir.string()), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(missing_dir.parent_path()));
+}
+
+TEST(Cli, OptimizeJsonReportsAConvergedThrowAndExitsZero) {
+  const CommandResult r = RunCli("optimize " + ProblemPath("paper_calm.toml") + " --json --quiet");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << "--quiet prints no progress: " << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key :
+       {"throw", "miss_distance", "flight", "termination", "evaluations", "wall_time_s"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* key : {"release_height", "speed", "elevation_deg", "azimuth_deg", "layover_deg",
+                          "spin_rev_per_s", "spin_phase_deg", "pitch_deg"}) {
+    EXPECT_TRUE(j["throw"].contains(key)) << key;
+  }
+  EXPECT_EQ(j["termination"]["type"], "converged");
+  EXPECT_LE(j["miss_distance"].get<double>(), 0.01);
+  EXPECT_EQ(j["flight"]["return"]["miss_distance"], j["miss_distance"]);
+  EXPECT_GT(j["evaluations"]["global"].get<long>(), 0);
+}
+
+// The answer's throw, written back into the file with --set, flies back to the hand.
+TEST(Cli, TheOptimizedThrowFliesBackWhenSimulated) {
+  const CommandResult r = RunCli("optimize " + ProblemPath("paper_calm.toml") + " --json --quiet");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const nlohmann::json t = nlohmann::json::parse(r.out)["throw"];
+  std::string sets;
+  for (const auto& [key, value] : t.items()) {
+    sets += fmt::format(" --set throw.{}={:.17g}", key, value.get<double>());
+  }
+  const CommandResult sim = RunCli("simulate " + ProblemPath("paper_calm.toml") + " --json" + sets);
+  ASSERT_EQ(sim.exit_status, 0) << sim.err;
+  // Degrees and rev/s printed to 17 digits round-trip to within an ulp of the radians, so the
+  // flight is the optimized one to within the integrator's tolerance.
+  EXPECT_LE(nlohmann::json::parse(sim.out)["return"]["miss_distance"].get<double>(), 0.01);
+}
+
+TEST(Cli, OptimizeWithoutAnAnswerExitsOneAndSaysWhy) {
+  const CommandResult r = RunCli("optimize " + ProblemPath("vacuum_no_return.toml") + " --quiet");
+  EXPECT_EQ(r.exit_status, 1) << r.err;
+  EXPECT_NE(r.out.find("no returning throw found"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Why:"), std::string::npos) << r.out;
+}
+
+TEST(Cli, OptimizeRejectsAnUnknownAlgorithmWithTheValidNames) {
+  const CommandResult r = RunCli("optimize " + ProblemPath("paper_calm.toml") +
+                                 " --set optimize.global_algorithm=GN_DIRECT_X");
+  EXPECT_EQ(r.exit_status, 2);
+  for (const char* name : {"GN_DIRECT_L", "GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "G_MLSL_LDS"}) {
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+  }
 }
 
 }  // namespace
