@@ -15,6 +15,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BOOMERANG_BUILD_TESTS "Build the tests" ON)
 option(BOOMERANG_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(BOOMERANG_WERROR "Treat warnings in boomerang's own code as errors" ON)
+# e.g. -DBOOMERANG_SANITIZE=address,undefined: every target of this tree is built and linked with
+# those sanitizers, and undefined behaviour aborts instead of being reported and ignored.
+set(BOOMERANG_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
+if(BOOMERANG_SANITIZE)
+  # -O1 -g1: fast enough to build on two cores, with line numbers in the reports.
+  add_compile_options(-fsanitize=${BOOMERANG_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1 -g1)
+  add_link_options(-fsanitize=${BOOMERANG_SANITIZE})
+endif()
 
 # Every dependency is a Debian 12 package (scripts/install-deps); nothing is fetched.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -6,10 +6,13 @@ add_executable(boomerang_tests
   attitude_test.cc
   boomerang_dynamics_test.cc
   cli_test.cc
+  flight_integrator_test.cc
+  fuzz_regression_test.cc
   integrator_order_test.cc
   optimizer_test.cc
   paper_aerodynamics_test.cc
   paper_reproduction_test.cc
+  property_test.cc
   problem_file_test.cc
   throw_state_test.cc
   two_wing_geometry_test.cc

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -27,7 +28,11 @@ struct CommandResult {
 
 // Runs the CLI with the given arguments (already shell-quoted where needed).
 CommandResult RunCli(const std::string& arguments) {
-  const fs::path err_file = fs::path(::testing::TempDir()) / "boomerang_cli_stderr.txt";
+  // ctest runs tests in parallel processes: each call gets its own stderr file.
+  static int calls = 0;
+  const fs::path err_file =
+      fs::path(::testing::TempDir()) /
+      ("boomerang_cli_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(++calls));
   const std::string command =
       std::string(BOOMERANG_CLI) + " " + arguments + " 2>" + err_file.string();
   CommandResult result;
@@ -43,6 +48,7 @@ CommandResult RunCli(const std::string& arguments) {
   std::stringstream ss;
   ss << err.rdbuf();
   result.err = ss.str();
+  fs::remove(err_file);
   return result;
 }
 

@@ -247,5 +247,16 @@ TEST(ThrowObjective, AutodiffJacobianMatchesCentralDifferencesAtALanding) {
   ExpectJacobianMatchesCentralDifferences(JacobianProblem(), ReturnKind::kLandedFirst);
 }
 
+// A throw that lands while still moving outward: the outbound range is the landing point's, so
+// its derivative includes the moving landing time (min_range active: the range hinge is on).
+TEST(ThrowObjective, AutodiffJacobianMatchesCentralDifferencesWhenTheRangeEndsAtTheLanding) {
+  Problem p = JacobianProblem();
+  p.environment.air_density = 0.0;  // a stone: it lands while moving away
+  p.optimization.min_range = 100.0;
+  p.optimization.max_height.reset();
+  p.optimization.max_height = 1.0;  // below the release height: active, as the helper requires
+  ExpectJacobianMatchesCentralDifferences(p, ReturnKind::kLandedFirst);
+}
+
 }  // namespace
 }  // namespace boomerang

@@ -11,7 +11,9 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "boomerang/boomerang_dynamics.h"
@@ -29,6 +31,9 @@ namespace boomerang {
 struct FlightRunOptions {
   bool record_samples = true;   // Fill FlightResult::samples every output_interval.
   bool stop_at_return = false;  // End at the return point instead of flying on to the ground.
+  // Wall-clock deadline, checked every 256 steps (the optimizer's max_time_s reaches into a
+  // single long flight this way); the run then ends with kDeadlinePassed.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 };
 
 // The result, plus the quantities an optimizer differentiates, in the scalar type T.
@@ -107,6 +112,8 @@ class FlightIntegrator {
   FlightRun<T> Run(const State& x0) {
     run_ = FlightRun<T>();
     return_found_ = false;
+    event_time_ = -1.0;
+    next_sample_ = 1;
     FlightResult& result = run_.result;
     const auto sys = [this](const State& x, State* dxdt) {
       dynamics_.template operator()<T>(x, dxdt);
@@ -117,11 +124,11 @@ class FlightIntegrator {
     Normalize(&x);
     const StateVector<double> xd0 = internal::ScalarParts<T>(x);
     InitialiseTracking(x, xd0);
-    if (!xd0.allFinite()) return Finish(0.0, x, FlightEndReason::kNonFiniteState);
+    if (!IsSane(xd0)) return Finish(0.0, x, FlightEndReason::kNonFiniteState);
     if (xd0(2) <= 0.0) return Finish(0.0, x, FlightEndReason::kReleasedBelowGround);
     if (run_options_.record_samples) {
       const double expected = options_.max_time / options_.output_interval + 2.0;
-      result.samples.reserve(static_cast<size_t>(std::min(expected, 1e6)));
+      result.samples.reserve(static_cast<size_t>(std::min(expected, 1e5)));
       result.samples.push_back({0.0, xd0});
     }
 
@@ -135,10 +142,17 @@ class FlightIntegrator {
     Segment segment;
     State x_new, f_new;
     while (true) {
-      if (result.steps + result.rejected_steps >= options_.max_steps) {
+      const long trials = result.steps + result.rejected_steps;
+      if (trials >= options_.max_steps) {
         return Finish(t, x, FlightEndReason::kStepBudgetExhausted);
       }
-      double step = std::min(h, max_time - t);
+      if (run_options_.deadline && trials % 256 == 255 &&
+          std::chrono::steady_clock::now() > *run_options_.deadline) {
+        return Finish(t, x, FlightEndReason::kDeadlinePassed);
+      }
+      // Steps are capped at kMaxStepSize so that the event functions, watched at step ends, cannot
+      // change sign twice within one step even when nothing else limits the step (no spin, no air).
+      double step = std::min({h, kMaxStepSize, max_time - t});
       // Do not leave a sliver of a step before max_time.
       if (max_time - (t + step) < 1e-9 * step) step = max_time - t;
       const bool rk4 = options_.integrator == IntegratorType::kRk4;
@@ -154,7 +168,10 @@ class FlightIntegrator {
         if (!accepted) {
           ++result.rejected_steps;
           if (h < kMinStepSize * std::max(1.0, t)) {
-            return Finish(t, x, FlightEndReason::kStepSizeTooSmall);
+            // Rejections for a non-finite error mean the right-hand side itself broke down.
+            return Finish(t, x,
+                          std::isfinite(error_norm) ? FlightEndReason::kStepSizeTooSmall
+                                                    : FlightEndReason::kNonFiniteState);
           }
           continue;
         }
@@ -174,7 +191,7 @@ class FlightIntegrator {
       };
       Normalize(&x_new);
       const StateVector<double> xd_new = internal::ScalarParts<T>(x_new);
-      if (!xd_new.allFinite()) return Finish(t, x, FlightEndReason::kNonFiniteState);
+      if (!IsSane(xd_new)) return Finish(t, x, FlightEndReason::kNonFiniteState);
 
       if (ProcessStep(t, t_new, xd_new, x_new, dense)) return run_;
       t = t_new;
@@ -186,6 +203,14 @@ class FlightIntegrator {
 
  private:
   static constexpr double kMinStepSize = 1e-12;  // [s], relative to max(1, t)
+  static constexpr double kMaxStepSize = 0.02;   // [s]: a tenth of the shortest event spacing
+
+  // Finite, and below a bound no flight reaches (10^9 m, m/s, rad/s): an unstable integration
+  // (RK4 with too large a step on a stiff, heavily damped body) grows without limit long before it
+  // overflows, and derived figures such as |V| would overflow first.
+  static bool IsSane(const StateVector<double>& x) {
+    return x.allFinite() && x.cwiseAbs().maxCoeff() < 1e9;
+  }
 
   static void Normalize(State* x) {
     auto q = AttitudeQuaternion(*x);
@@ -259,7 +284,7 @@ class FlightIntegrator {
       crossed[k] = new_sign[k] != previous_sign_[k];
       any_crossed = any_crossed || crossed[k];
     }
-    const bool sample_due = run_options_.record_samples && NextSampleTime(t0) <= t1;
+    const bool sample_due = run_options_.record_samples && NextSampleTime() <= t1;
     if (!any_crossed && !sample_due) {
       UpdateMaxHeight(xd_new, x_new);
       UpdateRange(xd_new, x_new);
@@ -323,18 +348,25 @@ class FlightIntegrator {
             end_time = e.time;
             reason = FlightEndReason::kLanded;
             result.landing_point = xe.segment<3>(0);
-            if (!return_found_) SetReturnPoint(ReturnKind::kLandedFirst, e.time, sd, segment);
+            if (!return_found_) {
+              SetReturnPoint(ReturnKind::kLandedFirst, e.time, sd, segment);
+            } else {
+              event_state_ = segment.At(e.time);  // after the return: no derivative needed
+              event_time_ = e.time;
+            }
           }
           break;
       }
     }
 
-    RecordSamples(sd, t0, end_time, ended);
+    RecordSamples(sd, end_time, ended);
     if (ended) {
       const StateVector<double> xe = sd.At(end_time);
-      UpdateMaxHeight(xe, segment.At(end_time));
-      UpdateRange(xe, segment.At(end_time));
-      FinishAt(end_time, segment.At(end_time), xe, reason);
+      // A landing or a stop at the return ends at a moving event time: use the corrected state.
+      const State x_end = event_time_ == end_time ? event_state_ : segment.At(end_time);
+      UpdateMaxHeight(xe, x_end);
+      UpdateRange(xe, x_end);
+      FinishAt(end_time, x_end, xe, reason);
       return true;
     }
     UpdateMaxHeight(xd_new, x_new);
@@ -376,11 +408,19 @@ class FlightIntegrator {
     } else if (kind == ReturnKind::kLandedFirst) {
       if (v(2) != 0.0) delta = -(xt(2) - T(xd(2))) / T(v(2));
     }
+    // The state at the moving event time, to first order: P + V delta, V + A delta. Quantities
+    // read off it (the outbound range when its maximum is the return point itself, the final
+    // state of a landing) then carry the derivative of the event time too.
+    State corrected = xt;
+    corrected.template segment<3>(0) += v.cast<T>() * delta;
+    corrected.template segment<3>(3) += a.cast<T>() * delta;
+    event_state_ = corrected;
+    event_time_ = te;
     // The outbound leg ends here: its range includes the return point itself.
-    UpdateRange(xd, xt);
+    UpdateRange(xd, corrected);
     run_.return_time = T(te) + delta;
-    run_.return_position = xt.template segment<3>(0) + v.cast<T>() * delta;
-    run_.return_velocity = xt.template segment<3>(3) + a.cast<T>() * delta;
+    run_.return_position = corrected.template segment<3>(0);
+    run_.return_velocity = corrected.template segment<3>(3);
     FillReturnSummary(kind, te, xd);
     return_found_ = true;
   }
@@ -396,24 +436,18 @@ class FlightIntegrator {
     rp.airspeed = (xd.segment<3>(3) - dynamics_.wind_inertial()).norm();
   }
 
-  // The first output time after t0. Sample k sits at k * dt exactly (no accumulated rounding).
-  double NextSampleTime(double t0) const {
-    const double dt = options_.output_interval;
-    double k = std::floor(t0 / dt) + 1.0;
-    if (k * dt <= t0) k += 1.0;
-    return k * dt;
+  // The next output time. Sample k sits at k * dt exactly (no accumulated rounding), and the
+  // index carries over from step to step, so no output time falls between two steps.
+  double NextSampleTime() const {
+    return static_cast<double>(next_sample_) * options_.output_interval;
   }
 
-  void RecordSamples(const DenseSegment<double, kStateSize>& sd, double t0, double t_end,
-                     bool ended) {
+  void RecordSamples(const DenseSegment<double, kStateSize>& sd, double t_end, bool ended) {
     if (!run_options_.record_samples) return;
     auto& samples = run_.result.samples;
-    const double dt = options_.output_interval;
-    long k = static_cast<long>(std::floor(t0 / dt)) + 1;
-    for (;; ++k) {
-      const double tk = static_cast<double>(k) * dt;
+    for (;; ++next_sample_) {
+      const double tk = NextSampleTime();
       if (tk > t_end || (ended && tk >= t_end)) break;
-      if (tk <= t0) continue;
       StateVector<double> xs = sd.At(tk);
       xs.segment<4>(6).normalize();
       samples.push_back({tk, xs});
@@ -463,8 +497,14 @@ class FlightIntegrator {
             "the step size collapsed at t = {:.3f} s: the motion is too violent "
             "to integrate",
             r.flight_time);
+      case FlightEndReason::kDeadlinePassed:
+        return fmt::format("stopped at t = {:.3f} s: the optimization's time limit passed",
+                           r.flight_time);
       case FlightEndReason::kNonFiniteState:
-        return fmt::format("the state became non-finite at t = {:.3f} s", r.flight_time);
+        return fmt::format(
+            "the integration diverged (the state became non-finite or absurdly "
+            "large) after t = {:.3f} s",
+            r.flight_time);
     }
     return "";
   }
@@ -480,6 +520,9 @@ class FlightIntegrator {
   StateVector<double> previous_xd_;
   double previous_sign_[kEventCount] = {};
   bool return_found_ = false;
+  State event_state_;  // the state at the last located return or landing, corrected
+  double event_time_ = -1.0;
+  long next_sample_ = 1;  // index k of the next output time k * output_interval
 };
 
 }  // namespace boomerang

@@ -16,6 +16,8 @@ std::string_view ToString(FlightEndReason reason) {
       return "step_budget_exhausted";
     case FlightEndReason::kStepSizeTooSmall:
       return "step_size_too_small";
+    case FlightEndReason::kDeadlinePassed:
+      return "deadline_passed";
     case FlightEndReason::kNonFiniteState:
       return "non_finite_state";
   }

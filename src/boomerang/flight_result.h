@@ -20,7 +20,9 @@ enum class FlightEndReason {
   kReleasedBelowGround,  // The release point is at or below the ground: nothing to fly.
   kStepBudgetExhausted,  // simulation.max_steps steps were not enough.
   kStepSizeTooSmall,     // The adaptive step collapsed: the flight is numerically intractable.
-  kNonFiniteState,       // The state became NaN or infinite.
+  kDeadlinePassed,       // The caller's wall-clock deadline passed (FlightRunOptions).
+  kNonFiniteState,       // The state became NaN, infinite or beyond 1e9 (the integration
+                         // diverged).
 };
 std::string_view ToString(FlightEndReason reason);
 

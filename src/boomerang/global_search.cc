@@ -114,14 +114,32 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
   GlobalSearchResult result;
   const unsigned n = static_cast<unsigned>(lower.size());
   for (unsigned i = 0; i < n; ++i) start[i] = std::clamp(start[i], lower[i], upper[i]);
+  // No budget or no time left: NLopt would read maxeval 0 or maxtime 0 as "no limit". The start
+  // itself is the start's answer.
+  if (max_evaluations < 1 || max_time_s <= 0.0) {
+    result.termination = max_evaluations < 1 ? "maxeval_reached" : "maxtime_reached";
+    result.best = start;
+    if (max_evaluations >= 1) {
+      const ObjectiveEvaluation e = objective.Evaluate(start.data());
+      ++result.evaluations;
+      result.best_cost = e.cost;
+      result.best_miss = e.miss_distance;
+    } else {
+      result.best_cost = std::numeric_limits<double>::infinity();
+      result.best_miss = std::numeric_limits<double>::infinity();
+    }
+    return result;
+  }
   nlopt::opt opt(ToNlopt(options.global_algorithm), n);
   // The RNG of NLopt's stochastic algorithms is thread-local in NLopt 2.7, so each start seeds
   // its own and starts on other threads do not disturb it.
-  nlopt::srand(static_cast<unsigned long>(seed));
+  // NLopt's Mersenne Twister takes 32 bits of seed: fold the 64 bits so that seeds differing
+  // only in their high half give different searches.
+  nlopt::srand(static_cast<unsigned long>((seed ^ (seed >> 32)) & 0xffffffffULL));
   opt.set_lower_bounds(lower);
   opt.set_upper_bounds(upper);
   opt.set_maxeval(static_cast<int>(std::min<long>(max_evaluations, 1L << 30)));
-  opt.set_maxtime(max_time_s);
+  opt.set_maxtime(std::max(max_time_s, 1e-6));
   // A miss well inside the tolerance is as good as the global stage needs to get.
   const double stop_miss = 0.1 * options.tolerance;
   opt.set_stopval(0.5 * stop_miss * stop_miss);
@@ -151,12 +169,14 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
   } else if (result.termination == "forced_stop" && result.evaluations >= max_evaluations) {
     result.termination = "maxeval_reached";
   }
-  if (result.best.empty()) {
+  if (result.best.empty() && result.evaluations < max_evaluations) {
     result.best = start;
     const ObjectiveEvaluation e = objective.Evaluate(start.data());
     ++result.evaluations;
     result.best_cost = e.cost;
     result.best_miss = e.miss_distance;
+  } else if (result.best.empty()) {
+    result.best = start;
   }
   return result;
 }

@@ -155,10 +155,19 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   SimulationOptions global_simulation = problem.simulation;
   global_simulation.tolerance =
       std::max(problem.simulation.tolerance, options.global_stage_tolerance);
-  const ThrowObjective global_objective(problem, global_simulation);
-  const ThrowObjective final_objective(problem, problem.simulation);
-  const std::vector<double> start =
-      global_objective.FreeValues(ToThrowVector(problem.throw_parameters));
+  ThrowObjective global_objective(problem, global_simulation);
+  ThrowObjective final_objective(problem, problem.simulation);
+  // max_time_s reaches into every flight, so that one long flight cannot overrun it.
+  const Clock::time_point deadline =
+      start_time + std::chrono::duration_cast<Clock::duration>(
+                       std::chrono::duration<double>(std::min(options.max_time_s, 1e7)));
+  global_objective.set_deadline(deadline);
+  final_objective.set_deadline(deadline);
+  std::vector<double> start = global_objective.FreeValues(ToThrowVector(problem.throw_parameters));
+  for (size_t i = 0; i < start.size(); ++i) {
+    start[i] = std::clamp(start[i], global_objective.lower_bounds()[i],
+                          global_objective.upper_bounds()[i]);
+  }
   ProgressReporter reporter(options, start_time);
   const auto time_left = [&]() {
     return std::max(0.0, options.max_time_s - SecondsSince(start_time));
@@ -173,8 +182,10 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   std::vector<internal::GlobalSearchResult> global(starts);
   std::atomic<long> global_evaluations{0};
   if (options.global_algorithm != GlobalAlgorithm::kNone) {
-    const long budget = std::max<long>(1, options.max_evaluations / starts);
     RunParallel(starts, options.num_threads, [&](int k) {
+      // The budget shared out exactly: the first max_evaluations % starts starts get one more.
+      const long budget =
+          options.max_evaluations / starts + (k < options.max_evaluations % starts ? 1 : 0);
       ThrowObjective objective = global_objective;  // each thread its own (it caches a flight)
       std::vector<double> lower = objective.lower_bounds(), upper = objective.upper_bounds();
       if (options.global_algorithm == GlobalAlgorithm::kDirectL && starts > 1) {
@@ -228,7 +239,7 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
     Candidate& c = candidates[k];
     c.free_values = global[k].best;
     ThrowObjective objective = final_objective;
-    if (options.local == LocalStage::kCeres && !reporter.stopped()) {
+    if (options.local == LocalStage::kCeres && !reporter.stopped() && time_left() > 0.0) {
       const auto on_iteration = [&](double miss) {
         return reporter.Report("local", ++local_iterations, miss);
       };
@@ -258,7 +269,9 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   SetFromThrowVector(final_objective.FullThrow(best.free_values.data()),
                      &summary.problem.throw_parameters);
   summary.best_throw = summary.problem.throw_parameters;
-  summary.flight = Simulate(summary.problem);
+  FlightRunOptions final_run;
+  final_run.record_samples = options.record_trajectory;
+  summary.flight = Simulate(summary.problem, final_run);
   summary.miss_distance = summary.flight.return_point.miss_distance;
   summary.constraint_violations = DescribeConstraintViolations(
       problem.optimization, best.evaluation, kConstraintSlack * options.tolerance);
@@ -275,6 +288,12 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
     summary.termination_type = TerminationType::kForcedStop;
     summary.message =
         fmt::format("stopped on request; best miss so far {:.3g} m", summary.miss_distance);
+  } else if (SecondsSince(start_time) >= options.max_time_s) {
+    summary.termination_type = TerminationType::kNoConvergence;
+    summary.message = fmt::format(
+        "the time limit of {:.3g} s (max_time_s) passed before a returning throw was found; best "
+        "miss {:.3g} m",
+        options.max_time_s, summary.miss_distance);
   } else if (best.evaluation.failed) {
     summary.termination_type = TerminationType::kFailure;
     summary.message = "no throw in the bounds could be simulated: " + summary.flight.message;

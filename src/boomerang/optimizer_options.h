@@ -54,7 +54,9 @@ struct OptimizerOptions {
   // Simulations the global stage may spend, over all its starts. More finds narrower basins;
   // each costs about a millisecond on the paper's boomerang.
   long max_evaluations = 1500;
-  // Wall-clock limit for the whole optimization [s]; the stages stop early when it passes.
+  // Wall-clock limit for the whole optimization [s]: the stages stop when it passes, and so does
+  // a flight in progress. A limit that binds makes the answer depend on the machine's speed and
+  // on num_threads; the budget max_evaluations does not.
   double max_time_s = 60.0;
   // Seeds the stochastic global algorithms (and nothing else): same seed, same answer.
   std::uint64_t seed = 1;
@@ -72,6 +74,8 @@ struct OptimizerOptions {
   // Integrator tolerance of the global stage's simulations, looser than the problem's own for
   // speed; the local stage and the final report use the problem's [simulation] settings.
   double global_stage_tolerance = 1e-6;
+  // Record the answer's trajectory (OptimizationSummary::flight.samples) every output_interval.
+  bool record_trajectory = true;
   // Called (never concurrently) as the search progresses; may be empty. Returning false stops
   // the optimization (termination type kForcedStop).
   std::function<bool(const OptimizationProgress&)> progress;

@@ -1,5 +1,7 @@
 #include "boomerang/simulation.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -38,6 +40,12 @@ bool IsValid(const Problem& p, std::string* error) {
     return fail("output_interval must be > 0");
   }
   if (s.max_steps < 1) return fail("max_steps must be >= 1");
+  if (s.max_time / s.output_interval > 1e7) {
+    return fail(
+        fmt::format("output_interval {} s is too small for max_time {} s: a flight would "
+                    "record more than 10 million samples",
+                    s.output_interval, s.max_time));
+  }
   if (p.objective.catch_point && !p.objective.catch_point->allFinite()) {
     return fail("catch_point must be finite");
   }

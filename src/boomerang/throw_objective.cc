@@ -71,14 +71,14 @@ std::vector<double> ThrowObjective::FreeValues(const ThrowVector<double>& full) 
 ObjectiveEvaluation ThrowObjective::Evaluate(const double* free_values) const {
   ObjectiveEvaluation e;
   e.residuals.assign(num_residuals_, 0.0);
-  const bool ok = Residuals<double>(FullThrow(free_values), e.residuals.data());
+  FlightResult r;
+  const bool ok = Residuals<double>(FullThrow(free_values), e.residuals.data(), &r);
   e.failed = !ok;
   double sum = 0.0;
-  for (double r : e.residuals) sum += r * r;
+  for (double residual : e.residuals) sum += residual * residual;
   e.cost = 0.5 * sum;
   e.miss_distance = std::sqrt(e.residuals[0] * e.residuals[0] + e.residuals[1] * e.residuals[1] +
                               e.residuals[2] * e.residuals[2]);
-  const FlightResult& r = last_result_;
   e.end_reason = r.end_reason;
   e.return_kind = r.return_point.kind;
   e.outbound_range = r.outbound_range;

@@ -64,12 +64,16 @@ class ThrowObjective {
 
   // The residuals for a whole throw vector in any scalar type; false if the flight failed
   // (the penalty is then written).
+  // `flight` (may be null) receives the flight's summary; the call keeps no state, so one
+  // objective may serve several threads.
   template <typename T>
-  bool Residuals(const ThrowVector<T>& full_throw, T* residuals) const {
+  bool Residuals(const ThrowVector<T>& full_throw, T* residuals,
+                 FlightResult* flight = nullptr) const {
     const StateVector<T> x0 = InitialState<T>(full_throw, problem_.throw_parameters.attitude_zxz);
     FlightRunOptions run_options;
     run_options.record_samples = false;
     run_options.stop_at_return = true;
+    run_options.deadline = deadline_;
     // The catch point follows a free release height when it defaults to the release point.
     const Vector3<T> catch_point =
         problem_.objective.catch_point
@@ -77,7 +81,7 @@ class ThrowObjective {
             : Vector3<T>(T(0), T(0), full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
     FlightIntegrator<T> integrator(dynamics_, catch_point, simulation_, run_options);
     const FlightRun<T> run = integrator.Run(x0);
-    last_result_ = run.result;
+    if (flight != nullptr) *flight = run.result;
     for (int i = 0; i < num_residuals_; ++i) residuals[i] = T(0);
     if (!run.result.IsPhysical()) {
       for (int i = 0; i < 3; ++i) residuals[i] = T(kFailurePenalty);
@@ -107,8 +111,8 @@ class ThrowObjective {
     return true;
   }
 
-  // The flight of the last Residuals call (for diagnostics; not thread-safe across calls).
-  const FlightResult& last_result() const { return last_result_; }
+  // Flights stop (and count as failed) once this wall-clock time passes.
+  void set_deadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
 
  private:
   Problem problem_;
@@ -117,7 +121,7 @@ class ThrowObjective {
   std::vector<ThrowParameter> free_;
   std::vector<double> lower_, upper_;
   int num_residuals_ = 0;
-  mutable FlightResult last_result_;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
 };
 
 // Why a throw's constraints fail, in words ("" when they all hold), from a double evaluation.

@@ -54,7 +54,14 @@ int main(int argc, char** argv) {
               << "Run with --help for usage.\n";
     return 2;
   }
-  if (simulate_command->parsed()) return boomerang::cli::RunSimulate(simulate);
-  if (optimize_command->parsed()) return boomerang::cli::RunOptimize(optimize);
+  // The commands report every expected failure themselves; anything that still escapes (such as
+  // running out of memory) ends with a message and status 2 rather than an abort.
+  try {
+    if (simulate_command->parsed()) return boomerang::cli::RunSimulate(simulate);
+    if (optimize_command->parsed()) return boomerang::cli::RunOptimize(optimize);
+  } catch (const std::exception& e) {
+    std::cerr << "boomerang: error: " << e.what() << "\n";
+    return 2;
+  }
   return 2;
 }

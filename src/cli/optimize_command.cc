@@ -30,6 +30,7 @@ int RunOptimize(const OptimizeArguments& arguments) {
   }
 
   OptimizerOptions options = problem.optimizer;
+  options.record_trajectory = !arguments.csv_path.empty();  // only a CSV needs the samples
   using Clock = std::chrono::steady_clock;
   Clock::time_point last_print{};
   bool printed = false;

@@ -1,0 +1,34 @@
+# libFuzzer targets (scripts/fuzz builds this with clang): the problem-file reader and the --set
+# override parser. Only the sources they need are compiled, so Ceres is not involved.
+cmake_minimum_required(VERSION 3.22)
+project(boomerang_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt 9 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+
+set(src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+add_library(boomerang_fuzz_core STATIC
+  ${src}/boomerang/boomerang_dynamics.cc
+  ${src}/boomerang/flight_result.cc
+  ${src}/boomerang/optimizer_options.cc
+  ${src}/boomerang/problem.cc
+  ${src}/boomerang/problem_file.cc
+  ${src}/boomerang/simulation.cc
+  ${src}/boomerang/throw_state.cc
+  ${src}/boomerang/two_wing_geometry.cc
+)
+target_include_directories(boomerang_fuzz_core PUBLIC ${src})
+target_link_libraries(boomerang_fuzz_core PUBLIC Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus)
+# Coverage instrumentation and sanitizers for the library; the fuzzer driver for the targets.
+target_compile_options(boomerang_fuzz_core PUBLIC -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=undefined -g -O1)
+target_link_options(boomerang_fuzz_core PUBLIC -fsanitize=address,undefined)
+
+foreach(target problem_file_fuzzer override_fuzzer)
+  add_executable(${target} ${target}.cc)
+  target_link_libraries(${target} PRIVATE boomerang_fuzz_core)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

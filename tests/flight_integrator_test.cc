@@ -1,0 +1,68 @@
+// Event and sample bookkeeping of the flight integrator.
+#include "boomerang/flight_integrator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "boomerang/simulation.h"
+#include "test_problems.h"
+
+namespace boomerang {
+namespace {
+
+// Output times are k * output_interval for every k, whatever the steps: with RK4 steps of 3 ms
+// and samples every 1 ms no sample may fall between two steps.
+TEST(FlightIntegrator, SamplesComeEveryOutputIntervalWithoutGaps) {
+  Problem p = testing::PaperStandardProblem();
+  p.simulation.integrator = IntegratorType::kRk4;
+  p.simulation.time_step = 0.003;
+  p.simulation.output_interval = 0.001;
+  p.simulation.max_time = 0.5;
+  const FlightResult r = Simulate(p);
+  ASSERT_EQ(r.end_reason, FlightEndReason::kReachedMaxTime);
+  ASSERT_EQ(r.samples.size(), 501u);
+  for (size_t k = 0; k < r.samples.size(); ++k) {
+    EXPECT_NEAR(r.samples[k].time, 0.001 * static_cast<double>(k), 1e-12) << k;
+  }
+}
+
+// No air, no spin, straight up: nothing limits the step but the step cap, and the apex, the
+// pass back through the release point and the landing all happen within 2.2 s. The return must
+// be found (miss 0 at t = 2 v / g), not lost inside one long step.
+TEST(FlightIntegrator, AReturnIsFoundEvenWhenNothingLimitsTheStep) {
+  Problem p = testing::PaperStandardProblem();
+  p.environment.air_density = 0.0;
+  p.throw_parameters.attitude_zxz.reset();
+  p.throw_parameters.spin_rate = 0.0;
+  p.throw_parameters.speed = 10.0;
+  p.throw_parameters.elevation = kPi / 2;
+  const FlightResult r = Simulate(p);
+  ASSERT_EQ(r.return_point.kind, ReturnKind::kClosestApproach);
+  EXPECT_NEAR(r.return_point.time, 2.0 * 10.0 / p.environment.gravity, 1e-9);
+  EXPECT_NEAR(r.return_point.miss_distance, 0.0, 1e-9);
+}
+
+// A run that blows up (RK4 far beyond its stability limit on a heavily damped body) ends with a
+// reason and finite figures, instead of overflowing.
+TEST(FlightIntegrator, ADivergingIntegrationEndsWithAReason) {
+  Problem p = testing::PaperStandardProblem();
+  p.throw_parameters.attitude_zxz.reset();
+  p.boomerang.arm_length = 4.4;
+  p.boomerang.arm_width = 1.87;
+  p.boomerang.thickness = 0.55;
+  p.aerodynamics.drag_coefficient = 10.0;
+  p.environment.air_density = 1.8;
+  p.throw_parameters.speed = 95.0;
+  p.throw_parameters.spin_rate = -366.0;
+  p.throw_parameters.release_height = 11.0;
+  p.simulation.integrator = IntegratorType::kRk4;
+  p.simulation.time_step = 0.0048;
+  const FlightResult r = Simulate(p);
+  EXPECT_EQ(r.end_reason, FlightEndReason::kNonFiniteState) << r.message;
+  EXPECT_TRUE(std::isfinite(r.return_point.ground_speed));
+  EXPECT_TRUE(std::isfinite(r.max_height));
+}
+
+}  // namespace
+}  // namespace boomerang

@@ -1,0 +1,43 @@
+// Replays every input kept in tests/fuzz_regressions/ (inputs that once crashed, hung or were
+// mishandled, and hand-written hostile ones) through the problem-file reader: each is accepted
+// or refused with a message, and none throws.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "boomerang/problem_file.h"
+#include "boomerang/simulation.h"
+
+namespace boomerang {
+namespace {
+
+TEST(FuzzRegressions, EveryKeptInputIsAcceptedOrRefusedWithAMessage) {
+  const std::filesystem::path dir =
+      std::filesystem::path(BOOMERANG_SOURCE_DIR) / "tests" / "fuzz_regressions";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    Problem problem;
+    std::string error;
+    bool accepted = false;
+    EXPECT_NO_THROW(accepted = ParseProblemText(text.str(), entry.path().filename().string(), {},
+                                                &problem, &error))
+        << entry.path();
+    if (!accepted) {
+      EXPECT_FALSE(error.empty()) << entry.path();
+    } else if (IsValid(problem, &error)) {
+      problem.simulation.max_steps = 20000;
+      const FlightResult r = Simulate(problem);
+      EXPECT_FALSE(r.message.empty()) << entry.path();
+    }
+    ++count;
+  }
+  EXPECT_GE(count, 6) << "the kept inputs are missing";
+}
+
+}  // namespace
+}  // namespace boomerang
