@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # One test binary keeps link time low; each file holds one concept's tests.
 add_executable(boomerang_tests
+  atomic_file_test.cc
   attitude_test.cc
   boomerang_dynamics_test.cc
   cli_test.cc
@@ -17,7 +18,8 @@ add_executable(boomerang_tests
   throw_state_test.cc
   two_wing_geometry_test.cc
 )
-target_link_libraries(boomerang_tests PRIVATE boomerang boomerang_warnings GTest::gtest_main fmt::fmt
+target_link_libraries(boomerang_tests PRIVATE boomerang boomerang_cli_commands boomerang_warnings
+                      GTest::gtest_main fmt::fmt
                       nlohmann_json::nlohmann_json)
 # The CLI tests run the real binary.
 add_dependencies(boomerang_tests boomerang_cli)

@@ -222,5 +222,26 @@ TEST(Cli, OptimizeRejectsAnUnknownAlgorithmWithTheValidNames) {
   }
 }
 
+// The same problem and seed give byte-identical JSON across runs and thread counts; the one
+// field that measures the machine, wall_time_s, is taken out before comparing.
+TEST(Cli, JsonIsByteIdenticalAcrossRunsAndThreadCounts) {
+  const std::string base = "optimize " + ProblemPath("paper_calm.toml") +
+                           " --json --quiet --set optimize.max_evaluations=300 --seed 3"
+                           " --set optimize.global_algorithm=GN_CRS2_LM";
+  auto without_timing = [](const std::string& text) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+    j.erase("wall_time_s");
+    return j.dump(2);
+  };
+  const CommandResult a = RunCli(base);
+  const CommandResult b = RunCli(base);
+  const CommandResult c = RunCli(base + " --set optimize.num_threads=1");
+  ASSERT_LE(a.exit_status, 1) << a.err;
+  EXPECT_EQ(without_timing(a.out), without_timing(b.out));
+  EXPECT_EQ(without_timing(a.out), without_timing(c.out));
+  const std::string sim = "simulate " + ProblemPath("paper_standard.toml") + " --json";
+  EXPECT_EQ(RunCli(sim).out, RunCli(sim).out);
+}
+
 }  // namespace
 }  // namespace boomerang

@@ -2,12 +2,54 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <fstream>
+#include <stdexcept>
 #include <system_error>
 
 namespace boomerang::cli {
+namespace {
+
+// The temporary file being written, for the signal handler: an interrupted run (Ctrl-C, kill)
+// removes it before dying, so nothing half-written is ever left behind. A plain char array,
+// because a handler may only touch lock-free data and call async-signal-safe functions (unlink).
+char g_temporary_path[4096];
+std::atomic<bool> g_temporary_active{false};
+
+extern "C" void RemoveTemporaryAndDie(int signal_number) {
+  if (g_temporary_active.load()) ::unlink(g_temporary_path);
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
+void InstallHandlersOnce() {
+  static const bool installed = [] {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, RemoveTemporaryAndDie);
+    return true;
+  }();
+  (void)installed;
+}
+
+class TemporaryGuard {
+ public:
+  explicit TemporaryGuard(const std::filesystem::path& path) {
+    InstallHandlersOnce();
+    const std::string text = path.string();
+    const size_t n = std::min(text.size(), sizeof(g_temporary_path) - 1);
+    text.copy(g_temporary_path, n);
+    g_temporary_path[n] = '\0';
+    g_temporary_active.store(true);
+  }
+  ~TemporaryGuard() { g_temporary_active.store(false); }
+  TemporaryGuard(const TemporaryGuard&) = delete;
+  TemporaryGuard& operator=(const TemporaryGuard&) = delete;
+};
+
+}  // namespace
 
 bool WriteFileAtomically(const std::filesystem::path& path,
                          const std::function<void(std::ostream&)>& write, std::string* error) {
@@ -18,13 +60,23 @@ bool WriteFileAtomically(const std::filesystem::path& path,
   temporary_name.insert(0, 1, '.');
   temporary_name.append(".tmp-").append(std::to_string(::getpid()));
   const fs::path temporary = parent / temporary_name;
+  const TemporaryGuard guard(temporary);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) {
       *error = "cannot write " + path.string() + ": " + std::strerror(errno);
       return false;
     }
-    write(out);
+    try {
+      write(out);
+    } catch (const std::exception& e) {
+      // A writer that fails midway: nothing of its output may remain.
+      *error = "cannot write " + path.string() + ": " + e.what();
+      out.close();
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      return false;
+    }
     out.flush();
     if (!out) {
       *error = "cannot write " + path.string() + ": write failed";
