@@ -9,6 +9,25 @@
 #include "cli/optimize_command.h"
 #include "cli/simulate_command.h"
 
+namespace {
+
+// The options every command shares: the problem file, --json, --csv and --set.
+template <typename Arguments>
+CLI::App* AddCommand(CLI::App& app, const char* name, const char* description, Arguments& arguments,
+                     const char* csv_help, const char* set_example) {
+  CLI::App* command = app.add_subcommand(name, description);
+  command->add_option("file", arguments.problem_file, "Problem file (TOML)")->required();
+  command->add_flag("--json", arguments.json, "Print one JSON object instead of words");
+  command->add_option("--csv", arguments.csv_path, csv_help);
+  command
+      ->add_option("--set", arguments.overrides,
+                   std::string("Override a key of the file, e.g. --set ") + set_example)
+      ->take_all();
+  return command;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"boomerang: boomerang flight simulator and launch-condition optimizer"};
   app.require_subcommand(1);
@@ -16,27 +35,13 @@ int main(int argc, char** argv) {
 
   boomerang::cli::SimulateArguments simulate;
   CLI::App* simulate_command =
-      app.add_subcommand("simulate", "Fly the throw of a problem file and report the flight");
-  simulate_command->add_option("file", simulate.problem_file, "Problem file (TOML)")->required();
-  simulate_command->add_flag("--json", simulate.json, "Print one JSON object instead of words");
-  simulate_command->add_option("--csv", simulate.csv_path,
-                               "Write the trajectory as CSV to this path");
-  simulate_command
-      ->add_option("--set", simulate.overrides,
-                   "Override a key of the file, e.g. --set throw.speed=22")
-      ->take_all();
-
+      AddCommand(app, "simulate", "Fly the throw of a problem file and report the flight", simulate,
+                 "Write the trajectory as CSV to this path", "throw.speed=22");
   boomerang::cli::OptimizeArguments optimize;
-  CLI::App* optimize_command = app.add_subcommand(
-      "optimize", "Find how to throw so that the boomerang comes back to the catch point");
-  optimize_command->add_option("file", optimize.problem_file, "Problem file (TOML)")->required();
-  optimize_command->add_flag("--json", optimize.json, "Print one JSON object instead of words");
-  optimize_command->add_option("--csv", optimize.csv_path,
-                               "Write the best throw's trajectory as CSV to this path");
-  optimize_command
-      ->add_option("--set", optimize.overrides,
-                   "Override a key of the file, e.g. --set optimize.tolerance=0.001")
-      ->take_all();
+  CLI::App* optimize_command = AddCommand(
+      app, "optimize", "Find how to throw so that the boomerang comes back to the catch point",
+      optimize, "Write the best throw's trajectory as CSV to this path",
+      "optimize.tolerance=0.001");
   optimize_command->add_option("--seed", optimize.seed,
                                "Seed of the stochastic global algorithms (optimize.seed)");
   optimize_command->add_flag("--quiet", optimize.quiet, "No progress on stderr");
