@@ -3,7 +3,9 @@
 // flight ends with a reason within its step budget, and nothing non-finite comes out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
 
 #include "boomerang/simulation.h"
@@ -13,7 +15,12 @@
 namespace boomerang {
 namespace {
 
-constexpr int kThrows = 2000;
+// 2000 throws; BOOMERANG_PROPERTY_THROWS overrides it (the sanitizer pass of scripts/test uses
+// 300: under ASan and UBSan at -O1 a flight costs thirty times as much).
+int ThrowCount() {
+  const char* value = std::getenv("BOOMERANG_PROPERTY_THROWS");
+  return value != nullptr ? std::max(100, std::atoi(value)) : 2000;
+}
 
 Problem RandomProblem(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -50,6 +57,7 @@ Problem RandomProblem(std::mt19937_64& rng) {
 }
 
 TEST(Properties, EveryRandomFlightEndsWithAReasonAndFiniteFigures) {
+  const int kThrows = ThrowCount();
   std::mt19937_64 rng(2026);
   int landed = 0, timed_out = 0, budget = 0, other = 0;
   for (int n = 0; n < kThrows; ++n) {
