@@ -204,7 +204,11 @@ void ExpectJacobianMatchesCentralDifferences(const Problem& p, ReturnKind expect
   const ObjectiveEvaluation at_x = objective.Evaluate(x.data());
   ASSERT_EQ(at_x.return_kind, expected_kind);
   const int m = objective.num_residuals(), n = objective.num_free();
-  for (int i = 0; i < m; ++i) EXPECT_NEAR(residuals[i], at_x.residuals[i], 1e-12);
+  // The Jet run takes the double run's steps; only rounding differs (the SIMD summation order),
+  // accumulated over a few thousand steps: below 1e-12 relative.
+  for (int i = 0; i < m; ++i) {
+    EXPECT_NEAR(residuals[i], at_x.residuals[i], 1e-12 * (1.0 + std::abs(at_x.residuals[i])));
+  }
   ASSERT_GT(std::abs(residuals[4]), 0.0) << "the max_height hinge should be active";
   const double h = 1e-4;
   for (int k = 0; k < n; ++k) {

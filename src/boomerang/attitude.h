@@ -31,7 +31,7 @@ Matrix3<T> CrossMatrix(const Vector3<T>& x) {
 
 // R_bi = (eta^2 - eps^T eps) I3 + 2 eps eps^T - 2 eta [eps×]  (model.md [7]). For a unit Q this
 // is a rotation; the formula is homogeneous of degree 2, so for any Q it is |Q|^2 times the
-// rotation of Q / |Q| (the dynamics use that to avoid a square root).
+// rotation of Q / |Q|.
 template <typename T>
 Matrix3<T> RotationBodyFromInertial(const Quaternion4<T>& q) {
   // [7] written out entry by entry: the right-hand side calls this every evaluation, and the
