@@ -224,10 +224,10 @@ class FlightIntegrator {
     r.max_range = internal::HorizontalRange(xd);
     r.outbound_range = r.max_range;
     run_.outbound_range = HorizontalRangeT(x);
-    previous_xd_ = xd;
     for (int k = 0; k < kEventCount; ++k) {
       const auto kind = static_cast<internal::EventKind>(k);
       const double value = internal::EventValue(kind, xd, catch_point_);
+      previous_value_[k] = value;
       // A function that starts at zero (the distance rate when C is the release point) takes
       // the sign it is about to have: that of its slope, positive while moving away.
       double sign = value > 0.0 ? 1.0 : (value < 0.0 ? -1.0 : 0.0);
@@ -274,21 +274,20 @@ class FlightIntegrator {
   bool ProcessStep(double t0, double t1, const StateVector<double>& xd_new, const State& x_new,
                    const DenseOutput& dense) {
     FlightResult& result = run_.result;
-    bool crossed[kEventCount];
-    bool any_crossed = false;
+    // Each event function once per step, at the step's end; its value at the start was kept.
+    double value[kEventCount];
     double new_sign[kEventCount];
+    bool any_crossed = false;
     for (int k = 0; k < kEventCount; ++k) {
-      const double v1 =
-          internal::EventValue(static_cast<internal::EventKind>(k), xd_new, catch_point_);
-      new_sign[k] = v1 > 0.0 ? 1.0 : (v1 < 0.0 ? -1.0 : previous_sign_[k]);
-      crossed[k] = new_sign[k] != previous_sign_[k];
-      any_crossed = any_crossed || crossed[k];
+      value[k] = internal::EventValue(static_cast<internal::EventKind>(k), xd_new, catch_point_);
+      new_sign[k] = value[k] > 0.0 ? 1.0 : (value[k] < 0.0 ? -1.0 : previous_sign_[k]);
+      any_crossed = any_crossed || new_sign[k] != previous_sign_[k];
     }
     const bool sample_due = run_options_.record_samples && NextSampleTime() <= t1;
     if (!any_crossed && !sample_due) {
       UpdateMaxHeight(xd_new, x_new);
       UpdateRange(xd_new, x_new);
-      previous_xd_ = xd_new;
+      std::copy(value, value + kEventCount, previous_value_);
       return false;
     }
 
@@ -298,17 +297,17 @@ class FlightIntegrator {
     int count = 0;
     for (int k = 0; k < kEventCount; ++k) {
       const auto kind = static_cast<internal::EventKind>(k);
-      const double v1 = internal::EventValue(kind, xd_new, catch_point_);
-      const double sign1 = new_sign[k];
-      if (crossed[k]) {
-        const double v0 = internal::EventValue(kind, previous_xd_, catch_point_);
+      if (new_sign[k] != previous_sign_[k]) {
+        const double v0 = previous_value_[k];
         const auto g = [&](double t) { return internal::EventValue(kind, sd.At(t), catch_point_); };
         // The start value may be an exact zero carried over from the previous step's end.
         const double v0_signed = v0 == 0.0 ? previous_sign_[k] * 1e-300 : v0;
-        const double time = FindBracketedRoot(g, t0, t1, v0_signed, v1, 1e-13 * (t1 - t0) + 1e-15);
+        const double time =
+            FindBracketedRoot(g, t0, t1, v0_signed, value[k], 1e-13 * (t1 - t0) + 1e-15);
         events[count++] = {kind, time, previous_sign_[k]};
       }
-      previous_sign_[k] = sign1;
+      previous_sign_[k] = new_sign[k];
+      previous_value_[k] = value[k];
     }
     // At most four events: insertion sort by time (std::sort trips GCC 12's -Warray-bounds).
     for (int i = 1; i < count; ++i) {
@@ -371,7 +370,6 @@ class FlightIntegrator {
     }
     UpdateMaxHeight(xd_new, x_new);
     UpdateRange(xd_new, x_new);
-    previous_xd_ = xd_new;
     return false;
   }
 
@@ -517,7 +515,7 @@ class FlightIntegrator {
   SimulationOptions options_;
   FlightRunOptions run_options_;
   FlightRun<T> run_;
-  StateVector<double> previous_xd_;
+  double previous_value_[kEventCount] = {};  // the event functions at the last step's end
   double previous_sign_[kEventCount] = {};
   bool return_found_ = false;
   State event_state_;  // the state at the last located return or landing, corrected
