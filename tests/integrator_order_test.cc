@@ -4,6 +4,7 @@
 // must keep order 4 between the steps.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "boomerang/boomerang_dynamics.h"
@@ -71,17 +72,24 @@ class IntegratorOrder : public ::testing::Test {
   Problem problem_ = testing::PaperStandardProblem();
   BoomerangDynamics dynamics_{problem_.boomerang, problem_.aerodynamics, problem_.environment};
   State x0_ = InitialState(problem_.throw_parameters);
+
+  // The observed orders between n, 2n and 4n fixed steps over [0, kEndTime].
+  std::array<double, 2> ObservedOrders(int n, bool rk4) const {
+    const State reference = Reference(problem_, kEndTime);
+    double e[3];
+    for (int k = 0; k < 3; ++k) {
+      e[k] = (Integrate(dynamics_, x0_, n << k, rk4).end - reference).norm();
+    }
+    return {ObservedOrder(e[0], e[1]), ObservedOrder(e[1], e[2])};
+  }
 };
 
 // Error constants vary by O(h) between refinements, so the observed order is the nominal one to
 // within a few tenths once the steps resolve the spin (omega h <= 0.25 here).
 TEST_F(IntegratorOrder, RungeKutta4IsFourthOrder) {
-  const State reference = Reference(problem_, kEndTime);
-  const double e1 = (Integrate(dynamics_, x0_, 250, true).end - reference).norm();
-  const double e2 = (Integrate(dynamics_, x0_, 500, true).end - reference).norm();
-  const double e3 = (Integrate(dynamics_, x0_, 1000, true).end - reference).norm();
-  EXPECT_NEAR(ObservedOrder(e1, e2), 4.0, 0.3) << e1 << " " << e2;
-  EXPECT_NEAR(ObservedOrder(e2, e3), 4.0, 0.3) << e2 << " " << e3;
+  const std::array<double, 2> orders = ObservedOrders(250, true);
+  EXPECT_NEAR(orders[0], 4.0, 0.3);
+  EXPECT_NEAR(orders[1], 4.0, 0.3);
 }
 
 // The sixth-order error term grows with the spin (omega h), so the asymptotic regime needs
@@ -89,12 +97,9 @@ TEST_F(IntegratorOrder, RungeKutta4IsFourthOrder) {
 // where the point of flow reversal crosses a tip; those few steps stay below the fifth-order
 // error at these step sizes.)
 TEST_F(IntegratorOrder, DormandPrinceIsFifthOrder) {
-  const State reference = Reference(problem_, kEndTime);
-  const double e1 = (Integrate(dynamics_, x0_, 1000, false).end - reference).norm();
-  const double e2 = (Integrate(dynamics_, x0_, 2000, false).end - reference).norm();
-  const double e3 = (Integrate(dynamics_, x0_, 4000, false).end - reference).norm();
-  EXPECT_NEAR(ObservedOrder(e1, e2), 5.0, 0.3) << e1 << " " << e2;
-  EXPECT_NEAR(ObservedOrder(e2, e3), 5.0, 0.3) << e2 << " " << e3;
+  const std::array<double, 2> orders = ObservedOrders(1000, false);
+  EXPECT_NEAR(orders[0], 5.0, 0.3);
+  EXPECT_NEAR(orders[1], 5.0, 0.3);
 }
 
 // Between the steps: the continuous extensions (Hermite for RK4, Shampine's for DP5) are of order
@@ -114,9 +119,10 @@ TEST_F(IntegratorOrder, DenseOutputIsFourthOrderBetweenSteps) {
   }
 }
 
-// The two integrators reach the same flight. RK4's own error at step h is estimated by
-// Richardson from h and h/2 (|x_h - x_{h/2}| * 16/15); the agreement with dopri5 at 1e-12 must
-// be within that estimate plus dopri5's own error.
+// The two integrators reach the same flight. RK4's error at h/2 is estimated by Richardson from
+// h and h/2, |q_h - q_{h/2}| / (2^4 - 1), for each quantity q; the observed order is 4 +- 0.3
+// (above), which makes that estimate good to a factor 1.3, so twice it bounds RK4's error. dopri5
+// at tolerance 1e-12 adds at most tolerance (1 + |q|) per step.
 TEST_F(IntegratorOrder, Rk4WithSmallStepAgreesWithTightDopri5OnTheStandardFlight) {
   Problem rk4 = problem_;
   rk4.simulation.integrator = IntegratorType::kRk4;
@@ -128,11 +134,19 @@ TEST_F(IntegratorOrder, Rk4WithSmallStepAgreesWithTightDopri5OnTheStandardFlight
   const FlightResult a = Simulate(rk4), b = Simulate(rk4_half), c = Simulate(dopri);
   ASSERT_EQ(a.end_reason, FlightEndReason::kLanded);
   ASSERT_EQ(c.end_reason, FlightEndReason::kLanded);
-  const double richardson = (*b.landing_point - *a.landing_point).norm() / 15.0;
-  EXPECT_LT(richardson, 1e-4) << "RK4 at 1e-4 s should be converged to 0.1 mm";
-  EXPECT_NEAR((*b.landing_point - *c.landing_point).norm(), 0.0, 4.0 * richardson + 1e-6);
-  EXPECT_NEAR(b.flight_time, c.flight_time, 1e-5);
-  EXPECT_NEAR(b.max_height, c.max_height, 1e-5);
+  const auto expect_agreement = [&](double coarse, double fine, double dopri5, const char* what) {
+    const double rk4_error = 2.0 * std::abs(coarse - fine) / 15.0;
+    const double dopri5_error = static_cast<double>(c.steps) * 1e-12 * (1.0 + std::abs(dopri5));
+    EXPECT_NEAR(fine, dopri5, rk4_error + dopri5_error) << what;
+  };
+  for (int i = 0; i < 2; ++i) {
+    expect_agreement((*a.landing_point)(i), (*b.landing_point)(i), (*c.landing_point)(i),
+                     "landing point");
+  }
+  expect_agreement(a.flight_time, b.flight_time, c.flight_time, "flight time");
+  expect_agreement(a.max_height, b.max_height, c.max_height, "max height");
+  // And the step is small enough to mean something: RK4 at 1e-4 s converged to 0.1 mm.
+  EXPECT_LT((*b.landing_point - *a.landing_point).norm() / 15.0, 1e-4);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "boomerang/boomerang_dynamics.h"
@@ -261,6 +262,15 @@ class FlightIntegrator {
     return ScalarPart(r2) > 0.0 ? T(sqrt(r2)) : T(0);
   }
 
+  const DenseSegment<double, kStateSize>& ScalarSegment(const Segment& segment) {
+    if constexpr (std::is_same_v<T, double>) {
+      return segment;
+    } else {
+      scalar_segment_ = internal::ScalarParts<T>(segment);
+      return scalar_segment_;
+    }
+  }
+
   struct PendingEvent {
     internal::EventKind kind;
     double time;
@@ -292,7 +302,8 @@ class FlightIntegrator {
     }
 
     const Segment& segment = dense();
-    const DenseSegment<double, kStateSize> sd = internal::ScalarParts<T>(segment);
+    // The double interpolant for root finding: the segment itself when T is double.
+    const DenseSegment<double, kStateSize>& sd = ScalarSegment(segment);
     PendingEvent events[kEventCount];
     int count = 0;
     for (int k = 0; k < kEventCount; ++k) {
@@ -321,13 +332,18 @@ class FlightIntegrator {
     FlightEndReason reason = FlightEndReason::kReachedMaxTime;
     for (int i = 0; i < count && !ended; ++i) {
       const PendingEvent& e = events[i];
-      const StateVector<double> xe = sd.At(e.time);
       switch (e.kind) {
         case internal::EventKind::kApex:
-          if (e.sign_before > 0.0) UpdateMaxHeight(xe, segment.At(e.time));
+          if (e.sign_before > 0.0) {
+            const State xt = segment.At(e.time);
+            UpdateMaxHeight(internal::ScalarParts<T>(xt), xt);
+          }
           break;
         case internal::EventKind::kRangePeak:
-          if (e.sign_before > 0.0) UpdateRange(xe, segment.At(e.time));
+          if (e.sign_before > 0.0) {
+            const State xt = segment.At(e.time);
+            UpdateRange(internal::ScalarParts<T>(xt), xt);
+          }
           break;
         case internal::EventKind::kDistanceRate:
           if (e.sign_before > 0.0) {
@@ -346,13 +362,8 @@ class FlightIntegrator {
             ended = true;
             end_time = e.time;
             reason = FlightEndReason::kLanded;
-            result.landing_point = xe.segment<3>(0);
-            if (!return_found_) {
-              SetReturnPoint(ReturnKind::kLandedFirst, e.time, sd, segment);
-            } else {
-              event_state_ = segment.At(e.time);  // after the return: no derivative needed
-              event_time_ = e.time;
-            }
+            result.landing_point = sd.At(e.time).template segment<3>(0);
+            if (!return_found_) SetReturnPoint(ReturnKind::kLandedFirst, e.time, sd, segment);
           }
           break;
       }
@@ -360,9 +371,9 @@ class FlightIntegrator {
 
     RecordSamples(sd, end_time, ended);
     if (ended) {
-      const StateVector<double> xe = sd.At(end_time);
       // A landing or a stop at the return ends at a moving event time: use the corrected state.
       const State x_end = event_time_ == end_time ? event_state_ : segment.At(end_time);
+      const StateVector<double> xe = internal::ScalarParts<T>(x_end);
       UpdateMaxHeight(xe, x_end);
       UpdateRange(xe, x_end);
       FinishAt(end_time, x_end, xe, reason);
@@ -394,7 +405,7 @@ class FlightIntegrator {
   void SetReturnPoint(ReturnKind kind, double te, const DenseSegment<double, kStateSize>& sd,
                       const Segment& segment) {
     const State xt = segment.At(te);
-    const StateVector<double> xd = sd.At(te);
+    const StateVector<double> xd = internal::ScalarParts<T>(xt);
     const StateVector<double> slope = sd.SlopeAt(te);
     const Eigen::Vector3d p = xd.segment<3>(0), v = xd.segment<3>(3), a = slope.segment<3>(3);
     T delta(0);
@@ -520,6 +531,7 @@ class FlightIntegrator {
   bool return_found_ = false;
   State event_state_;  // the state at the last located return or landing, corrected
   double event_time_ = -1.0;
+  DenseSegment<double, kStateSize> scalar_segment_;  // scratch for T != double
   long next_sample_ = 1;  // index k of the next output time k * output_interval
 };
 

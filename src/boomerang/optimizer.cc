@@ -186,8 +186,9 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
       // The budget shared out exactly: the first max_evaluations % starts starts get one more.
       const long budget =
           options.max_evaluations / starts + (k < options.max_evaluations % starts ? 1 : 0);
-      ThrowObjective objective = global_objective;  // each thread its own (it caches a flight)
-      std::vector<double> lower = objective.lower_bounds(), upper = objective.upper_bounds();
+      // ThrowObjective keeps no state between calls: the threads share it.
+      std::vector<double> lower = global_objective.lower_bounds();
+      std::vector<double> upper = global_objective.upper_bounds();
       if (options.global_algorithm == GlobalAlgorithm::kDirectL && starts > 1) {
         const double width = (upper[0] - lower[0]) / starts;
         const double lo = lower[0];
@@ -198,9 +199,9 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
         const long total = ++global_evaluations;
         return reporter.Report("global", total, best_miss);
       };
-      global[k] =
-          internal::RunGlobalSearch(objective, options, lower, upper, start, budget, time_left(),
-                                    options.seed + static_cast<unsigned>(k), on_evaluation);
+      global[k] = internal::RunGlobalSearch(global_objective, options, lower, upper, start, budget,
+                                            time_left(), options.seed + static_cast<unsigned>(k),
+                                            on_evaluation);
     });
   } else {
     global.assign(1, internal::GlobalSearchResult{});
@@ -238,16 +239,15 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   RunParallel(static_cast<int>(global.size()), options.num_threads, [&](int k) {
     Candidate& c = candidates[k];
     c.free_values = global[k].best;
-    ThrowObjective objective = final_objective;
     if (options.local == LocalStage::kCeres && !reporter.stopped() && time_left() > 0.0) {
       const auto on_iteration = [&](double miss) {
         return reporter.Report("local", ++local_iterations, miss);
       };
-      c.polish = internal::RunLocalPolish(objective, c.free_values, options.max_local_iterations,
-                                          time_left(), on_iteration);
+      c.polish = internal::RunLocalPolish(final_objective, c.free_values,
+                                          options.max_local_iterations, time_left(), on_iteration);
       c.free_values = c.polish.best;
     }
-    c.evaluation = objective.Evaluate(c.free_values.data());
+    c.evaluation = final_objective.Evaluate(c.free_values.data());
     c.meets_everything = !c.evaluation.failed && c.evaluation.miss_distance <= options.tolerance &&
                          DescribeConstraintViolations(problem.optimization, c.evaluation,
                                                       kConstraintSlack * options.tolerance)

@@ -15,7 +15,7 @@ int OptimizationSpec::FreeParameterCount() const {
 }
 
 Eigen::Vector3d Problem::CatchPoint() const {
-  return objective.catch_point.value_or(Eigen::Vector3d(0.0, 0.0, throw_parameters.release_height));
+  return CatchPointFor(objective, throw_parameters.release_height);
 }
 
 }  // namespace boomerang

@@ -97,6 +97,15 @@ struct Objective {
   double catch_speed_weight = 0.0;
 };
 
+// The catch point for a throw released at release_height: the objective's, or by default the
+// release point (0, 0, h0), which moves with a free release height. Templated so that the
+// optimizer differentiates through it.
+template <typename T>
+Eigen::Matrix<T, 3, 1> CatchPointFor(const Objective& objective, const T& release_height) {
+  if (objective.catch_point) return objective.catch_point->cast<T>();
+  return Eigen::Matrix<T, 3, 1>(T(0), T(0), release_height);
+}
+
 // A closed interval of one free throw parameter, in SI units and radians.
 struct ParameterBounds {
   double lower = 0.0;

@@ -74,11 +74,8 @@ class ThrowObjective {
     run_options.record_samples = false;
     run_options.stop_at_return = true;
     run_options.deadline = deadline_;
-    // The catch point follows a free release height when it defaults to the release point.
-    const Vector3<T> catch_point =
-        problem_.objective.catch_point
-            ? Vector3<T>(problem_.objective.catch_point->cast<T>())
-            : Vector3<T>(T(0), T(0), full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
+    const Vector3<T> catch_point = CatchPointFor<T>(
+        problem_.objective, full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
     FlightIntegrator<T> integrator(dynamics_, catch_point, simulation_, run_options);
     const FlightRun<T> run = integrator.Run(x0);
     if (flight != nullptr) *flight = run.result;
