@@ -1,13 +1,17 @@
 # The library: physics, integrators, simulation, problem files. Public headers live beside their
 # sources in boomerang/ and are included as "boomerang/<name>.h".
 add_library(boomerang
+  boomerang/airfoil_polar.cc
+  boomerang/blade_element_aerodynamics.cc
   boomerang/boomerang_dynamics.cc
   boomerang/flight_result.cc
+  boomerang/gauss_legendre.cc
   boomerang/global_search.cc
   boomerang/local_polish.cc
   boomerang/optimization_summary.cc
   boomerang/optimizer.cc
   boomerang/optimizer_options.cc
+  boomerang/planform.cc
   boomerang/problem.cc
   boomerang/problem_file.cc
   boomerang/simulation.cc

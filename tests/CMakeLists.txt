@@ -4,7 +4,9 @@ include(GoogleTest)
 # One test binary keeps link time low; each file holds one concept's tests.
 add_executable(boomerang_tests
   atomic_file_test.cc
+  airfoil_polar_test.cc
   attitude_test.cc
+  blade_element_test.cc
   boomerang_dynamics_test.cc
   cli_test.cc
   flight_integrator_test.cc
@@ -13,6 +15,7 @@ add_executable(boomerang_tests
   optimizer_test.cc
   paper_aerodynamics_test.cc
   paper_reproduction_test.cc
+  planform_test.cc
   property_test.cc
   problem_file_test.cc
   throw_state_test.cc

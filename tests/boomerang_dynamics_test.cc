@@ -53,7 +53,7 @@ TEST(BoomerangDynamics, IntermediateAxisTumblesAndMajorAxisIsStable) {
   p.simulation.max_time = 20.0;
   p.simulation.tolerance = 1e-11;
   const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(dynamics.geometry().inertia_body());
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(dynamics.inertia_body());
   const Eigen::Vector3d minor = eigen.eigenvectors().col(0);
   const Eigen::Vector3d intermediate = eigen.eigenvectors().col(1);
   const Eigen::Vector3d major = eigen.eigenvectors().col(2);

@@ -44,7 +44,7 @@ Quadrature IntegrateSpan(const TwoWingGeometry& g, double rho, double c_lift, do
 }
 
 TEST(PaperAerodynamics, ClosedFormsEqualQuadratureOfTheSpanIntegrals) {
-  const TwoWingGeometry g{TwoWingShape{}};
+  const TwoWingGeometry g{BoomerangShape{}};
   AerodynamicsConfig config;
   config.lift_coefficient = 0.45;
   config.drag_coefficient = 0.12;
@@ -80,7 +80,7 @@ TEST(PaperAerodynamics, SignedSquareIntegralIsContinuousAcrossTheSplit) {
 }
 
 TEST(PaperAerodynamics, HessLiftCurveFollowsTheAngleOfAttack) {
-  const TwoWingGeometry g{TwoWingShape{}};
+  const TwoWingGeometry g{BoomerangShape{}};
   AerodynamicsConfig config;
   config.lift_coefficient = 0.3;
   config.lift_curve = LiftCurve::kHess;

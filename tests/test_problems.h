@@ -39,6 +39,27 @@ inline Problem TorqueFreeProblem() {
   return p;
 }
 
+// The Azuma-type two-blade boomerang of issue 4 (blade 0.30 m, chord 0.0488 m, 130 g, folded at
+// 120 deg), blade elements with a Hess polar (C_L0 0.35, slope 5.9 per rad), thrown the sport way.
+inline Problem AzumaVShapeProblem() {
+  Problem p;
+  p.name = "azuma_v_shape";
+  p.boomerang.planform = PlanformKind::kVShape;
+  p.boomerang.arm_length = 0.30;
+  p.boomerang.arm_width = 0.0488;
+  p.boomerang.fold_angle = DegreesToRadians(120.0);
+  p.boomerang.mass = 0.130;
+  p.aerodynamics.model = AerodynamicModel::kBladeElement;
+  p.aerodynamics.polar.lift_at_zero = 0.35;
+  p.aerodynamics.polar.lift_slope = 5.9;
+  p.throw_parameters.speed = 25.0;
+  p.throw_parameters.spin_rate = RevPerSecondToRadPerSecond(10.0);
+  p.throw_parameters.layover = DegreesToRadians(15.0);
+  p.throw_parameters.elevation = DegreesToRadians(5.0);
+  p.throw_parameters.release_height = 1.5;
+  return p;
+}
+
 // A problem shipped in problems/, read as the CLI reads it (for the tests whose subject is a
 // shipped file: the README's default problem, the paper's Figure 9).
 inline Problem LoadShippedProblem(const std::string& file_name,

@@ -10,8 +10,8 @@
 namespace boomerang {
 namespace {
 
-TwoWingShape PaperShape() {
-  TwoWingShape s;
+BoomerangShape PaperShape() {
+  BoomerangShape s;
   s.arm_length = 0.40;
   s.arm_width = 0.05;
   s.thickness = 0.004;
@@ -45,7 +45,7 @@ TEST(TwoWingGeometry, MatchesTheCheckFiguresOfModelSection3) {
 TEST(TwoWingGeometry, FlatPlateIdentitiesHoldForAnyValidShape) {
   for (double arm : {0.1, 0.3, 0.55, 1.2}) {
     for (double chord_fraction : {0.05, 0.2, 0.5}) {
-      TwoWingShape s = PaperShape();
+      BoomerangShape s = PaperShape();
       s.arm_length = arm;
       s.arm_width = chord_fraction * arm;
       s.thickness = 0.1 * s.arm_width;
@@ -95,7 +95,7 @@ TEST(TwoWingGeometry, AgreesWithAnIndependentQuadrature) {
 
 TEST(TwoWingGeometry, RejectsShapesThatAreNotBoomerangs) {
   std::string error;
-  TwoWingShape s = PaperShape();
+  BoomerangShape s = PaperShape();
   s.arm_width = s.arm_length;
   EXPECT_FALSE(TwoWingGeometry::IsValid(s, &error));
   EXPECT_NE(error.find("arm_width"), std::string::npos);

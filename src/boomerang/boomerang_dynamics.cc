@@ -1,11 +1,75 @@
 #include "boomerang/boomerang_dynamics.h"
 
+#include <Eigen/LU>  // inverse
+#include <stdexcept>
+
+#include "boomerang/two_wing_geometry.h"
+
 namespace boomerang {
+
+bool BoomerangDynamics::IsValid(const BoomerangShape& shape, const AerodynamicsConfig& a,
+                                std::string* error) {
+  auto fail = [&](const std::string& why) {
+    if (error != nullptr) *error = why;
+    return false;
+  };
+  if (!Planform::IsValid(shape, error)) return false;
+  if (a.model == AerodynamicModel::kPaper) {
+    if (shape.planform != PlanformKind::kTwoWing) {
+      return fail(
+          "the paper model describes the two-wing boomerang only; use model = \"blade_element\" "
+          "or \"averaged\" for other planforms");
+    }
+    if (shape.handedness != Handedness::kRight) {
+      return fail(
+          "the paper model is written for a right-handed boomerang; use model = "
+          "\"blade_element\" or \"averaged\" for a left-handed one");
+    }
+    if (!std::isfinite(a.lift_coefficient) || !std::isfinite(a.drag_coefficient)) {
+      return fail("aerodynamic coefficients must be finite");
+    }
+    return true;
+  }
+  if (!boomerang::IsValid(a.polar, error)) return false;
+  if (a.stations_per_arm < 1 || a.stations_per_arm > 256) {
+    return fail("stations_per_arm must be in [1, 256]");
+  }
+  if (a.averaged_phases < 1 || a.averaged_phases > 256) {
+    return fail("averaged_phases must be in [1, 256]");
+  }
+  if (!(a.load_line_chord_fraction >= 0.0 && a.load_line_chord_fraction <= 1.0)) {
+    return fail("load_line_chord_fraction must be in [0, 1]");
+  }
+  return true;
+}
+
+BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
+                                     const AerodynamicsConfig& aerodynamics,
+                                     const Environment& environment)
+    : model_(aerodynamics.model),
+      planform_(shape),
+      environment_(environment),
+      gravity_inertial_(0.0, 0.0, -environment.gravity),
+      inverse_mass_(1.0 / planform_.mass()),
+      inertia_(planform_.inertia_body()),
+      inverse_inertia_(inertia_.inverse()) {
+  std::string error;
+  if (!IsValid(shape, aerodynamics, &error)) {
+    throw std::invalid_argument("BoomerangDynamics: " + error);
+  }
+  if (model_ == AerodynamicModel::kPaper) {
+    paper_.emplace(TwoWingGeometry(shape), aerodynamics, environment.air_density);
+  } else {
+    blade_.emplace(planform_.strips(), AirfoilPolar(aerodynamics.polar), environment.air_density,
+                   aerodynamics.stations_per_arm, aerodynamics.load_line_chord_fraction,
+                   model_ == AerodynamicModel::kAveraged ? aerodynamics.averaged_phases : 1);
+  }
+}
 
 double BoomerangDynamics::KineticEnergy(const StateVector<double>& x) const {
   const Eigen::Vector3d v = VelocityInertial(x);
   const Eigen::Vector3d w = OmegaBody(x);
-  return 0.5 * geometry_.mass() * v.squaredNorm() + 0.5 * w.dot(inertia_ * w);
+  return 0.5 * mass() * v.squaredNorm() + 0.5 * w.dot(inertia_ * w);
 }
 
 Eigen::Vector3d BoomerangDynamics::AngularMomentumInertial(const StateVector<double>& x) const {

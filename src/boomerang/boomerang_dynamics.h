@@ -1,35 +1,62 @@
 // The equations of motion (model.md §2): Newton's law for G in the inertial frame, Euler's
-// equations in the body frame, quaternion kinematics. One templated right-hand side serves
-// double (simulation, global search) and ceres::Jet (exact Jacobians for the local stage).
+// equations in the body frame, quaternion kinematics, with the aerodynamics of the chosen model.
+// One templated right-hand side serves double (simulation, global search) and ceres::Jet (exact
+// Jacobians for the local stage).
+//
+// The averaged model integrates a different frame: the quaternion is the attitude of the
+// non-spinning "disc" frame (z the boomerang's normal, x and y not turning with the spin), the
+// loads are the blade-element loads averaged over one revolution, and the disc's normal
+// precesses as a gyroscope, d(I_zz r z)/dt = torque (docs/physics.md §10). omega_1 and omega_2
+// of its state stay zero: the precession rate follows from the torque and is not a state.
 #ifndef BOOMERANG_BOOMERANG_DYNAMICS_H_
 #define BOOMERANG_BOOMERANG_DYNAMICS_H_
 
 #include <Eigen/Core>
+#include <optional>
+#include <string>
 
 #include "boomerang/attitude.h"
+#include "boomerang/blade_element_aerodynamics.h"
 #include "boomerang/paper_aerodynamics.h"
+#include "boomerang/planform.h"
 #include "boomerang/problem.h"
 #include "boomerang/state.h"
-#include "boomerang/two_wing_geometry.h"
 
 namespace boomerang {
 
 class BoomerangDynamics {
  public:
-  // Precondition: the shape is valid (TwoWingGeometry's constructor throws otherwise).
-  BoomerangDynamics(const TwoWingShape& shape, const AerodynamicsConfig& aerodynamics,
-                    const Environment& environment)
-      : geometry_(shape),
-        aerodynamics_(geometry_, aerodynamics, environment.air_density),
-        gravity_inertial_(0.0, 0.0, -environment.gravity),
-        wind_inertial_(environment.WindVelocityInertial()),
-        inverse_mass_(1.0 / geometry_.mass()),
-        inertia_(geometry_.inertia_body()),
-        inverse_inertia_(geometry_.inverse_inertia_body()) {}
+  // Precondition: IsValid(shape, aerodynamics, &error); throws std::invalid_argument otherwise.
+  BoomerangDynamics(const BoomerangShape& shape, const AerodynamicsConfig& aerodynamics,
+                    const Environment& environment);
 
-  const TwoWingGeometry& geometry() const { return geometry_; }
-  const PaperAerodynamics& aerodynamics() const { return aerodynamics_; }
-  const Eigen::Vector3d& wind_inertial() const { return wind_inertial_; }
+  // Why this boomerang cannot fly with this model: an invalid shape or polar, the paper model
+  // with another planform or a left-handed boomerang.
+  static bool IsValid(const BoomerangShape& shape, const AerodynamicsConfig& aerodynamics,
+                      std::string* error);
+
+  AerodynamicModel model() const { return model_; }
+  const Planform& planform() const { return planform_; }
+  double mass() const { return planform_.mass(); }
+  const Eigen::Matrix3d& inertia_body() const { return inertia_; }
+  const Environment& environment() const { return environment_; }
+  // The blade elements (blade_element and averaged models; null for the paper model).
+  const BladeElementAerodynamics* blade_elements() const {
+    return blade_ ? &*blade_ : nullptr;
+  }
+
+  // The air's velocity at height z, inertial frame [m/s].
+  template <typename T>
+  Vector3<T> WindAt(const T& z) const {
+    return environment_.WindVelocityAt<T>(z);
+  }
+
+  // The loads at a state, body frame (for the averaged model: disc frame, averaged).
+  template <typename T>
+  AerodynamicLoads<T> Loads(const StateVector<T>& x) const {
+    const Matrix3<T> r_bi = RotationBodyFromInertial<T>(AttitudeQuaternion(x));
+    return LoadsGivenRotation<T>(x, r_bi);
+  }
 
   // dx/dt at state x. Time does not appear: the air is steady.
   template <typename T>
@@ -44,10 +71,12 @@ class BoomerangDynamics {
     const Matrix3<T> r_bi = RotationBodyFromInertial<T>(q);
     const Vector3<T> v_inertial = VelocityInertial(x);
     const Vector3<T> omega_body = OmegaBody(x);
-    const Vector3<T> v_air_body = r_bi * (v_inertial - wind_inertial_.cast<T>());
-    const AerodynamicLoads<T> loads = aerodynamics_.Loads<T>(v_air_body, omega_body);
-
     PositionInertial(*dxdt) = v_inertial;
+    if (model_ == AerodynamicModel::kAveraged) {
+      AveragedRates<T>(x, r_bi, dxdt);
+      return;
+    }
+    const AerodynamicLoads<T> loads = LoadsGivenRotation<T>(x, r_bi);
     VelocityInertial(*dxdt) =
         r_bi.transpose() * (loads.force_body * T(inverse_mass_)) + gravity_inertial_.cast<T>();
     AttitudeQuaternion(*dxdt) = QuaternionRate<T>(q, omega_body);
@@ -61,11 +90,80 @@ class BoomerangDynamics {
   double KineticEnergy(const StateVector<double>& x) const;
   Eigen::Vector3d AngularMomentumInertial(const StateVector<double>& x) const;
 
+  // Below this spin rate [rad/s] (1 rev/s) the averaged model's gyroscope has lost its meaning;
+  // the precession rate is computed with this spin instead of dividing by a vanishing one.
+  static constexpr double kMinAveragedSpin = 6.283185307179586;
+  // The secant step in the precession rate for the averaged model's load derivatives [rad/s].
+  static constexpr double kPrecessionProbe = 1.0;
+
  private:
-  TwoWingGeometry geometry_;
-  PaperAerodynamics aerodynamics_;
+  // The averaged model's rates (docs/physics.md §10). The disc precesses as a gyroscope,
+  // I_zz r (q, -p) = (M_x, M_y), and the torque itself depends on the precession rate (p, q):
+  // the arms sweep up and down through the air as the disc turns, which damps the precession and
+  // makes the boomerang lie down. The loads are linear enough in (p, q) over the few rad/s of a
+  // flight that a secant over kPrecessionProbe rad/s gives their derivatives; the 2 x 2 linear
+  // system then gives the consistent (p, q).
+  template <typename T>
+  void AveragedRates(const StateVector<T>& x, const Matrix3<T>& r_bi, StateVector<T>* dxdt) const {
+    const Vector3<T> wind = environment_.WindVelocityAt<T>(PositionInertial(x)(2));
+    const Vector3<T> v_air_disc = r_bi * (VelocityInertial(x) - wind);
+    const T& spin = OmegaBody(x)(2);
+    const T probe(kPrecessionProbe);
+    const AerodynamicLoads<T> at_rest = blade_->Loads<T>(v_air_disc, Vector3<T>(T(0), T(0), spin));
+    const AerodynamicLoads<T> with_p = blade_->Loads<T>(v_air_disc, Vector3<T>(probe, T(0), spin));
+    const AerodynamicLoads<T> with_q = blade_->Loads<T>(v_air_disc, Vector3<T>(T(0), probe, spin));
+    const Vector3<T> force_p = (with_p.force_body - at_rest.force_body) / probe;
+    const Vector3<T> force_q = (with_q.force_body - at_rest.force_body) / probe;
+    const Vector3<T> torque_p = (with_p.torque_body - at_rest.torque_body) / probe;
+    const Vector3<T> torque_q = (with_q.torque_body - at_rest.torque_body) / probe;
+
+    const double s = ScalarPart(spin);
+    const T limited = std::abs(s) >= kMinAveragedSpin ? spin
+                                                      : T(s >= 0.0 ? kMinAveragedSpin
+                                                                   : -kMinAveragedSpin);
+    // The spin angular momentum I_zz r. Exact for a rotor whose in-plane moments are equal
+    // (tri_blade, cross); a two-blade boomerang with I_1 != I_2 also wobbles at twice the spin,
+    // which an average over the spin cannot represent (docs/physics.md §10, validation.md).
+    const T h = T(inertia_(2, 2)) * limited;
+    // h p = -M_y(p, q), h q = M_x(p, q) with M = M0 + M_p p + M_q q.
+    const T a11 = h + torque_p(1), a12 = torque_q(1), b1 = -at_rest.torque_body(1);
+    const T a21 = -torque_p(0), a22 = h - torque_q(0), b2 = at_rest.torque_body(0);
+    const T inverse_determinant = T(1) / (a11 * a22 - a12 * a21);
+    const T p = (b1 * a22 - a12 * b2) * inverse_determinant;
+    const T q = (a11 * b2 - a21 * b1) * inverse_determinant;
+    const Vector3<T> force = at_rest.force_body + force_p * p + force_q * q;
+    const Vector3<T> torque = at_rest.torque_body + torque_p * p + torque_q * q;
+
+    VelocityInertial(*dxdt) =
+        r_bi.transpose() * (force * T(inverse_mass_)) + gravity_inertial_.cast<T>();
+    AttitudeQuaternion(*dxdt) =
+        QuaternionRate<T>(AttitudeQuaternion(x), Vector3<T>(p, q, T(0)));
+    OmegaBody(*dxdt) = Vector3<T>(T(0), T(0), torque(2) * T(1.0 / inertia_(2, 2)));
+  }
+
+  template <typename T>
+  AerodynamicLoads<T> LoadsGivenRotation(const StateVector<T>& x, const Matrix3<T>& r_bi) const {
+    const Vector3<T> wind = environment_.WindVelocityAt<T>(PositionInertial(x)(2));
+    const Vector3<T> v_air_body = r_bi * (VelocityInertial(x) - wind);
+    const Vector3<T> omega_body = OmegaBody(x);
+    switch (model_) {
+      case AerodynamicModel::kPaper:
+        return paper_->Loads<T>(v_air_body, omega_body);
+      case AerodynamicModel::kBladeElement:
+        return blade_->Loads<T>(v_air_body, omega_body);
+      case AerodynamicModel::kAveraged:
+        // The disc frame does not spin; the arms sweep past at omega_3 alone.
+        return blade_->Loads<T>(v_air_body, Vector3<T>(T(0), T(0), omega_body(2)));
+    }
+    return {Vector3<T>::Zero(), Vector3<T>::Zero()};
+  }
+
+  AerodynamicModel model_;
+  Planform planform_;
+  Environment environment_;
+  std::optional<PaperAerodynamics> paper_;
+  std::optional<BladeElementAerodynamics> blade_;
   Eigen::Vector3d gravity_inertial_;
-  Eigen::Vector3d wind_inertial_;
   double inverse_mass_;
   Eigen::Matrix3d inertia_;
   Eigen::Matrix3d inverse_inertia_;

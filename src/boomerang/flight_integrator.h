@@ -442,7 +442,7 @@ class FlightIntegrator {
     rp.miss_vector = rp.position - catch_point_;
     rp.miss_distance = rp.miss_vector.norm();
     rp.ground_speed = xd.segment<3>(3).norm();
-    rp.airspeed = (xd.segment<3>(3) - dynamics_.wind_inertial()).norm();
+    rp.airspeed = (xd.segment<3>(3) - dynamics_.WindAt(xd(2))).norm();
   }
 
   // The next output time. Sample k sits at k * dt exactly (no accumulated rounding), and the

@@ -6,19 +6,13 @@
 
 #include <cmath>
 
+#include "boomerang/aerodynamic_loads.h"
 #include "boomerang/attitude.h"
 #include "boomerang/problem.h"
 #include "boomerang/scalar.h"
 #include "boomerang/two_wing_geometry.h"
 
 namespace boomerang {
-
-// Loads in the body frame, about G.
-template <typename T>
-struct AerodynamicLoads {
-  Vector3<T> force_body;
-  Vector3<T> torque_body;
-};
 
 // ∫_0^L (a + s x) |a + s x| dx in closed form. Where a + s x changes sign inside (0, L) the
 // integral is split at the root, so the result is exact and continuous (u|u| is C^1), and no

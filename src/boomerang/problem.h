@@ -9,41 +9,145 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
+#include <cmath>
 
 #include "boomerang/optimizer_options.h"
+#include "boomerang/units.h"
 
 namespace boomerang {
 
-// The paper's two-wing boomerang (model.md §3): two arms at right angles joined by a square elbow.
-struct TwoWingShape {
-  double arm_length = 0.40;     // L [m], inner corner to tip.
-  double arm_width = 0.05;      // l [m], the chord.
-  double thickness = 0.004;     // e [m]; only the drag reference area l*e uses it.
-  double areal_density = 2.56;  // sigma [kg/m^2].
+// One straight arm of a planform (shape = "arms"), in the planform's own plane coordinates: the
+// arm's mid-chord line starts at root and runs along direction for length; the chord tapers
+// linearly from root_chord to tip_chord. Coning tilts the arm's tip out of the plane towards the
+// upper face; pitch turns its chord about the span line, leading edge up (model.md §6).
+struct ArmSpec {
+  Eigen::Vector2d root = Eigen::Vector2d::Zero();  // [m], planform coordinates.
+  double direction = 0.0;                          // [rad] from planform x towards y.
+  double length = 0.30;                            // [m]
+  double root_chord = 0.05;                        // [m]
+  double tip_chord = 0.05;                         // [m]
+  double coning = 0.0;                             // [rad]
+  double pitch = 0.0;                              // [rad]
 };
 
-enum class AerodynamicModel { kPaper };
+enum class PlanformKind {
+  kTwoWing,   // The paper's: two arms at right angles joined by a square elbow (model.md §3).
+  kVShape,    // Two arms from an elbow at fold_angle, mitred along the bisector.
+  kTriBlade,  // Three arms from the centre at 120 degrees, mitred.
+  kCross,     // Four arms from the centre at 90 degrees, mitred.
+  kArms,      // Any list of straight arms (ArmSpec); overlaps are the user's to avoid.
+};
+
+// A right-handed boomerang spins anticlockwise seen from its upper face and is thrown with the
+// right hand; a left-handed one is its mirror image (planform y -> -y), spins the other way and is
+// thrown with the left hand (model.md §6, docs/physics.md).
+enum class Handedness { kRight, kLeft };
+
+// The boomerang's shape and mass. The two-wing fields are the paper's (model.md §3); the other
+// planforms reuse arm_length (elbow or centre to tip) and arm_width (the root chord).
+struct BoomerangShape {
+  PlanformKind planform = PlanformKind::kTwoWing;
+  double arm_length = 0.40;     // L [m]: two_wing inner corner to tip; others elbow/centre to tip.
+  double arm_width = 0.05;      // l [m], the chord (at the root when tapered).
+  double thickness = 0.004;     // e [m]; only the paper model's drag reference area l*e uses it.
+  double areal_density = 2.56;  // sigma [kg/m^2], uniform over the planform.
+  std::optional<double> tip_chord;  // [m] built-in planforms other than two_wing; default l.
+  double fold_angle = DegreesToRadians(120.0);  // [rad] between the v_shape's arms.
+  double coning = 0.0;     // [rad] every arm of a built-in planform (two_wing: none).
+  double arm_pitch = 0.0;  // [rad] every arm of a built-in planform (two_wing: none).
+  std::vector<ArmSpec> arms;  // planform = kArms only.
+  Handedness handedness = Handedness::kRight;
+  // A measured boomerang: the mass replaces sigma (spread uniformly over the planform); the
+  // inertia about G in the body frame replaces the integrated one.
+  std::optional<double> mass;
+  std::optional<Eigen::Matrix3d> inertia;
+};
+
+enum class AerodynamicModel {
+  kPaper,         // model.md §4: closed forms, constant (or Hess) C_L, two-wing only.
+  kBladeElement,  // model.md §6: Gauss-Legendre stations on every arm, polars over +-180 deg.
+  kAveraged,      // The blade-element loads averaged over one revolution (docs/physics.md).
+};
 enum class LiftCurve {
   kConstant,  // C_L = lift_coefficient whatever the angle of attack (the paper's runs).
   kHess,      // C_L = lift_coefficient + 2 pi sin(alpha) (Hess 1975, model.md [15]).
 };
 
+enum class PolarKind {
+  kHess,       // C_L0 + slope sin(alpha) while attached, blended into the flat plate past stall.
+  kFlatPlate,  // C_L = sin 2 alpha, C_D = C_D0 + 2 sin^2 alpha.
+  kConstant,   // C_L = C_L0, C_D = C_D0 at every angle (for comparisons with the paper).
+  kTable,      // Interpolated (alpha, C_L, C_D[, C_M]) rows over [-180, 180] degrees.
+};
+
+// A section polar given as a table: strictly increasing angles from -pi to pi.
+struct PolarTable {
+  std::vector<double> alpha;   // [rad]
+  std::vector<double> lift;    // C_L
+  std::vector<double> drag;    // C_D, referred to the chord
+  std::vector<double> moment;  // C_M about the load line, nose-up positive (zeros if absent)
+  std::string source;          // The file it came from, for reports.
+};
+
+// The airfoil of every arm (blade_element and averaged models). Coefficients refer to the chord.
+struct AirfoilPolarSpec {
+  PolarKind kind = PolarKind::kHess;
+  double lift_at_zero = 0.35;                       // C_L0
+  double lift_slope = 2.0 * kPi;  // dC_L/d(sin alpha) while attached [1/rad]
+  double drag_minimum = 0.02;                       // C_D0
+  double drag_factor = 0.05;                        // k in C_D0 + k (C_L - C_L0)^2 (hess)
+  double stall_angle = DegreesToRadians(12.0);  // [rad]
+  double stall_blend = DegreesToRadians(8.0);   // [rad] to reach the flat plate
+  PolarTable table;                                       // kind = kTable only.
+};
+
 struct AerodynamicsConfig {
   AerodynamicModel model = AerodynamicModel::kPaper;
+  // The paper model's coefficients.
   double lift_coefficient = 0.4;  // C_L (C_L0 with the Hess lift curve), referred to the chord l.
   double drag_coefficient = 0.1;  // C_D, referred to the thickness e as in the paper.
   LiftCurve lift_curve = LiftCurve::kConstant;
+  // The blade-element and averaged models'.
+  AirfoilPolarSpec polar;
+  int stations_per_arm = 8;  // Gauss-Legendre points along each arm.
+  // Where along the chord the loads act, as a fraction of the chord from the leading edge (the
+  // quarter chord for a real airfoil; the paper puts them at mid-chord, 0.5).
+  double load_line_chord_fraction = 0.25;
+  int averaged_phases = 8;  // Spin phases the averaged model samples per revolution.
+};
+
+enum class WindProfile {
+  kUniform,   // The same wind at every height.
+  kPowerLaw,  // W(Z) = W_ref (Z / Z_ref)^p, Z clamped to at least kMinWindHeight.
 };
 
 struct Environment {
   double air_density = 1.225;  // rho [kg/m^3].
   double gravity = 9.81;       // |g| [m/s^2], acting along -Z.
-  double wind_speed = 0.0;     // [m/s], uniform and constant.
+  double wind_speed = 0.0;     // [m/s], steady; at wind_reference_height for the power law.
   double wind_from = 0.0;      // [rad] azimuth the wind blows from, measured like the throw's
                                // azimuth (from X towards Y); the air moves towards wind_from + pi.
+  WindProfile wind_profile = WindProfile::kUniform;
+  double wind_reference_height = 10.0;  // Z_ref [m]
+  double wind_exponent = 0.14;          // p (0.14: open grass land)
 
-  // The velocity of the air in the inertial frame: W = -w (cos chi, sin chi, 0) (model.md §7).
+  // Below this height the power law keeps its value: it would go to zero at the ground with an
+  // infinite gradient, and G never flies that low except when landing.
+  static constexpr double kMinWindHeight = 0.1;  // [m]
+
+  // The velocity of the air at the reference height (the uniform wind): W = -w (cos chi, sin
+  // chi, 0) (model.md §7).
   Eigen::Vector3d WindVelocityInertial() const;
+  // The air's velocity at height z [m]; templated so that the optimizer differentiates it.
+  template <typename T>
+  Eigen::Matrix<T, 3, 1> WindVelocityAt(const T& z) const {
+    const Eigen::Matrix<T, 3, 1> reference = WindVelocityInertial().cast<T>();
+    if (wind_profile == WindProfile::kUniform || wind_speed == 0.0) return reference;
+    using std::pow;
+    const T clamped = z > T(kMinWindHeight) ? z : T(kMinWindHeight);
+    return reference * pow(clamped / T(wind_reference_height), T(wind_exponent));
+  }
 };
 
 // How the boomerang leaves the hand (model.md §7). Angles in radians, spin in rad/s.
@@ -128,7 +232,7 @@ struct OptimizationSpec {
 struct Problem {
   std::string name;         // For reports: the problem file's stem, or set in code.
   std::string description;  // One line for people (the file's top-level `description`).
-  TwoWingShape boomerang;
+  BoomerangShape boomerang;
   AerodynamicsConfig aerodynamics;
   Environment environment;
   ThrowParameters throw_parameters;

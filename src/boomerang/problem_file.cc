@@ -17,7 +17,9 @@
 #include <tuple>
 #include <utility>
 
+#include "boomerang/airfoil_polar.h"
 #include "boomerang/optimizer_options.h"
+#include "boomerang/planform.h"
 #include "boomerang/units.h"
 
 namespace boomerang {
@@ -30,6 +32,7 @@ enum class Kind {
   kText,      // Any string.
   kVector3,   // An array of exactly three numbers, each with its own range.
   kInterval,  // An array [lower, upper] of two numbers in one range, with lower < upper.
+  kArmList,   // An array of tables ([[boomerang.arms]]), each checked against ArmKeys().
 };
 
 // A closed or half-open interval; messages print an open end with ( and a closed one with [.
@@ -54,6 +57,7 @@ struct Value {
   std::int64_t integer = 0;
   std::string text;
   Eigen::Vector3d vector = Eigen::Vector3d::Zero();
+  std::vector<ArmSpec> arms;
 };
 
 using Setter = void (*)(Problem&, const Value&);
@@ -145,6 +149,45 @@ KeySpec Vector3(std::string_view section, std::string_view name, std::string_vie
   return spec;
 }
 
+// [[boomerang.arms]]: the keys of one arm's table, with its own defaults; length and root_chord
+// must be given.
+struct ArmKey {
+  std::string_view name;
+  std::string_view unit;
+  Range range;
+  std::optional<double> default_value;  // nullopt: required
+  void (*set)(ArmSpec&, double);
+};
+
+const std::vector<ArmKey>& ArmKeys() {
+  static const std::vector<ArmKey> keys = {
+      {"root_x", "m", Closed(-10, 10), 0.0, [](ArmSpec& a, double v) { a.root.x() = v; }},
+      {"root_y", "m", Closed(-10, 10), 0.0, [](ArmSpec& a, double v) { a.root.y() = v; }},
+      {"direction_deg", "deg", Closed(-360, 360), 0.0,
+       [](ArmSpec& a, double v) { a.direction = DegreesToRadians(v); }},
+      {"length", "m", Closed(0.001, 10), std::nullopt, [](ArmSpec& a, double v) { a.length = v; }},
+      {"root_chord", "m", Closed(0.0005, 2), std::nullopt,
+       [](ArmSpec& a, double v) { a.root_chord = a.tip_chord = v; }},
+      // After root_chord, which sets both chords of an untapered arm.
+      {"tip_chord", "m", Closed(0.0005, 2), std::nullopt,
+       [](ArmSpec& a, double v) { a.tip_chord = v; }},
+      {"coning_deg", "deg", Closed(-45, 45), 0.0,
+       [](ArmSpec& a, double v) { a.coning = DegreesToRadians(v); }},
+      {"pitch_deg", "deg", Closed(-45, 45), 0.0,
+       [](ArmSpec& a, double v) { a.pitch = DegreesToRadians(v); }},
+  };
+  return keys;
+}
+
+KeySpec ArmList(std::string_view section, std::string_view name, Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kArmList;
+  spec.set = set;
+  return spec;
+}
+
 constexpr double kDegree = kPi / 180.0;
 constexpr double kRevolution = 2.0 * kPi;  // rad per rev
 
@@ -165,18 +208,63 @@ std::vector<KeySpec> MakeSchema() {
   return {
       Text("", "description", [](P& p, const V& v) { p.description = v.text; }),
 
-      Choice("boomerang", "shape", {"two_wing"}, "two_wing", nullptr),
+      Choice("boomerang", "shape", {"two_wing", "v_shape", "tri_blade", "cross", "arms"},
+             "two_wing",
+             [](P& p, const V& v) {
+               const std::pair<std::string_view, PlanformKind> kinds[] = {
+                   {"two_wing", PlanformKind::kTwoWing}, {"v_shape", PlanformKind::kVShape},
+                   {"tri_blade", PlanformKind::kTriBlade}, {"cross", PlanformKind::kCross},
+                   {"arms", PlanformKind::kArms}};
+               for (const auto& [name, kind] : kinds) {
+                 if (v.text == name) p.boomerang.planform = kind;
+               }
+             }),
+      Choice("boomerang", "handedness", {"right", "left"}, "right",
+             [](P& p, const V& v) {
+               p.boomerang.handedness = v.text == "left" ? Handedness::kLeft : Handedness::kRight;
+             }),
       Number("boomerang", "arm_length", "m", Closed(0.001, 10), 0.40,
              [](P& p, const V& v) { p.boomerang.arm_length = v.number; }),
       Number("boomerang", "arm_width", "m", Closed(0.0005, 2), 0.05,
              [](P& p, const V& v) { p.boomerang.arm_width = v.number; }),
+      OptionalNumber("boomerang", "tip_chord", "m", Closed(0.0005, 2),
+                     [](P& p, const V& v) { p.boomerang.tip_chord = v.number; }),
       Number("boomerang", "thickness", "m", Closed(0.0001, 0.2), 0.004,
              [](P& p, const V& v) { p.boomerang.thickness = v.number; }),
       Number("boomerang", "areal_density", "kg/m^2", AboveZero(100), 2.56,
              [](P& p, const V& v) { p.boomerang.areal_density = v.number; }),
+      Number("boomerang", "fold_angle_deg", "deg", Closed(45, 170), 120.0,
+             [](P& p, const V& v) { p.boomerang.fold_angle = DegreesToRadians(v.number); }),
+      Number("boomerang", "coning_deg", "deg", Closed(-45, 45), 0.0,
+             [](P& p, const V& v) { p.boomerang.coning = DegreesToRadians(v.number); }),
+      Number("boomerang", "arm_pitch_deg", "deg", Closed(-45, 45), 0.0,
+             [](P& p, const V& v) { p.boomerang.arm_pitch = DegreesToRadians(v.number); }),
+      ArmList("boomerang", "arms", [](P& p, const V& v) { p.boomerang.arms = v.arms; }),
+      OptionalNumber("boomerang", "mass", "kg", AboveZero(100),
+                     [](P& p, const V& v) { p.boomerang.mass = v.number; }),
+      Vector3("boomerang", "inertia_diagonal", "kg m^2", {"Ixx", "Iyy", "Izz"},
+              {AboveZero(100), AboveZero(100), AboveZero(100)},
+              [](P& p, const V& v) {
+                Eigen::Matrix3d inertia = p.boomerang.inertia.value_or(Eigen::Matrix3d::Zero());
+                inertia.diagonal() = v.vector;
+                p.boomerang.inertia = inertia;
+              }),
+      Vector3("boomerang", "inertia_products", "kg m^2", {"Ixy", "Ixz", "Iyz"},
+              {Closed(-100, 100), Closed(-100, 100), Closed(-100, 100)},
+              [](P& p, const V& v) {
+                Eigen::Matrix3d inertia = p.boomerang.inertia.value_or(Eigen::Matrix3d::Zero());
+                inertia(0, 1) = inertia(1, 0) = v.vector.x();
+                inertia(0, 2) = inertia(2, 0) = v.vector.y();
+                inertia(1, 2) = inertia(2, 1) = v.vector.z();
+                p.boomerang.inertia = inertia;
+              }),
 
-      Choice("aerodynamics", "model", {"paper"}, "paper",
-             [](P& p, const V&) { p.aerodynamics.model = AerodynamicModel::kPaper; }),
+      Choice("aerodynamics", "model", {"paper", "blade_element", "averaged"}, "paper",
+             [](P& p, const V& v) {
+               p.aerodynamics.model = v.text == "blade_element" ? AerodynamicModel::kBladeElement
+                                      : v.text == "averaged"    ? AerodynamicModel::kAveraged
+                                                                : AerodynamicModel::kPaper;
+             }),
       Number("aerodynamics", "lift_coefficient", "", Closed(-3, 3), 0.4,
              [](P& p, const V& v) { p.aerodynamics.lift_coefficient = v.number; }),
       Number("aerodynamics", "drag_coefficient", "", Closed(0, 10), 0.1,
@@ -186,6 +274,38 @@ std::vector<KeySpec> MakeSchema() {
                p.aerodynamics.lift_curve =
                    v.text == "hess" ? LiftCurve::kHess : LiftCurve::kConstant;
              }),
+      Choice("aerodynamics", "polar", {"hess", "flat_plate", "constant", "table"}, "hess",
+             [](P& p, const V& v) {
+               p.aerodynamics.polar.kind = v.text == "flat_plate" ? PolarKind::kFlatPlate
+                                           : v.text == "constant" ? PolarKind::kConstant
+                                           : v.text == "table"    ? PolarKind::kTable
+                                                                  : PolarKind::kHess;
+             }),
+      // Read after the file is validated, relative to the problem file's directory.
+      Text("aerodynamics", "polar_file",
+           [](P& p, const V& v) { p.aerodynamics.polar.table.source = v.text; }),
+      Number("aerodynamics", "polar_cl0", "", Closed(-3, 3), 0.35,
+             [](P& p, const V& v) { p.aerodynamics.polar.lift_at_zero = v.number; }),
+      Number("aerodynamics", "polar_lift_slope_per_rad", "1/rad", Closed(0, 20), 2.0 * kPi,
+             [](P& p, const V& v) { p.aerodynamics.polar.lift_slope = v.number; }),
+      Number("aerodynamics", "polar_cd0", "", Closed(0, 5), 0.02,
+             [](P& p, const V& v) { p.aerodynamics.polar.drag_minimum = v.number; }),
+      Number("aerodynamics", "polar_drag_factor", "", Closed(0, 10), 0.05,
+             [](P& p, const V& v) { p.aerodynamics.polar.drag_factor = v.number; }),
+      Number("aerodynamics", "polar_stall_deg", "deg", Closed(1, 60), 12.0,
+             [](P& p, const V& v) { p.aerodynamics.polar.stall_angle = DegreesToRadians(v.number); }),
+      Number("aerodynamics", "polar_stall_blend_deg", "deg", Closed(1, 45), 8.0,
+             [](P& p, const V& v) { p.aerodynamics.polar.stall_blend = DegreesToRadians(v.number); }),
+      Integer("aerodynamics", "stations_per_arm", Closed(1, 64), 8,
+              [](P& p, const V& v) {
+                p.aerodynamics.stations_per_arm = static_cast<int>(v.integer);
+              }),
+      Number("aerodynamics", "load_line_chord_fraction", "", Closed(0, 1), 0.25,
+             [](P& p, const V& v) { p.aerodynamics.load_line_chord_fraction = v.number; }),
+      Integer("aerodynamics", "averaged_phases", Closed(1, 64), 8,
+              [](P& p, const V& v) {
+                p.aerodynamics.averaged_phases = static_cast<int>(v.integer);
+              }),
 
       Number("environment", "air_density", "kg/m^3", Closed(0, 10), 1.225,
              [](P& p, const V& v) { p.environment.air_density = v.number; }),
@@ -195,6 +315,15 @@ std::vector<KeySpec> MakeSchema() {
              [](P& p, const V& v) { p.environment.wind_speed = v.number; }),
       Number("environment", "wind_from_deg", "deg", Closed(-360, 360), 0.0,
              [](P& p, const V& v) { p.environment.wind_from = DegreesToRadians(v.number); }),
+      Choice("environment", "wind_profile", {"uniform", "power_law"}, "uniform",
+             [](P& p, const V& v) {
+               p.environment.wind_profile =
+                   v.text == "power_law" ? WindProfile::kPowerLaw : WindProfile::kUniform;
+             }),
+      Number("environment", "wind_reference_height", "m", AboveZero(1000), 10.0,
+             [](P& p, const V& v) { p.environment.wind_reference_height = v.number; }),
+      Number("environment", "wind_exponent", "", Closed(0, 1), 0.14,
+             [](P& p, const V& v) { p.environment.wind_exponent = v.number; }),
 
       Number("throw", "release_height", "m", Closed(0, 1000), 1.5,
              [](P& p, const V& v) { p.throw_parameters.release_height = v.number; }),
@@ -591,6 +720,39 @@ std::string SyntaxErrorMessage(std::string_view source_name, const toml::parse_e
   return message;
 }
 
+// Reads a whole file of at most max_bytes; *error says "cannot read PATH: why" otherwise.
+bool ReadSmallFile(const std::filesystem::path& path, std::size_t max_bytes,
+                   std::string_view what, std::string* text, std::string* error) {
+  const std::string source_name = path.string();
+  const auto cannot_read = [&](int error_number) {
+    *error = fmt::format("cannot read {}: {}", source_name,
+                         std::generic_category().message(error_number));
+    return false;
+  };
+  // C stdio because it reliably sets errno, which gives the "No such file or directory" text.
+  errno = 0;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
+                                                       &std::fclose);
+  if (!file) {
+    return cannot_read(errno);
+  }
+  // Read one byte past the limit to tell "exactly at the limit" from "over it" without stat,
+  // which would not see through pipes.
+  std::string buffer(max_bytes + 1, '\0');
+  const std::size_t size = std::fread(buffer.data(), 1, buffer.size(), file.get());
+  if (std::ferror(file.get())) {
+    return cannot_read(errno);
+  }
+  if (size > max_bytes) {
+    *error = fmt::format("cannot read {}: larger than the {} bytes ({} MiB) limit for {}",
+                         source_name, max_bytes, static_cast<double>(max_bytes) / (1 << 20), what);
+    return false;
+  }
+  buffer.resize(size);
+  *text = std::move(buffer);
+  return true;
+}
+
 class Reader {
  public:
   explicit Reader(std::string_view source_name)
@@ -643,6 +805,9 @@ class Reader {
     }
     if (value_text.empty()) {
       return fail(fmt::format("no value after '=' for {}", key));
+    }
+    if (Schema()[*spec_index].kind == Kind::kArmList) {
+      return fail(fmt::format("{} is a list of tables; write the arms in the file", key));
     }
 
     toml::table parsed;
@@ -712,6 +877,57 @@ class Reader {
     }
     problem.name = std::filesystem::path(source_name_).stem().string();
     return problem;
+  }
+
+  // What needs several keys at once: the model against the planform, and the polar table, read
+  // from its own file (relative to the problem file's directory).
+  std::optional<std::string> CheckModelAndReadPolar(Problem* problem) const {
+    const BoomerangShape& shape = problem->boomerang;
+    AerodynamicsConfig& aero = problem->aerodynamics;
+    if (aero.model == AerodynamicModel::kPaper && shape.planform != PlanformKind::kTwoWing) {
+      return fmt::format(
+          "{}: boomerang.shape = \"{}\" needs aerodynamics.model = \"blade_element\" or "
+          "\"averaged\": the paper model (the default) describes the two-wing boomerang only",
+          LabelOf("boomerang.shape"), ToString(shape.planform));
+    }
+    if (aero.model == AerodynamicModel::kPaper && shape.handedness == Handedness::kLeft) {
+      return fmt::format(
+          "{}: boomerang.handedness = \"left\" needs aerodynamics.model = \"blade_element\" or "
+          "\"averaged\": the paper model is written for a right-handed boomerang",
+          LabelOf("boomerang.handedness"));
+    }
+    if (shape.planform == PlanformKind::kArms && shape.arms.empty()) {
+      return fmt::format("{}: boomerang.shape = \"arms\" needs at least one [[boomerang.arms]] "
+                         "table",
+                         LabelOf("boomerang.shape"));
+    }
+    if (shape.planform != PlanformKind::kArms && !shape.arms.empty()) {
+      return fmt::format("{}: [[boomerang.arms]] is read only with boomerang.shape = \"arms\"",
+                         LabelOf("boomerang.arms"));
+    }
+    const bool table = aero.polar.kind == PolarKind::kTable;
+    const std::string polar_file = aero.polar.table.source;
+    if (table && polar_file.empty()) {
+      return fmt::format("{}: aerodynamics.polar = \"table\" needs aerodynamics.polar_file, the "
+                         "path of the table (alpha_deg, C_L, C_D[, C_M])",
+                         LabelOf("aerodynamics.polar"));
+    }
+    if (!table && !polar_file.empty()) {
+      return fmt::format("{}: aerodynamics.polar_file is read only with aerodynamics.polar = "
+                         "\"table\"",
+                         LabelOf("aerodynamics.polar_file"));
+    }
+    if (!table) return std::nullopt;
+    std::filesystem::path path(polar_file);
+    if (path.is_relative()) path = std::filesystem::path(source_name_).parent_path() / path;
+    std::string text;
+    std::string error;
+    if (!ReadSmallFile(path, kMaxPolarTableBytes, "polar tables", &text, &error)) {
+      return fmt::format("{}: aerodynamics.polar_file: {}", LabelOf("aerodynamics.polar_file"),
+                         error);
+    }
+    if (!ParsePolarTable(text, path.string(), &aero.polar.table, &error)) return error;
+    return std::nullopt;
   }
 
  private:
@@ -862,6 +1078,30 @@ class Reader {
         }
         return value;
       }
+      case Kind::kArmList: {
+        const toml::array* array = node.as_array();
+        if (array == nullptr || !array->is_array_of_tables() || array->empty()) {
+          Report(where, fmt::format("{} must be an array of tables, one [[{}]] per arm, each with "
+                                    "the keys {}",
+                                    key, key, ArmKeyNames()));
+          return std::nullopt;
+        }
+        bool ok = true;
+        for (std::size_t i = 0; i < array->size(); ++i) {
+          const toml::table& arm_table = *array->get(i)->as_table();
+          const Location arm_where =
+              where.rank == 0 ? FileLocation(arm_table.source()) : where;
+          std::optional<ArmSpec> arm = CheckArm(arm_table, fmt::format("{}[{}]", key, i + 1),
+                                                arm_where);
+          if (arm) {
+            value.arms.push_back(*arm);
+          } else {
+            ok = false;
+          }
+        }
+        if (!ok) return std::nullopt;
+        return value;
+      }
       case Kind::kInterval: {
         const std::string shape =
             fmt::format("{} must be an array [lower, upper] of 2 numbers{}", key,
@@ -894,6 +1134,61 @@ class Reader {
       }
     }
     return std::nullopt;
+  }
+
+  static std::string ArmKeyNames() {
+    std::vector<std::string_view> names;
+    for (const ArmKey& arm_key : ArmKeys()) names.push_back(arm_key.name);
+    return Join(names);
+  }
+
+  // One [[boomerang.arms]] table: every key known, in range; length and root_chord given.
+  std::optional<ArmSpec> CheckArm(const toml::table& table, const std::string& label,
+                                  const Location& where) {
+    ArmSpec arm;
+    bool ok = true;
+    std::vector<std::string_view> names;
+    for (const ArmKey& arm_key : ArmKeys()) names.push_back(arm_key.name);
+    for (auto&& [name, node] : table) {
+      if (std::find(names.begin(), names.end(), name.str()) == names.end()) {
+        std::string message = fmt::format("unknown key '{}' in {}; valid keys: {}", name.str(),
+                                          label, Join(names));
+        if (auto suggestion = Closest(name.str(), names)) {
+          message += fmt::format("; did you mean '{}'?", *suggestion);
+        }
+        Report(where.rank == 0 ? FileLocation(name.source()) : where, std::move(message));
+        ok = false;
+      }
+    }
+    for (const ArmKey& arm_key : ArmKeys()) {
+      const toml::node* node = table.get(arm_key.name);
+      if (node == nullptr) {
+        if (arm_key.default_value) {
+          arm_key.set(arm, *arm_key.default_value);
+        } else if (arm_key.name != "tip_chord") {  // tip_chord defaults to root_chord
+          Report(where, fmt::format("{} needs {} [{}]", label, arm_key.name, arm_key.unit));
+          ok = false;
+        }
+        continue;
+      }
+      const Location key_where = where.rank == 0 ? FileLocation(node->source()) : where;
+      const std::optional<double> number =
+          ReadNumber(*node, fmt::format("{}.{}", label, arm_key.name), arm_key.range,
+                     arm_key.unit, key_where);
+      if (number) {
+        arm_key.set(arm, *number);
+      } else {
+        ok = false;
+      }
+    }
+    if (!ok) return std::nullopt;
+    return arm;
+  }
+
+  // Where a key was given ("file:line" or "--set ..."), or the file's name if it was not.
+  std::string LabelOf(std::string_view full_key) const {
+    const Given* given = GivenFor(full_key);
+    return given ? given->where.label : source_name_;
   }
 
   const Given* GivenFor(std::string_view full_key) const {
@@ -969,7 +1264,12 @@ bool Parse(std::string_view toml_text, std::string_view source_name,
     *error = std::move(*message);
     return false;
   }
-  *problem = reader.BuildProblem();
+  Problem built = reader.BuildProblem();
+  if (std::optional<std::string> message = reader.CheckModelAndReadPolar(&built)) {
+    *error = std::move(*message);
+    return false;
+  }
+  *problem = std::move(built);
   return true;
 }
 
@@ -989,33 +1289,9 @@ bool ParseProblemText(std::string_view toml_text, std::string_view source_name,
 
 bool LoadProblemFile(const std::filesystem::path& path, const std::vector<std::string>& overrides,
                      Problem* problem, std::string* error) {
-  const std::string source_name = path.string();
-  const auto cannot_read = [&](int error_number) {
-    *error = fmt::format("cannot read {}: {}", source_name,
-                         std::generic_category().message(error_number));
-    return false;
-  };
-  // C stdio because it reliably sets errno, which gives the "No such file or directory" text.
-  errno = 0;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                       &std::fclose);
-  if (!file) {
-    return cannot_read(errno);
-  }
-  // Read one byte past the limit to tell "exactly at the limit" from "over it" without stat,
-  // which would not see through pipes.
-  std::string text(kMaxProblemFileBytes + 1, '\0');
-  const std::size_t size = std::fread(text.data(), 1, text.size(), file.get());
-  if (std::ferror(file.get())) {
-    return cannot_read(errno);
-  }
-  if (size > kMaxProblemFileBytes) {
-    *error = fmt::format("cannot read {}: larger than the {} bytes (1 MiB) limit for problem files",
-                         source_name, kMaxProblemFileBytes);
-    return false;
-  }
-  text.resize(size);
-  return ParseProblemText(text, source_name, overrides, problem, error);
+  std::string text;
+  if (!ReadSmallFile(path, kMaxProblemFileBytes, "problem files", &text, error)) return false;
+  return ParseProblemText(text, path.string(), overrides, problem, error);
 }
 
 }  // namespace boomerang

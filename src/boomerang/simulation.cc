@@ -7,7 +7,6 @@
 
 #include "boomerang/boomerang_dynamics.h"
 #include "boomerang/throw_state.h"
-#include "boomerang/two_wing_geometry.h"
 
 namespace boomerang {
 
@@ -16,15 +15,16 @@ bool IsValid(const Problem& p, std::string* error) {
     if (error != nullptr) *error = why;
     return false;
   };
-  if (!TwoWingGeometry::IsValid(p.boomerang, error)) return false;
-  const auto& a = p.aerodynamics;
-  if (!std::isfinite(a.lift_coefficient) || !std::isfinite(a.drag_coefficient)) {
-    return fail("aerodynamic coefficients must be finite");
-  }
+  if (!BoomerangDynamics::IsValid(p.boomerang, p.aerodynamics, error)) return false;
   const auto& e = p.environment;
   if (!(e.air_density >= 0.0) || !std::isfinite(e.air_density) || !std::isfinite(e.gravity) ||
       !std::isfinite(e.wind_speed) || !std::isfinite(e.wind_from)) {
     return fail("environment values must be finite, with air_density >= 0");
+  }
+  if (e.wind_profile == WindProfile::kPowerLaw &&
+      (!(e.wind_reference_height > 0.0) || !std::isfinite(e.wind_reference_height) ||
+       !(e.wind_exponent >= 0.0 && e.wind_exponent <= 1.0))) {
+    return fail("the wind power law needs a reference height > 0 and an exponent in [0, 1]");
   }
   for (double v : ToThrowVector(p.throw_parameters)) {
     if (!std::isfinite(v)) return fail("throw parameters must be finite");
@@ -58,7 +58,8 @@ FlightResult Simulate(const Problem& problem, const FlightRunOptions& run_option
   const BoomerangDynamics dynamics(problem.boomerang, problem.aerodynamics, problem.environment);
   FlightIntegrator<double> integrator(dynamics, problem.CatchPoint(), problem.simulation,
                                       run_options);
-  return integrator.Run(InitialState(problem.throw_parameters)).result;
+  return integrator.Run(InitialState(problem.throw_parameters, problem.boomerang.handedness))
+      .result;
 }
 
 }  // namespace boomerang

@@ -69,7 +69,8 @@ class ThrowObjective {
   template <typename T>
   bool Residuals(const ThrowVector<T>& full_throw, T* residuals,
                  FlightResult* flight = nullptr) const {
-    const StateVector<T> x0 = InitialState<T>(full_throw, problem_.throw_parameters.attitude_zxz);
+    const StateVector<T> x0 = InitialState<T>(
+        full_throw, problem_.throw_parameters.attitude_zxz, problem_.boomerang.handedness);
     FlightRunOptions run_options;
     run_options.record_samples = false;
     run_options.stop_at_return = true;

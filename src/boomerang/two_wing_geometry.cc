@@ -9,7 +9,7 @@
 namespace boomerang {
 namespace {
 
-double CgOffset(const TwoWingShape& s) {
+double CgOffset(const BoomerangShape& s) {
   const double big_l = s.arm_length;
   const double l = s.arm_width;
   // [1] with sigma/m = 1 / (2 L l + l^2): the first moment of the planform about the inner edges.
@@ -34,7 +34,7 @@ Eigen::Matrix3d PlateRectangleInertia(double areal_density, const PlanformRectan
   return inertia;
 }
 
-bool TwoWingGeometry::IsValid(const TwoWingShape& s, std::string* error) {
+bool TwoWingGeometry::IsValid(const BoomerangShape& s, std::string* error) {
   auto fail = [&](const std::string& why) {
     if (error != nullptr) *error = why;
     return false;
@@ -68,7 +68,7 @@ bool TwoWingGeometry::IsValid(const TwoWingShape& s, std::string* error) {
   return true;
 }
 
-TwoWingGeometry::TwoWingGeometry(const TwoWingShape& shape) : shape_(shape) {
+TwoWingGeometry::TwoWingGeometry(const BoomerangShape& shape) : shape_(shape) {
   std::string error;
   if (!IsValid(shape, &error)) throw std::invalid_argument("TwoWingGeometry: " + error);
   const double big_l = shape.arm_length, l = shape.arm_width;

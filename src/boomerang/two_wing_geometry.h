@@ -19,13 +19,13 @@ struct PlanformRectangle {
 class TwoWingGeometry {
  public:
   // Precondition: IsValid(shape, &error); throws std::invalid_argument otherwise.
-  explicit TwoWingGeometry(const TwoWingShape& shape);
+  explicit TwoWingGeometry(const BoomerangShape& shape);
 
   // Why a shape cannot be a boomerang (non-positive or non-finite sizes, a chord not smaller than
   // the arm, a thickness not smaller than the chord, a centre of gravity inside the elbow).
-  static bool IsValid(const TwoWingShape& shape, std::string* error);
+  static bool IsValid(const BoomerangShape& shape, std::string* error);
 
-  const TwoWingShape& shape() const { return shape_; }
+  const BoomerangShape& shape() const { return shape_; }
   double mass() const { return mass_; }  // m = sigma (2 L l + l^2) [kg]  (model.md §3)
   // b: distance from G to each inner edge of the arms, along the elbow's diagonal [m]  ([1]).
   double cg_offset() const { return cg_offset_; }
@@ -41,7 +41,7 @@ class TwoWingGeometry {
   PlanformRectangle arm2() const;
 
  private:
-  TwoWingShape shape_;
+  BoomerangShape shape_;
   double mass_;
   double cg_offset_;
   Eigen::Matrix3d inertia_body_;

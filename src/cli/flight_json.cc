@@ -1,5 +1,6 @@
 #include "cli/flight_json.h"
 
+#include "boomerang/planform.h"
 #include "boomerang/two_wing_geometry.h"
 #include "boomerang/units.h"
 
@@ -11,14 +12,20 @@ nlohmann::ordered_json Vector(const Eigen::Vector3d& v) { return {v(0), v(1), v(
 }  // namespace
 
 nlohmann::ordered_json FlightSummaryJson(const Problem& problem, const FlightResult& flight) {
-  const TwoWingGeometry geometry(problem.boomerang);
+  const Planform planform(problem.boomerang);
   nlohmann::ordered_json j;
-  j["mass"] = geometry.mass();
-  j["cg_offset"] = geometry.cg_offset();
+  j["planform"] = std::string(ToString(problem.boomerang.planform));
+  j["handedness"] = problem.boomerang.handedness == Handedness::kRight ? "right" : "left";
+  j["mass"] = planform.mass();
+  // b of model.md [1]: only the two-wing boomerang has it.
+  if (problem.boomerang.planform == PlanformKind::kTwoWing) {
+    j["cg_offset"] = TwoWingGeometry(problem.boomerang).cg_offset();
+  }
+  j["centre_of_gravity_planform"] = Vector(planform.centre_of_gravity_planform());
   nlohmann::ordered_json inertia = nlohmann::ordered_json::array();
   for (int r = 0; r < 3; ++r) {
-    inertia.push_back({geometry.inertia_body()(r, 0), geometry.inertia_body()(r, 1),
-                       geometry.inertia_body()(r, 2)});
+    inertia.push_back({planform.inertia_body()(r, 0), planform.inertia_body()(r, 1),
+                       planform.inertia_body()(r, 2)});
   }
   j["inertia"] = inertia;
   j["flight_time"] = flight.flight_time;

@@ -2,19 +2,21 @@
 
 #include <fmt/format.h>
 
-#include "boomerang/two_wing_geometry.h"
+#include "boomerang/planform.h"
 #include "boomerang/units.h"
 
 namespace boomerang::cli {
 
 std::string FlightSummaryText(const Problem& problem, const FlightResult& flight) {
-  const TwoWingGeometry geometry(problem.boomerang);
+  const Planform planform(problem.boomerang);
   const ThrowParameters& t = problem.throw_parameters;
   std::string s;
   s += fmt::format(
-      "{}: two-wing boomerang of {:.0f} g, thrown at {:.1f} m/s, {:.1f} deg above the "
+      "{}: {}{} boomerang of {:.0f} g, thrown at {:.1f} m/s, {:.1f} deg above the "
       "horizon, azimuth {:.1f} deg, spinning at {:.1f} rev/s, from {:.2f} m.\n",
-      problem.name.empty() ? "flight" : problem.name, geometry.mass() * 1e3, t.speed,
+      problem.name.empty() ? "flight" : problem.name,
+      problem.boomerang.handedness == Handedness::kLeft ? "left-handed " : "",
+      PlanformWords(problem.boomerang.planform), planform.mass() * 1e3, t.speed,
       RadiansToDegrees(t.elevation), RadiansToDegrees(t.azimuth),
       RadPerSecondToRevPerSecond(t.spin_rate), t.release_height);
   s += fmt::format("It went out {:.1f} m, climbed to {:.1f} m and {}.\n", flight.outbound_range,

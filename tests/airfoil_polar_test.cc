@@ -1,0 +1,131 @@
+// Section polars: the analytic ones against their formulas and continuity, tables against
+// interpolation and every malformed-file case.
+#include "boomerang/airfoil_polar.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "boomerang/units.h"
+
+namespace boomerang {
+namespace {
+
+SectionCoefficients<double> At(const AirfoilPolar& polar, double alpha_deg) {
+  const double a = DegreesToRadians(alpha_deg);
+  return polar.At<double>(std::cos(a), std::sin(a));
+}
+
+AirfoilPolarSpec Spec(PolarKind kind) {
+  AirfoilPolarSpec spec;
+  spec.kind = kind;
+  return spec;
+}
+
+TEST(AirfoilPolar, FlatPlateIsTheNormalForceResolved) {
+  const AirfoilPolar plate(Spec(PolarKind::kFlatPlate));
+  const double cd0 = plate.spec().drag_minimum;
+  EXPECT_NEAR(At(plate, 45).lift, 1.0, 1e-15);
+  EXPECT_NEAR(At(plate, 90).lift, 0.0, 1e-15);
+  EXPECT_NEAR(At(plate, 90).drag, cd0 + 2.0, 1e-15);
+  EXPECT_NEAR(At(plate, 180).lift, 0.0, 1e-15);
+  EXPECT_NEAR(At(plate, -30).lift, -std::sin(DegreesToRadians(60)), 1e-15);
+}
+
+TEST(AirfoilPolar, HessIsAttachedBelowStallAndContinuousEverywhere) {
+  const AirfoilPolarSpec spec = Spec(PolarKind::kHess);
+  const AirfoilPolar hess(spec);
+  const double a = DegreesToRadians(5.0);
+  const double lift = spec.lift_at_zero + spec.lift_slope * std::sin(a);
+  EXPECT_NEAR(At(hess, 5).lift, lift, 1e-15);
+  EXPECT_NEAR(At(hess, 5).drag,
+              spec.drag_minimum + spec.drag_factor * std::pow(lift - spec.lift_at_zero, 2),
+              1e-15);
+  // Past the blend, and in reversed flow, the flat plate.
+  const AirfoilPolar plate(Spec(PolarKind::kFlatPlate));
+  for (double alpha : {40.0, 90.0, 135.0, 180.0, -100.0, -30.0}) {
+    EXPECT_NEAR(At(hess, alpha).lift, At(plate, alpha).lift, 1e-15) << alpha;
+    EXPECT_NEAR(At(hess, alpha).drag, At(plate, alpha).drag, 1e-15) << alpha;
+  }
+  // No jumps: across the joins (stall, end of blend, +-90 deg) the coefficients move by no more
+  // than their largest slope (|dC/dalpha| < 20 per rad here) times the step.
+  const double step = 1e-7;
+  for (double join_deg : {12.0, 20.0, -12.0, -20.0, 90.0, -90.0, 180.0}) {
+    const SectionCoefficients<double> below = At(hess, join_deg - RadiansToDegrees(step));
+    const SectionCoefficients<double> above = At(hess, join_deg + RadiansToDegrees(step));
+    EXPECT_LT(std::abs(above.lift - below.lift), 20 * 2 * step) << join_deg;
+    EXPECT_LT(std::abs(above.drag - below.drag), 20 * 2 * step) << join_deg;
+  }
+}
+
+constexpr const char* kSmallTable = R"(# a test table
+alpha_deg, cl, cd, cm
+-180, 0.0, 0.05, 0.0
+-90, -0.1, 2.0, 0.1
+0, 0.3, 0.02, -0.05
+90, 0.1, 2.0, -0.1
+180, 0.0, 0.05, 0.0
+)";
+
+TEST(AirfoilPolar, TableInterpolatesLinearlyBetweenItsRows) {
+  AirfoilPolarSpec spec = Spec(PolarKind::kTable);
+  std::string error;
+  ASSERT_TRUE(ParsePolarTable(kSmallTable, "small.csv", &spec.table, &error)) << error;
+  ASSERT_TRUE(IsValid(spec, &error)) << error;
+  const AirfoilPolar table(spec);
+  EXPECT_NEAR(At(table, 0).lift, 0.3, 1e-15);
+  EXPECT_NEAR(At(table, 0).moment, -0.05, 1e-15);
+  EXPECT_NEAR(At(table, 45).lift, 0.2, 1e-14);
+  EXPECT_NEAR(At(table, 45).drag, 1.01, 1e-14);
+  EXPECT_NEAR(At(table, -135).drag, 1.025, 1e-14);
+  EXPECT_NEAR(At(table, 180).lift, At(table, -180).lift, 1e-15);
+}
+
+struct BadTable {
+  const char* text;
+  const char* expected;
+};
+
+TEST(AirfoilPolar, MalformedTablesAreRefusedWithTheLine) {
+  const BadTable cases[] = {
+      {"-180,0,0.1\n0,0.3\n180,0,0.1\n", "small.csv:2:"},
+      {"-180,0,0.1\n10,0.3,0.02\n5,0.3,0.02\n180,0,0.1\n", "strictly increasing"},
+      {"-180,0,0.1\n0,nan,0.02\n180,0,0.1\n", "small.csv:2:"},
+      {"-180,0,0.1\n0,0.3,-0.02\n180,0,0.1\n", "C_D -0.02 is outside [0, 5]"},
+      {"-90,0,0.1\n90,0,0.1\n", "from -180 to 180"},
+      {"-180,0,0.1\n180,0.2,0.1\n", "same angle"},
+      {"-180,0,0.1\n0,0.3,0.02,0.1\n180,0,0.1\n", "same columns"},
+      {"-180,0,0.1\n0,zero,0.02\n180,0,0.1\n", "expected numbers"},
+      {"", "at least two rows"},
+      {"-180,0,0.1\n200,0,0.1\n", "outside [-180, 180]"},
+  };
+  for (const BadTable& c : cases) {
+    PolarTable table;
+    std::string error;
+    EXPECT_FALSE(ParsePolarTable(c.text, "small.csv", &table, &error)) << c.text;
+    EXPECT_NE(error.find(c.expected), std::string::npos) << c.text << " -> " << error;
+  }
+}
+
+// The shipped cambered-section table keeps the figures its header states as its provenance.
+TEST(AirfoilPolar, ShippedCamberedTableHasItsStatedFigures) {
+  const std::string path = std::string(BOOMERANG_SOURCE_DIR) + "/polars/cambered_plate.csv";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::stringstream text;
+  text << in.rdbuf();
+  AirfoilPolarSpec spec = Spec(PolarKind::kTable);
+  std::string error;
+  ASSERT_TRUE(ParsePolarTable(text.str(), path, &spec.table, &error)) << error;
+  const AirfoilPolar table(spec);
+  EXPECT_NEAR(At(table, 0).lift, 0.35, 0.005);
+  EXPECT_NEAR(At(table, 0).drag, 0.02, 0.002);
+  // The slope over the attached range, per radian, from a central difference over +-4 deg.
+  const double slope = (At(table, 4).lift - At(table, -4).lift) / DegreesToRadians(8.0);
+  EXPECT_NEAR(slope, 5.9, 0.1);
+}
+
+}  // namespace
+}  // namespace boomerang

@@ -1,0 +1,227 @@
+// The blade-element and averaged models: agreement with the paper's closed forms where their
+// assumptions coincide, convergence in the number of stations, mirror symmetry, Galilean
+// invariance under a steady wind, the wind's power law, and the averaged loads.
+#include "boomerang/blade_element_aerodynamics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "boomerang/boomerang_dynamics.h"
+#include "boomerang/flight_integrator.h"
+#include "boomerang/simulation.h"
+#include "boomerang/throw_state.h"
+#include "boomerang/two_wing_geometry.h"
+#include "test_problems.h"
+
+namespace boomerang {
+namespace {
+
+// model.md §6: the paper's model is the blade-element one restricted to the lifting spans
+// (x > 0 on arm 1, y > 0 on arm 2), with constant coefficients, loads on the mid-chord lines and
+// the paper's drag reference (C_D e instead of C_D c). Where every element meets the air on its
+// leading edge in the plane (V_z = 0, omega_1 = omega_2 = 0, u_c > 0 along both spans) the two
+// integrate the same polynomials, which 2-point Gauss-Legendre integrates exactly: the force and
+// the lift torques agree to rounding. (The paper has no drag torque about z; the comparison
+// leaves torque_z out.)
+TEST(BladeElement, EqualsThePaperClosedFormsWhereTheirAssumptionsCoincide) {
+  const Problem p = testing::PaperStandardProblem();
+  const TwoWingGeometry g(p.boomerang);
+  const double lb = g.lifting_span(), d = g.lift_line_offset();
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const double l = p.boomerang.arm_width;
+  const std::vector<AeroStrip> lifting_spans = {{Eigen::Vector3d(0, -d, 0), x, y, z, lb, l, l},
+                                                {Eigen::Vector3d(-d, 0, 0), y, -x, z, lb, l, l}};
+  AirfoilPolarSpec constant;
+  constant.kind = PolarKind::kConstant;
+  constant.lift_at_zero = p.aerodynamics.lift_coefficient;
+  constant.drag_minimum = p.aerodynamics.drag_coefficient * p.boomerang.thickness / l;
+  const double rho = p.environment.air_density;
+  const PaperAerodynamics paper(g, p.aerodynamics, rho);
+  for (int stations : {2, 3, 8}) {
+    const BladeElementAerodynamics blade(lifting_spans, AirfoilPolar(constant), rho, stations,
+                                         0.5);
+    // u_c = V_y + w3 x on arm 1 and w3 y - V_x on arm 2: positive with V_x < 0 < V_y.
+    for (const Eigen::Vector3d& v : {Eigen::Vector3d(-3, 4, 0), Eigen::Vector3d(-20, 1, 0)}) {
+      const Eigen::Vector3d omega(0, 0, 60);
+      const AerodynamicLoads<double> a = paper.Loads<double>(v, omega);
+      const AerodynamicLoads<double> b = blade.Loads<double>(v, omega);
+      const double scale = a.force_body.norm() + a.torque_body.norm();
+      EXPECT_LT((a.force_body - b.force_body).norm(), 1e-14 * scale) << stations;
+      EXPECT_LT((a.torque_body - b.torque_body).head<2>().norm(), 1e-14 * scale) << stations;
+    }
+  }
+}
+
+// The loads of a state with reversed flow and the stall blend in the span, as the stations are
+// doubled. The integrand is C^1 (the smoothstep blend) and otherwise smooth, so Gauss-Legendre
+// converges at least as N^-2; over two doublings the error must fall by 16.
+TEST(BladeElement, LoadsConvergeAsTheStationsAreDoubled) {
+  const Problem p = testing::AzumaVShapeProblem();
+  const Planform planform(p.boomerang);
+  const AirfoilPolar polar(p.aerodynamics.polar);
+  const auto loads = [&](int n) {
+    const BladeElementAerodynamics blade(planform.strips(), polar, 1.225, n, 0.25);
+    // 12 m/s in the plane at 63 rad/s: the retreating arm's inner part sees reversed flow; the
+    // inflow of 2 m/s and the tumbling rates put stalled and attached stations on one arm.
+    const AerodynamicLoads<double> l =
+        blade.Loads<double>(Eigen::Vector3d(12, 3, -2), Eigen::Vector3d(4, -6, 63));
+    Eigen::Matrix<double, 6, 1> v;
+    v << l.force_body, l.torque_body;
+    return v;
+  };
+  const Eigen::Matrix<double, 6, 1> reference = loads(256);
+  const double e8 = (loads(8) - reference).norm(), e32 = (loads(32) - reference).norm();
+  EXPECT_LT(e32, e8 / 16.0) << e8 << " " << e32;
+  EXPECT_LT(e8, 0.05 * reference.norm());
+}
+
+// The averaged model's loads are the resolved loads averaged over `phases` spin phases: turning
+// the body by 2 pi j / phases about z and averaging gives the same sum.
+TEST(BladeElement, AveragedLoadsAreThePhaseAverageOfTheResolvedLoads) {
+  Problem p = testing::AzumaVShapeProblem();
+  const Planform planform(p.boomerang);
+  const AirfoilPolar polar(p.aerodynamics.polar);
+  const int phases = 12;
+  const BladeElementAerodynamics averaged(planform.strips(), polar, 1.225, 8, 0.25, phases);
+  const BladeElementAerodynamics resolved(planform.strips(), polar, 1.225, 8, 0.25, 1);
+  const Eigen::Vector3d v_disc(15, -4, 1.5);
+  const Eigen::Vector3d omega(0, 0, 60);
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
+  for (int j = 0; j < phases; ++j) {
+    // The body turned by theta: its frame sees the disc's vectors turned by -theta.
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(2 * kPi * j / phases, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const AerodynamicLoads<double> l = resolved.Loads<double>(turn.transpose() * v_disc, omega);
+    force += turn * l.force_body / phases;
+    torque += turn * l.torque_body / phases;
+  }
+  const AerodynamicLoads<double> a = averaged.Loads<double>(v_disc, omega);
+  EXPECT_LT((a.force_body - force).norm(), 1e-13 * force.norm());
+  EXPECT_LT((a.torque_body - torque).norm(), 1e-13 * torque.norm());
+}
+
+// Global error bound of an error-controlled run: each accepted step commits at most the
+// tolerance relative to the state's size (1 + |x|), and these add up over the steps.
+double GlobalErrorBound(const FlightResult& r, double tolerance, double state_size) {
+  return static_cast<double>(r.steps) * tolerance * (1.0 + state_size);
+}
+
+// A mirrored left-handed boomerang thrown the mirrored way (azimuth -psi; layover, spin phase and
+// pitch keep their meaning on the other hand) flies the mirrored path. The arms are unequal,
+// tapered, coned and pitched so that no symmetry of the shape hides a mistake.
+TEST(BladeElement, AMirroredLeftHandedBoomerangFliesTheMirroredPath) {
+  Problem right = testing::AzumaVShapeProblem();
+  right.boomerang.planform = PlanformKind::kArms;
+  right.boomerang.mass.reset();
+  right.boomerang.areal_density = 4.0;
+  right.boomerang.arms = {
+      {{0.0, 0.0}, DegreesToRadians(-55.0), 0.30, 0.05, 0.04, DegreesToRadians(2.0), 0.0},
+      {{0.0, 0.0}, DegreesToRadians(62.0), 0.26, 0.05, 0.035, 0.0, DegreesToRadians(3.0)}};
+  right.throw_parameters.azimuth = DegreesToRadians(20.0);
+  right.throw_parameters.spin_phase = DegreesToRadians(30.0);
+  right.throw_parameters.pitch = DegreesToRadians(2.0);
+  right.simulation.tolerance = 1e-10;
+  right.simulation.max_time = 3.0;
+  Problem left = right;
+  left.boomerang.handedness = Handedness::kLeft;
+  left.throw_parameters.azimuth = -right.throw_parameters.azimuth;
+  const FlightResult a = Simulate(right);
+  const FlightResult b = Simulate(left);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  const double bound = GlobalErrorBound(a, 1e-10, 30.0) + GlobalErrorBound(b, 1e-10, 30.0);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    const Eigen::Vector3d pa = PositionInertial(a.samples[k].state);
+    const Eigen::Vector3d pb = PositionInertial(b.samples[k].state);
+    worst = std::max(worst, (pb - Eigen::Vector3d(pa.x(), -pa.y(), pa.z())).norm());
+    // The spin turns the other way.
+    EXPECT_NEAR(OmegaBody(b.samples[k].state)(2), -OmegaBody(a.samples[k].state)(2),
+                bound * 100.0);
+  }
+  EXPECT_LT(worst, bound);
+  EXPECT_GT(a.max_range, 5.0);  // it flew somewhere worth mirroring
+}
+
+// In a steady uniform wind W, a throw from the ground is the same flight as the throw by a
+// thrower drifting with the air, seen from the ground: P_wind(t) = P_calm(t) + W t with the calm
+// flight released at V0 - W. Every model sees only the air-relative velocity, so it holds for
+// each.
+TEST(BladeElement, ASteadyWindIsAThrowerMovingWithTheAir) {
+  for (AerodynamicModel model : {AerodynamicModel::kPaper, AerodynamicModel::kBladeElement,
+                                 AerodynamicModel::kAveraged}) {
+    Problem windy = model == AerodynamicModel::kPaper ? testing::PaperStandardProblem()
+                                                      : testing::AzumaVShapeProblem();
+    windy.aerodynamics.model = model;
+    windy.environment.wind_speed = 3.0;
+    windy.environment.wind_from = DegreesToRadians(40.0);
+    windy.simulation.tolerance = 1e-10;
+    windy.simulation.max_time = 3.0;
+    const Eigen::Vector3d wind = windy.environment.WindVelocityInertial();
+    const FlightResult a = Simulate(windy);
+
+    Problem calm = windy;
+    calm.environment.wind_speed = 0.0;
+    const BoomerangDynamics dynamics(calm.boomerang, calm.aerodynamics, calm.environment);
+    StateVector<double> x0 = InitialState(calm.throw_parameters, calm.boomerang.handedness);
+    VelocityInertial(x0) -= wind;
+    FlightIntegrator<double> integrator(dynamics, calm.CatchPoint(), calm.simulation, {});
+    const FlightResult b = integrator.Run(x0).result;
+
+    const std::size_t n = std::min(a.samples.size(), b.samples.size());
+    ASSERT_GT(n, 100u);
+    const double bound = GlobalErrorBound(a, 1e-10, 30.0) + GlobalErrorBound(b, 1e-10, 30.0);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = a.samples[k].time;
+      worst = std::max(worst, (PositionInertial(a.samples[k].state) -
+                               (PositionInertial(b.samples[k].state) + wind * t))
+                                  .norm());
+    }
+    EXPECT_LT(worst, bound) << static_cast<int>(model);
+  }
+}
+
+TEST(Wind, PowerLawGrowsWithHeightFromTheReferenceValue) {
+  Environment e;
+  e.wind_speed = 4.0;
+  e.wind_from = DegreesToRadians(90.0);
+  e.wind_profile = WindProfile::kPowerLaw;
+  e.wind_reference_height = 10.0;
+  e.wind_exponent = 0.14;
+  const Eigen::Vector3d reference = e.WindVelocityInertial();
+  EXPECT_NEAR((e.WindVelocityAt(10.0) - reference).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(e.WindVelocityAt(2.0).norm(), 4.0 * std::pow(0.2, 0.14), 1e-14);
+  EXPECT_NEAR(e.WindVelocityAt(20.0).norm(), 4.0 * std::pow(2.0, 0.14), 1e-14);
+  // Held below kMinWindHeight, and blowing from +Y towards -Y.
+  EXPECT_EQ(e.WindVelocityAt(0.01), e.WindVelocityAt(Environment::kMinWindHeight));
+  EXPECT_LT(e.WindVelocityAt(2.0).y(), 0.0);
+  e.wind_profile = WindProfile::kUniform;
+  EXPECT_EQ(e.WindVelocityAt(25.0), reference);
+}
+
+// The dynamics feed each state the wind at its own height: under the power law, a state at
+// height z carries the loads of a uniform wind equal to W(z).
+TEST(Wind, TheDynamicsSeeTheWindAtTheBoomerangsHeight) {
+  Problem law = testing::AzumaVShapeProblem();
+  law.environment.wind_speed = 3.0;
+  law.environment.wind_from = DegreesToRadians(30.0);
+  law.environment.wind_profile = WindProfile::kPowerLaw;
+  StateVector<double> x = InitialState(law.throw_parameters);
+  for (double height : {0.5, 1.5, 7.0, 25.0}) {
+    PositionInertial(x).z() = height;
+    Problem uniform = law;
+    uniform.environment.wind_profile = WindProfile::kUniform;
+    uniform.environment.wind_speed = law.environment.WindVelocityAt(height).norm();
+    const AerodynamicLoads<double> a =
+        BoomerangDynamics(law.boomerang, law.aerodynamics, law.environment).Loads(x);
+    const AerodynamicLoads<double> b =
+        BoomerangDynamics(uniform.boomerang, uniform.aerodynamics, uniform.environment).Loads(x);
+    EXPECT_LT((a.force_body - b.force_body).norm(), 1e-13 * a.force_body.norm()) << height;
+    EXPECT_LT((a.torque_body - b.torque_body).norm(), 1e-13 * a.torque_body.norm()) << height;
+  }
+}
+
+}  // namespace
+}  // namespace boomerang
