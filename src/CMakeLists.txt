@@ -27,18 +27,34 @@ target_link_libraries(boomerang
           NLopt::nlopt_cxx)
 target_compile_features(boomerang PUBLIC cxx_std_20)
 
+# Pictures: gnuplot scripts built from flights (and dispersion results), drawn by running
+# gnuplot (Debian's gnuplot-nox) at run time. Not installed: it is the command line's helper.
+add_library(boomerang_plot STATIC
+  plot/dispersion_figure.cc
+  plot/flight_figure.cc
+  plot/flight_plot_data.cc
+  plot/gnuplot_process.cc
+  plot/gnuplot_script.cc
+  plot/picture_format.cc
+  plot/rendered_picture.cc
+)
+target_include_directories(boomerang_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(boomerang_plot PUBLIC boomerang PRIVATE boomerang_warnings)
+
 # The command line, as a library of its commands (tested directly) and a thin main.
 add_library(boomerang_cli_commands STATIC
   cli/atomic_file.cc
   cli/flight_json.cc
   cli/flight_summary_text.cc
+  cli/html_report.cc
   cli/optimize_command.cc
+  cli/picture_output.cc
   cli/simulate_command.cc
   cli/throw_advice_text.cc
 )
 target_include_directories(boomerang_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(boomerang_cli_commands
-  PUBLIC boomerang nlohmann_json::nlohmann_json
+  PUBLIC boomerang boomerang_plot nlohmann_json::nlohmann_json
   PRIVATE boomerang_warnings)
 
 add_executable(boomerang_cli cli/main.cc)

@@ -11,19 +11,22 @@
 
 namespace {
 
-// The options every command shares: the problem file, --json, --csv and --set.
+// The options every command shares: --json, --csv, --plot, --report and --set (the problem
+// file positional is the command's own: simulate takes several).
 template <typename Arguments>
-CLI::App* AddCommand(CLI::App& app, const char* name, const char* description, Arguments& arguments,
-                     const char* csv_help, const char* set_example) {
-  CLI::App* command = app.add_subcommand(name, description);
-  command->add_option("file", arguments.problem_file, "Problem file (TOML)")->required();
+void AddSharedOptions(CLI::App* command, Arguments& arguments, const char* csv_help,
+                      const char* set_example) {
   command->add_flag("--json", arguments.json, "Print one JSON object instead of words");
   command->add_option("--csv", arguments.csv_path, csv_help);
+  command->add_option("--plot", arguments.plot_path,
+                      "Draw the flight with gnuplot into this .svg or .png file");
+  command->add_option(
+      "--report", arguments.report_path,
+      "Write a self-contained HTML page (words, picture, tables) to this .html file");
   command
       ->add_option("--set", arguments.overrides,
                    std::string("Override a key of the file, e.g. --set ") + set_example)
       ->take_all();
-  return command;
 }
 
 }  // namespace
@@ -35,13 +38,21 @@ int main(int argc, char** argv) {
 
   boomerang::cli::SimulateArguments simulate;
   CLI::App* simulate_command =
-      AddCommand(app, "simulate", "Fly the throw of a problem file and report the flight", simulate,
-                 "Write the trajectory as CSV to this path", "throw.speed=22");
+      app.add_subcommand("simulate", "Fly the throw of each problem file and report the flights");
+  simulate_command
+      ->add_option("files", simulate.problem_files,
+                   "Problem file(s) (TOML); several are drawn on one --plot figure")
+      ->required();
+  AddSharedOptions(simulate_command, simulate,
+                   "Write the trajectory as CSV to this path (one problem file only)",
+                   "throw.speed=22");
   boomerang::cli::OptimizeArguments optimize;
-  CLI::App* optimize_command = AddCommand(
-      app, "optimize", "Find how to throw so that the boomerang comes back to the catch point",
-      optimize, "Write the best throw's trajectory as CSV to this path",
-      "optimize.tolerance=0.001");
+  CLI::App* optimize_command = app.add_subcommand(
+      "optimize", "Find how to throw so that the boomerang comes back to the catch point");
+  optimize_command->add_option("file", optimize.problem_file, "Problem file (TOML)")->required();
+  AddSharedOptions(optimize_command, optimize,
+                   "Write the best throw's trajectory as CSV to this path",
+                   "optimize.tolerance=0.001");
   optimize_command->add_option("--seed", optimize.seed,
                                "Seed of the stochastic global algorithms (optimize.seed)");
   optimize_command->add_flag("--quiet", optimize.quiet, "No progress on stderr");

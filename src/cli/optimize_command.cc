@@ -11,6 +11,8 @@
 #include "boomerang/trajectory_csv.h"
 #include "cli/atomic_file.h"
 #include "cli/flight_json.h"
+#include "cli/html_report.h"
+#include "cli/picture_output.h"
 #include "cli/throw_advice_text.h"
 
 namespace boomerang::cli {
@@ -20,6 +22,10 @@ int RunOptimize(const OptimizeArguments& arguments) {
   if (arguments.seed) overrides.push_back(fmt::format("optimize.seed={}", *arguments.seed));
   Problem problem;
   std::string error;
+  if (!CheckPictureOptions(arguments.plot_path, arguments.report_path, &error)) {
+    std::cerr << "boomerang: " << error << "\n";
+    return 2;
+  }
   if (!LoadProblemFile(arguments.problem_file, overrides, &problem, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
@@ -30,7 +36,9 @@ int RunOptimize(const OptimizeArguments& arguments) {
   }
 
   OptimizerOptions options = problem.optimizer;
-  options.record_trajectory = !arguments.csv_path.empty();  // only a CSV needs the samples
+  // Only a CSV and the pictures need the samples.
+  options.record_trajectory =
+      !arguments.csv_path.empty() || !arguments.plot_path.empty() || !arguments.report_path.empty();
   using Clock = std::chrono::steady_clock;
   Clock::time_point last_print{};
   bool printed = false;
@@ -70,7 +78,28 @@ int RunOptimize(const OptimizeArguments& arguments) {
   } else {
     std::cout << ThrowAdviceText(summary);
   }
-  return summary.IsSolutionUsable() ? 0 : 1;
+  std::cout.flush();
+  const int status = summary.IsSolutionUsable() ? 0 : 1;
+  if (arguments.plot_path.empty() && arguments.report_path.empty()) return status;
+
+  plot::FlightFigure figure;
+  figure.title = fmt::format("{}: the {} throw (miss {:.3g} m)", summary.problem.name,
+                             summary.IsSolutionUsable() ? "optimized" : "best (not converged)",
+                             summary.miss_distance);
+  figure.flights.push_back(
+      plot::MakeFlightCurve(summary.problem.name, summary.problem, summary.flight));
+  figure.miss_history = plot::MissHistoryPoints(summary);
+  const ReportedProblem reported{arguments.problem_file,
+                                 ReadProblemFileText(arguments.problem_file), overrides, problem};
+  const auto make_report = [&](std::string_view svg) {
+    return OptimizationReportHtml(reported, summary, svg);
+  };
+  if (!WriteFlightPictures(arguments.plot_path, arguments.report_path, figure, make_report,
+                           &error)) {
+    std::cerr << "boomerang: " << error << "\n";
+    return 2;
+  }
+  return status;
 }
 
 }  // namespace boomerang::cli

@@ -1,4 +1,5 @@
-// `boomerang optimize FILE [--json] [--csv PATH] [--set KEY=VALUE]... [--seed N] [--quiet]`
+// `boomerang optimize FILE [--json] [--csv PATH] [--plot PATH] [--report PATH]
+//  [--set KEY=VALUE]... [--seed N] [--quiet]`
 #ifndef BOOMERANG_CLI_OPTIMIZE_COMMAND_H_
 #define BOOMERANG_CLI_OPTIMIZE_COMMAND_H_
 
@@ -13,12 +14,15 @@ struct OptimizeArguments {
   std::string problem_file;
   bool json = false;
   std::string csv_path;
+  std::string plot_path;    // .svg or .png: the best throw's flight and the search's progress
+  std::string report_path;  // .html
   std::vector<std::string> overrides;
   std::optional<std::int64_t> seed;  // signed, so that -1 is an error, not 2^64 - 1
   bool quiet = false;
 };
 
-// Returns the exit status: 0 a returning throw was found, 1 none was, 2 bad input.
+// Returns the exit status: 0 a returning throw was found, 1 none was, 2 bad input or a picture
+// that could not be drawn or written (the answer is printed all the same).
 int RunOptimize(const OptimizeArguments& arguments);
 
 }  // namespace boomerang::cli

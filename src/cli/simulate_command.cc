@@ -8,32 +8,81 @@
 #include "cli/atomic_file.h"
 #include "cli/flight_json.h"
 #include "cli/flight_summary_text.h"
+#include "cli/html_report.h"
+#include "cli/picture_output.h"
 
 namespace boomerang::cli {
 
 int RunSimulate(const SimulateArguments& arguments) {
-  Problem problem;
   std::string error;
-  if (!LoadProblemFile(arguments.problem_file, arguments.overrides, &problem, &error)) {
+  if (!CheckPictureOptions(arguments.plot_path, arguments.report_path, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
-  if (!IsValid(problem, &error)) {
-    std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
+  if (arguments.problem_files.size() > 1 && !arguments.csv_path.empty()) {
+    std::cerr << "boomerang: --csv writes one flight: give one problem file (got "
+              << arguments.problem_files.size() << ")\n";
     return 2;
   }
-  const FlightResult flight = Simulate(problem);
+  std::vector<ReportedProblem> problems;
+  for (const std::string& file : arguments.problem_files) {
+    ReportedProblem reported{file, "", arguments.overrides, Problem{}};
+    if (!LoadProblemFile(file, arguments.overrides, &reported.problem, &error)) {
+      std::cerr << "boomerang: " << error << "\n";
+      return 2;
+    }
+    if (!IsValid(reported.problem, &error)) {
+      std::cerr << "boomerang: " << file << ": " << error << "\n";
+      return 2;
+    }
+    problems.push_back(std::move(reported));
+  }
+  std::vector<FlightResult> flights;
+  for (const ReportedProblem& p : problems) flights.push_back(Simulate(p.problem));
+
   if (!arguments.csv_path.empty()) {
-    const auto write = [&](std::ostream& out) { WriteTrajectoryCsv(flight, out); };
+    const auto write = [&](std::ostream& out) { WriteTrajectoryCsv(flights.front(), out); };
     if (!WriteFileAtomically(arguments.csv_path, write, &error)) {
       std::cerr << "boomerang: " << error << "\n";
       return 2;
     }
   }
   if (arguments.json) {
-    std::cout << FlightSummaryJson(problem, flight).dump(2) << "\n";
+    if (problems.size() == 1) {
+      std::cout << FlightSummaryJson(problems[0].problem, flights[0]).dump(2) << "\n";
+    } else {
+      nlohmann::ordered_json all = nlohmann::ordered_json::array();
+      for (size_t k = 0; k < problems.size(); ++k) {
+        nlohmann::ordered_json j;
+        j["problem"] = problems[k].problem.name;
+        j.update(FlightSummaryJson(problems[k].problem, flights[k]));
+        all.push_back(j);
+      }
+      std::cout << all.dump(2) << "\n";
+    }
   } else {
-    std::cout << FlightSummaryText(problem, flight);
+    for (size_t k = 0; k < problems.size(); ++k) {
+      if (k > 0) std::cout << "\n";
+      std::cout << FlightSummaryText(problems[k].problem, flights[k]);
+    }
+  }
+  std::cout.flush();
+
+  if (arguments.plot_path.empty() && arguments.report_path.empty()) return 0;
+  plot::FlightFigure figure;
+  for (size_t k = 0; k < problems.size(); ++k) {
+    figure.title += (k > 0 ? ", " : "") + problems[k].problem.name;
+    figure.flights.push_back(
+        plot::MakeFlightCurve(problems[k].problem.name, problems[k].problem, flights[k]));
+  }
+  for (ReportedProblem& p : problems) p.file_text = ReadProblemFileText(p.file);
+  const auto make_report = [&](std::string_view svg) {
+    return SimulationReportHtml(problems, flights, svg);
+  };
+  if (!WriteFlightPictures(arguments.plot_path, arguments.report_path, figure, make_report,
+                           &error)) {
+    std::cerr << "boomerang: " << error << "\n";
+    return 2;
   }
   return 0;
 }

@@ -1,4 +1,5 @@
-// `boomerang simulate FILE [--json] [--csv PATH] [--set KEY=VALUE]...`
+// `boomerang simulate FILE... [--json] [--csv PATH] [--plot PATH] [--report PATH]
+//  [--set KEY=VALUE]...`
 #ifndef BOOMERANG_CLI_SIMULATE_COMMAND_H_
 #define BOOMERANG_CLI_SIMULATE_COMMAND_H_
 
@@ -8,13 +9,18 @@
 namespace boomerang::cli {
 
 struct SimulateArguments {
-  std::string problem_file;
-  bool json = false;
+  // One or more problem files: each is flown and described, and --plot/--report draw all of
+  // their flights on one figure. --csv takes a single file; --set applies to every file.
+  std::vector<std::string> problem_files;
+  bool json = false;  // One file: a JSON object; several: an array of them, in order.
   std::string csv_path;
+  std::string plot_path;    // .svg or .png
+  std::string report_path;  // .html
   std::vector<std::string> overrides;
 };
 
-// Returns the process exit status.
+// Returns the process exit status: 0, or 2 for bad input or a picture that could not be drawn
+// or written (the numbers are printed all the same).
 int RunSimulate(const SimulateArguments& arguments);
 
 }  // namespace boomerang::cli

@@ -1,0 +1,97 @@
+#include "plot/dispersion_figure.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "plot/gnuplot_process.h"
+#include "plot/gnuplot_script.h"
+
+namespace boomerang::plot {
+
+DispersionEllipse EllipseFromCovariance(const Eigen::Vector2d& center_m,
+                                        const Eigen::Matrix2d& covariance_m2, double k_sigma) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(covariance_m2);
+  // Eigenvalues come in increasing order: the last is the major axis. A tiny negative value
+  // from rounding is a zero width.
+  const Eigen::Vector2d values = solver.eigenvalues().cwiseMax(0.0);
+  const Eigen::Vector2d major = solver.eigenvectors().col(1);
+  DispersionEllipse e;
+  e.sigma_level = k_sigma;
+  e.center_m = center_m;
+  e.semi_axis_a_m = k_sigma * std::sqrt(values(1));
+  e.semi_axis_b_m = k_sigma * std::sqrt(values(0));
+  e.angle_rad = std::atan2(major(1), major(0));
+  return e;
+}
+
+std::vector<Eigen::Vector2d> EllipseOutline(const DispersionEllipse& e) {
+  std::vector<Eigen::Vector2d> outline;
+  const Eigen::Vector2d along(std::cos(e.angle_rad), std::sin(e.angle_rad));
+  const Eigen::Vector2d across(-along(1), along(0));
+  for (int i = 0; i <= kEllipseSegments; ++i) {
+    const double t = 2.0 * std::numbers::pi * (i % kEllipseSegments) / kEllipseSegments;
+    outline.push_back(e.center_m + e.semi_axis_a_m * std::cos(t) * along +
+                      e.semi_axis_b_m * std::sin(t) * across);
+  }
+  return outline;
+}
+
+std::string DispersionFigureScript(const DispersionFigure& figure) {
+  for (const DispersionEllipse& e : figure.ellipses) {
+    if (!(e.semi_axis_a_m >= 0.0) || !(e.semi_axis_b_m >= 0.0) || !std::isfinite(e.semi_axis_a_m) ||
+        !std::isfinite(e.semi_axis_b_m)) {
+      throw std::invalid_argument(
+          "DispersionFigureScript: ellipse semi-axes must be finite and >= 0");
+    }
+  }
+  std::string s = "set encoding utf8\n";
+  std::vector<std::vector<double>> points;
+  for (const Eigen::Vector2d& p : figure.return_points_m) points.push_back({p(0), p(1)});
+  s += GnuplotDataBlock("points", points);
+  for (size_t k = 0; k < figure.ellipses.size(); ++k) {
+    std::vector<std::vector<double>> rows;
+    for (const Eigen::Vector2d& p : EllipseOutline(figure.ellipses[k]))
+      rows.push_back({p(0), p(1)});
+    s += GnuplotDataBlock(fmt::format("ellipse{}", k + 1), rows);
+  }
+  s += fmt::format("set title {}\n", GnuplotQuoted(figure.title));
+  s += "set grid lc rgb '#d0d0d0' lw 1\nset xlabel 'X [m]'\nset ylabel 'Y [m]'\n"
+       "set size ratio -1\nset key outside below horizontal box\n";
+  if (figure.catch_point_m) {
+    const Eigen::Vector2d& c = *figure.catch_point_m;
+    if (figure.catch_radius_m > 0.0) {
+      s += fmt::format(
+          "set object circle at {},{} size {} front fillstyle empty border lc rgb '#000000'\n",
+          GnuplotNumber(c(0)), GnuplotNumber(c(1)), GnuplotNumber(figure.catch_radius_m));
+    }
+  }
+  std::string plot = fmt::format(
+      "plot $points using 1:2 with points pt 7 ps 0.5 lc rgb '#0000ff' "
+      "title {}",
+      GnuplotQuoted(fmt::format("return points ({})", figure.return_points_m.size())));
+  for (size_t k = 0; k < figure.ellipses.size(); ++k) {
+    plot += fmt::format(", \\\n    $ellipse{} using 1:2 with lines lw 2 lc rgb '{}' title {}",
+                        k + 1, CurveColour(k + 2),
+                        GnuplotQuoted(fmt::format("{:g} sigma", figure.ellipses[k].sigma_level)));
+  }
+  if (figure.catch_point_m) {
+    const Eigen::Vector2d& c = *figure.catch_point_m;
+    plot += fmt::format(
+        ", \\\n    '+' using ({}):({}) every ::0::0 with points pt 6 ps 2 lw 2 lc rgb '#000000' "
+        "title 'catch point'",
+        GnuplotNumber(c(0)), GnuplotNumber(c(1)));
+  }
+  s += plot + "\n";
+  return s;
+}
+
+RenderedPicture RenderDispersionFigure(const DispersionFigure& figure, PictureFormat format) {
+  return RenderWithGnuplot(DispersionFigureScript(figure), format, kDispersionFigureWidthPx,
+                           kDispersionFigureHeightPx);
+}
+
+}  // namespace boomerang::plot
