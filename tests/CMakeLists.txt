@@ -13,12 +13,15 @@ add_executable(boomerang_tests
   optimizer_test.cc
   paper_aerodynamics_test.cc
   paper_reproduction_test.cc
+  plot_cli_test.cc
+  plot_test.cc
   property_test.cc
   problem_file_test.cc
   throw_state_test.cc
   two_wing_geometry_test.cc
 )
-target_link_libraries(boomerang_tests PRIVATE boomerang boomerang_cli_commands boomerang_warnings
+target_link_libraries(boomerang_tests PRIVATE boomerang boomerang_plot boomerang_cli_commands
+                      boomerang_warnings
                       GTest::gtest_main fmt::fmt
                       nlohmann_json::nlohmann_json)
 # The CLI tests run the real binary.

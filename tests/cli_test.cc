@@ -13,6 +13,7 @@
 #include <string>
 
 #include "boomerang/simulation.h"
+#include "cli_runner.h"
 #include "test_problems.h"
 
 namespace boomerang {
@@ -20,47 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int exit_status = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs the CLI with the given arguments (already shell-quoted where needed).
-CommandResult RunCli(const std::string& arguments) {
-  // ctest runs tests in parallel processes: each call gets its own stderr file.
-  static int calls = 0;
-  const fs::path err_file =
-      fs::path(::testing::TempDir()) /
-      ("boomerang_cli_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(++calls));
-  const std::string command =
-      std::string(BOOMERANG_CLI) + " " + arguments + " 2>" + err_file.string();
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_file);
-  std::stringstream ss;
-  ss << err.rdbuf();
-  result.err = ss.str();
-  fs::remove(err_file);
-  return result;
-}
-
-std::string ProblemPath(const std::string& name) {
-  return std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + name;
-}
-
-fs::path TempPath(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "boomerang_cli_test";
-  fs::create_directories(dir);
-  return dir / name;
-}
+using testing::CommandResult;
+using testing::ProblemPath;
+using testing::RunCli;
+using testing::TempPath;
 
 TEST(Cli, SimulateJsonHasTheDocumentedFieldsAndTheLibrarysNumbers) {
   const CommandResult r = RunCli("simulate " + ProblemPath("paper_standard.toml") + " --json");

@@ -1,0 +1,215 @@
+// --plot and --report end to end: the binary is run as a user would run it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "boomerang/simulation.h"
+#include "cli/html_report.h"
+#include "cli_runner.h"
+#include "plot/flight_figure.h"
+#include "plot_test_support.h"
+#include "test_problems.h"
+
+namespace boomerang {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandResult;
+using testing::FileBytes;
+using testing::ProblemPath;
+using testing::RunCli;
+
+fs::path FreshDirectory(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("boomerang_plot_cli_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string FourPaperFlights() {
+  std::string files;
+  for (const char* name : {"paper_standard", "paper_larger_lift", "paper_lower_elevation",
+                           "paper_lower_inclination"}) {
+    files += ' ';
+    files += ProblemPath(std::string(name) + ".toml");
+  }
+  return files;
+}
+
+TEST(PlotCli, SimulateDrawsSeveralFlightsOnOneWholeSvg) {
+  BOOMERANG_SKIP_WITHOUT_GNUPLOT();
+  const fs::path svg = FreshDirectory("several") / "figure9.svg";
+  const CommandResult r = RunCli("simulate" + FourPaperFlights() + " --plot " + svg.string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  // Four flights described, one after the other.
+  size_t descriptions = 0;
+  for (size_t at = r.out.find("went out"); at != std::string::npos;
+       at = r.out.find("went out", at + 1)) {
+    ++descriptions;
+  }
+  EXPECT_EQ(descriptions, 4u) << r.out;
+  const std::string bytes = FileBytes(svg.string());
+  EXPECT_TRUE(testing::IsWholeSvg(bytes));
+  const std::map<char, int> series = testing::SeriesPerPanel(bytes);
+  EXPECT_EQ(series.size(), 7u);
+  EXPECT_EQ(series.at('a'), 4) << "one curve per flight from above";
+  EXPECT_NE(bytes.find("paper_lower_inclination"), std::string::npos);
+  // Nothing else was left in the directory (no temporary file).
+  EXPECT_EQ(std::distance(fs::directory_iterator(svg.parent_path()), fs::directory_iterator()), 1);
+}
+
+TEST(PlotCli, SeveralFilesGiveAJsonArrayOfTheSingleRunsNumbers) {
+  const CommandResult r = RunCli("simulate " + ProblemPath("paper_standard.toml") + " " +
+                                 ProblemPath("paper_larger_lift.toml") + " --json");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.is_array());
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[1]["problem"], "paper_larger_lift");
+  EXPECT_EQ(j[1]["flight_time"].get<double>(),
+            Simulate(testing::LoadShippedProblem("paper_larger_lift.toml")).flight_time);
+  // --csv writes one flight: with two files it is an input error, before any work.
+  const CommandResult csv = RunCli("simulate " + ProblemPath("paper_standard.toml") + " " +
+                                   ProblemPath("paper_larger_lift.toml") + " --csv /tmp/x.csv");
+  EXPECT_EQ(csv.exit_status, 2);
+  EXPECT_NE(csv.err.find("--csv"), std::string::npos) << csv.err;
+}
+
+TEST(PlotCli, OptimizeWritesAPngAndAReadableSelfContainedReport) {
+  BOOMERANG_SKIP_WITHOUT_GNUPLOT();
+  const fs::path dir = FreshDirectory("optimize");
+  const fs::path png = dir / "answer.png";
+  const fs::path html = dir / "answer.html";
+  const CommandResult r = RunCli("optimize " + ProblemPath("paper_calm.toml") + " --quiet --plot " +
+                                 png.string() + " --report " + html.string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const std::string png_bytes = FileBytes(png.string());
+  ASSERT_TRUE(testing::HasPngSignature(png_bytes));
+  EXPECT_EQ(testing::PngSize(png_bytes).first, static_cast<unsigned>(plot::kFlightFigureWidthPx));
+
+  const std::string page = FileBytes(html.string());
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(page.find("</html>"), std::string::npos);
+  // The answer in the same words as on stdout, the problem file's text, the picture inline with
+  // the optimizer's panel (8 panels), and the numbers.
+  EXPECT_NE(page.find(cli::HtmlEscaped(r.out)), std::string::npos);
+  EXPECT_NE(page.find(cli::HtmlEscaped("[optimize.bounds]")), std::string::npos);
+  EXPECT_EQ(page.find("<?xml"), std::string::npos) << "the SVG is inlined without its prolog";
+  EXPECT_EQ(testing::SeriesPerPanel(page).size(), 8u);
+  EXPECT_NE(page.find("<table>"), std::string::npos);
+  // Self-contained: no scripts, no linked style sheets, images or fonts; the only URLs are the
+  // SVG namespace names, which are never fetched.
+  for (const char* fetch : {"<script", "<link", "src=", "url(", "@import"}) {
+    EXPECT_EQ(page.find(fetch), std::string::npos) << fetch;
+  }
+  std::string rest = page;
+  for (const std::string_view ns : {"http://www.w3.org/2000/svg", "http://www.w3.org/1999/xlink"}) {
+    for (size_t at = rest.find(ns); at != std::string::npos; at = rest.find(ns)) {
+      rest.erase(at, ns.size());
+    }
+  }
+  EXPECT_EQ(rest.find("http"), std::string::npos);
+}
+
+TEST(PlotCli, SimulateReportHasEveryFlightsWordsAndNumbers) {
+  BOOMERANG_SKIP_WITHOUT_GNUPLOT();
+  const fs::path html = FreshDirectory("report") / "figure9.html";
+  const CommandResult r = RunCli("simulate" + FourPaperFlights() + " --report " + html.string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const std::string page = FileBytes(html.string());
+  // stdout is the four descriptions separated by blank lines; each is in the page.
+  size_t start = 0;
+  int found = 0;
+  while (start < r.out.size()) {
+    size_t end = r.out.find("\n\n", start);
+    if (end == std::string::npos) end = r.out.size() - 1;
+    EXPECT_NE(page.find(cli::HtmlEscaped(r.out.substr(start, end + 1 - start))), std::string::npos);
+    ++found;
+    start = end + 2;
+  }
+  EXPECT_EQ(found, 4);
+  EXPECT_EQ(testing::SeriesPerPanel(page).at('a'), 4);
+}
+
+TEST(PlotCli, WithoutGnuplotTheNumbersArePrintedAndNothingIsWritten) {
+  const fs::path dir = FreshDirectory("no_gnuplot");
+  const fs::path empty = FreshDirectory("empty_path");
+  const fs::path svg = dir / "flight.svg";
+  const fs::path html = dir / "flight.html";
+  const CommandResult r = RunCli("simulate " + ProblemPath("paper_standard.toml") + " --plot " +
+                                     svg.string() + " --report " + html.string(),
+                                 "PATH=" + empty.string());
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("gnuplot"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("gnuplot-nox"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("went out"), std::string::npos) << "the numbers are still printed";
+  EXPECT_TRUE(fs::is_empty(dir));
+
+  const CommandResult o = RunCli(
+      "optimize " + ProblemPath("paper_calm.toml") + " --quiet --json --plot " + svg.string(),
+      "PATH=" + empty.string());
+  EXPECT_EQ(o.exit_status, 2);
+  EXPECT_NE(o.err.find("gnuplot-nox"), std::string::npos) << o.err;
+  EXPECT_TRUE(nlohmann::json::parse(o.out).contains("throw"));
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(PlotCli, AFailingGnuplotLeavesAnExistingPictureAsItWas) {
+  const fs::path fake = FreshDirectory("fake_gnuplot");
+  std::ofstream(fake / "gnuplot") << "#!/bin/sh\n"
+                                     "printf '<?xml version=\"1.0\"?>\\n<svg' > picture.svg\n"
+                                     "echo 'simulated gnuplot failure' >&2\n"
+                                     "exit 1\n";
+  fs::permissions(fake / "gnuplot", fs::perms::owner_all);
+  const fs::path dir = FreshDirectory("kept");
+  const fs::path svg = dir / "flight.svg";
+  std::ofstream(svg) << "previous picture\n";
+  const CommandResult r =
+      RunCli("simulate " + ProblemPath("paper_standard.toml") + " --plot " + svg.string(),
+             "PATH=" + fake.string() + ":/usr/bin:/bin");
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("simulated gnuplot failure"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("went out"), std::string::npos);
+  EXPECT_EQ(FileBytes(svg.string()), "previous picture\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+TEST(PlotCli, AnUnwritableDestinationIsStatus2AndNamesThePath) {
+  BOOMERANG_SKIP_WITHOUT_GNUPLOT();
+  const fs::path missing = FreshDirectory("unwritable") / "no_such_dir" / "flight.svg";
+  const CommandResult r =
+      RunCli("simulate " + ProblemPath("paper_standard.toml") + " --plot " + missing.string());
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find(missing.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("went out"), std::string::npos);
+  EXPECT_FALSE(fs::exists(missing.parent_path()));
+}
+
+TEST(PlotCli, AWrongExtensionIsStatus2BeforeAnyWork) {
+  const fs::path dir = FreshDirectory("extension");
+  const std::vector<std::string> options = {" --plot " + (dir / "flight.pdf").string(),
+                                            " --plot " + (dir / "flight").string(),
+                                            " --report " + (dir / "flight.txt").string()};
+  for (const std::string& option : options) {
+    for (const char* command : {"simulate", "optimize"}) {
+      std::string arguments = command;
+      arguments += ' ';
+      arguments += ProblemPath("paper_calm.toml");
+      if (std::string_view(command) == "optimize") arguments += " --quiet";
+      arguments += option;
+      const CommandResult r = RunCli(arguments);
+      EXPECT_EQ(r.exit_status, 2) << arguments;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+      EXPECT_NE(r.err.find(option.find("--plot") != std::string::npos ? ".svg or .png" : ".html"),
+                std::string::npos)
+          << r.err;
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+}  // namespace
+}  // namespace boomerang
