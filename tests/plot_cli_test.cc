@@ -1,6 +1,7 @@
 // --plot and --report end to end: the binary is run as a user would run it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -209,6 +210,36 @@ TEST(PlotCli, AWrongExtensionIsStatus2BeforeAnyWork) {
     }
   }
   EXPECT_TRUE(fs::is_empty(dir));
+  const CommandResult nan = RunCli("simulate " + ProblemPath("paper_calm.toml") +
+                                   " --plot-interval nan --plot " + (dir / "a.svg").string());
+  EXPECT_EQ(nan.exit_status, 2);
+  EXPECT_NE(nan.err.find("--plot-interval"), std::string::npos) << nan.err;
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+// --plot-interval 0 draws every recorded sample: the data handed to gnuplot are the whole
+// trajectory (here 2 ms samples, which resolve the nutation).
+TEST(PlotCli, PlotIntervalZeroDrawsEverySample) {
+  BOOMERANG_SKIP_WITHOUT_GNUPLOT();
+  const fs::path dir = FreshDirectory("interval");
+  const std::string base = "simulate " + ProblemPath("paper_standard.toml") +
+                           " --set simulation.output_interval=0.002 --plot ";
+  ASSERT_EQ(RunCli(base + (dir / "all.svg").string() + " --plot-interval 0").exit_status, 0);
+  ASSERT_EQ(RunCli(base + (dir / "thin.svg").string()).exit_status, 0);
+  // The height curve (panel d, series 1) of the 2 ms samples has ten times the vertices of the
+  // 20 ms one; gnuplot leaves out vertices that land on the previous one's position, which
+  // takes the same small share of both, so the ratio stays well above 5.
+  auto vertices = [](const std::string& svg) {
+    const size_t group = svg.find("<g id=\"gnuplot_plot_1d\"");
+    const size_t path = svg.find("<path", group);
+    const size_t end = svg.find("</g>", path);
+    const std::string d = svg.substr(path, end - path);
+    return std::count(d.begin(), d.end(), 'L') + std::count(d.begin(), d.end(), 'M');
+  };
+  const auto all = vertices(FileBytes((dir / "all.svg").string()));
+  const auto thin = vertices(FileBytes((dir / "thin.svg").string()));
+  EXPECT_GT(thin, 100);
+  EXPECT_GT(all, 5 * thin);
 }
 
 }  // namespace

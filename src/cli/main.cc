@@ -24,6 +24,10 @@ void AddSharedOptions(CLI::App* command, Arguments& arguments, const char* csv_h
       "--report", arguments.report_path,
       "Write a self-contained HTML page (words, picture, tables) to this .html file");
   command
+      ->add_option("--plot-interval", arguments.plot_interval_s,
+                   "Seconds between the samples drawn by --plot/--report (default 0.02; 0: all)")
+      ->check(CLI::Range(0.0, 1e6));
+  command
       ->add_option("--set", arguments.overrides,
                    std::string("Override a key of the file, e.g. --set ") + set_example)
       ->take_all();

@@ -22,7 +22,8 @@ int RunOptimize(const OptimizeArguments& arguments) {
   if (arguments.seed) overrides.push_back(fmt::format("optimize.seed={}", *arguments.seed));
   Problem problem;
   std::string error;
-  if (!CheckPictureOptions(arguments.plot_path, arguments.report_path, &error)) {
+  if (!CheckPictureOptions(arguments.plot_path, arguments.report_path, arguments.plot_interval_s,
+                           &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
@@ -86,8 +87,8 @@ int RunOptimize(const OptimizeArguments& arguments) {
   figure.title = fmt::format("{}: the {} throw (miss {:.3g} m)", summary.problem.name,
                              summary.IsSolutionUsable() ? "optimized" : "best (not converged)",
                              summary.miss_distance);
-  figure.flights.push_back(
-      plot::MakeFlightCurve(summary.problem.name, summary.problem, summary.flight));
+  figure.flights.push_back(plot::MakeFlightCurve(summary.problem.name, summary.problem,
+                                                 summary.flight, arguments.plot_interval_s));
   figure.miss_history = plot::MissHistoryPoints(summary);
   const ReportedProblem reported{arguments.problem_file,
                                  ReadProblemFileText(arguments.problem_file), overrides, problem};

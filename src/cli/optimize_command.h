@@ -16,6 +16,8 @@ struct OptimizeArguments {
   std::string csv_path;
   std::string plot_path;    // .svg or .png: the best throw's flight and the search's progress
   std::string report_path;  // .html
+  // Time between the samples the pictures draw [s]; 0 draws every recorded sample.
+  double plot_interval_s = 0.02;
   std::vector<std::string> overrides;
   std::optional<std::int64_t> seed;  // signed, so that -1 is an error, not 2^64 - 1
   bool quiet = false;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include "cli/atomic_file.h"
 
@@ -31,7 +32,12 @@ bool IsReportPath(const std::filesystem::path& path, std::string* error) {
 }
 
 bool CheckPictureOptions(const std::filesystem::path& plot_path,
-                         const std::filesystem::path& report_path, std::string* error) {
+                         const std::filesystem::path& report_path, double plot_interval_s,
+                         std::string* error) {
+  if (!std::isfinite(plot_interval_s) || plot_interval_s < 0.0) {
+    *error = fmt::format("--plot-interval {}: must be a number of seconds >= 0", plot_interval_s);
+    return false;
+  }
   plot::PictureFormat format;
   if (!plot_path.empty() && !PictureFormatForOption("--plot", plot_path, &format, error)) {
     return false;

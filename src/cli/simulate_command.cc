@@ -15,7 +15,8 @@ namespace boomerang::cli {
 
 int RunSimulate(const SimulateArguments& arguments) {
   std::string error;
-  if (!CheckPictureOptions(arguments.plot_path, arguments.report_path, &error)) {
+  if (!CheckPictureOptions(arguments.plot_path, arguments.report_path, arguments.plot_interval_s,
+                           &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
@@ -72,8 +73,8 @@ int RunSimulate(const SimulateArguments& arguments) {
   plot::FlightFigure figure;
   for (size_t k = 0; k < problems.size(); ++k) {
     figure.title += (k > 0 ? ", " : "") + problems[k].problem.name;
-    figure.flights.push_back(
-        plot::MakeFlightCurve(problems[k].problem.name, problems[k].problem, flights[k]));
+    figure.flights.push_back(plot::MakeFlightCurve(problems[k].problem.name, problems[k].problem,
+                                                   flights[k], arguments.plot_interval_s));
   }
   for (ReportedProblem& p : problems) p.file_text = ReadProblemFileText(p.file);
   const auto make_report = [&](std::string_view svg) {

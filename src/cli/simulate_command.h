@@ -16,6 +16,8 @@ struct SimulateArguments {
   std::string csv_path;
   std::string plot_path;    // .svg or .png
   std::string report_path;  // .html
+  // Time between the samples the pictures draw [s]; 0 draws every recorded sample.
+  double plot_interval_s = 0.02;
   std::vector<std::string> overrides;
 };
 
