@@ -1,6 +1,6 @@
 // The `boomerang` command line. Library code does not print; this file and the commands do.
 // Exit status: 0 success, 1 a well-posed question without a satisfying answer (optimize),
-// 2 bad input (file, key, value, option, output path).
+// 2 bad input (file, key, value, option, output path) or a picture that could not be drawn.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <string>

@@ -75,18 +75,22 @@ bool WriteFlightPictures(const std::filesystem::path& plot_path,
   const bool want_svg =
       !report_path.empty() || (!plot_path.empty() && plot_format == plot::PictureFormat::kSvg);
   const bool want_png = !plot_path.empty() && plot_format == plot::PictureFormat::kPng;
+  std::string not_written;
+  for (const std::filesystem::path& p : {plot_path, report_path}) {
+    if (!p.empty()) not_written += (not_written.empty() ? "" : " and ") + p.string();
+  }
   plot::RenderedPicture svg, png;
   if (want_svg) {
     svg = plot::RenderFlightFigure(figure, plot::PictureFormat::kSvg);
     if (!svg.ok()) {
-      *error = svg.message;
+      *error = fmt::format("{} not written: {}", not_written, svg.message);
       return false;
     }
   }
   if (want_png) {
     png = plot::RenderFlightFigure(figure, plot::PictureFormat::kPng);
     if (!png.ok()) {
-      *error = png.message;
+      *error = fmt::format("{} not written: {}", not_written, png.message);
       return false;
     }
   }
