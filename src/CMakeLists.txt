@@ -2,6 +2,10 @@
 # sources in boomerang/ and are included as "boomerang/<name>.h".
 add_library(boomerang
   boomerang/boomerang_dynamics.cc
+  boomerang/dispersion.cc
+  boomerang/dispersion_sampler.cc
+  boomerang/dispersion_csv.cc
+  boomerang/dispersion_spec.cc
   boomerang/flight_result.cc
   boomerang/global_search.cc
   boomerang/local_polish.cc
@@ -30,6 +34,8 @@ target_compile_features(boomerang PUBLIC cxx_std_20)
 # The command line, as a library of its commands (tested directly) and a thin main.
 add_library(boomerang_cli_commands STATIC
   cli/atomic_file.cc
+  cli/dispersion_command.cc
+  cli/dispersion_report.cc
   cli/flight_json.cc
   cli/flight_summary_text.cc
   cli/optimize_command.cc

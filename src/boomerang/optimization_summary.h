@@ -3,10 +3,12 @@
 #ifndef BOOMERANG_OPTIMIZATION_SUMMARY_H_
 #define BOOMERANG_OPTIMIZATION_SUMMARY_H_
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "boomerang/dispersion.h"
 #include "boomerang/flight_result.h"
 #include "boomerang/problem.h"
 
@@ -28,6 +30,26 @@ struct MissHistoryEntry {
   double best_miss = 0.0;  // [m]
 };
 
+// The robust stage (objective.robust): the nominal answer polished on the expected squared miss
+// over the common random samples, and both throws judged on the same, larger sample set of the
+// [dispersion] section.
+struct RobustOptimum {
+  ThrowParameters robust_throw;  // SI units and radians
+  FlightResult flight;           // robust_throw flown exactly (problem's [simulation] settings)
+  double miss_distance = 0.0;    // that flight's miss [m]
+  int common_samples = 0;        // K, the samples the robust throw was fitted to
+  // Mean squared miss over the K common samples [m^2]: the robust stage's objective.
+  double nominal_mean_squared_miss = 0.0;
+  double robust_mean_squared_miss = 0.0;
+  // On the [dispersion] samples (seed dispersion.seed, a stream apart from the K common ones).
+  ProportionEstimate nominal_catch_probability;
+  ProportionEstimate robust_catch_probability;
+  double nominal_rms_miss = 0.0;  // [m]
+  double robust_rms_miss = 0.0;   // [m]
+  long evaluations = 0;           // Residual plus Jacobian evaluations of the robust stage
+  std::string termination;        // Ceres' message
+};
+
 struct OptimizationSummary {
   TerminationType termination_type = TerminationType::kFailure;
   std::string message;  // Why it ended, in words.
@@ -44,6 +66,9 @@ struct OptimizationSummary {
   std::string local_termination;   // Ceres' reason for the chosen candidate.
   std::vector<MissHistoryEntry> history;
   double wall_time_s = 0.0;
+  // With objective.robust: the robust throw beside the nominal one above (best_throw, flight and
+  // miss_distance stay the nominal answer, which decides termination_type).
+  std::optional<RobustOptimum> robust;
 
   bool IsSolutionUsable() const { return termination_type == TerminationType::kConverged; }
   std::string BriefReport() const;  // One line.

@@ -11,8 +11,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include "boomerang/dispersion.h"
 #include "boomerang/global_search.h"
 #include "boomerang/local_polish.h"
+#include "boomerang/parallel_for.h"
 #include "boomerang/simulation.h"
 #include "boomerang/throw_objective.h"
 
@@ -57,21 +59,6 @@ class ProgressReporter {
   std::mutex mutex_;
   bool stopped_ = false;
 };
-
-// Runs job(i) for i in [0, count) on up to `threads` threads. Each job writes only its own slot,
-// so the results do not depend on the number of threads or on scheduling.
-template <typename Job>
-void RunParallel(int count, int threads, const Job& job) {
-  std::atomic<int> next{0};
-  const auto worker = [&]() {
-    for (int i = next++; i < count; i = next++) job(i);
-  };
-  const int n = std::min(count, threads);
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-}
 
 struct Candidate {
   std::vector<double> free_values;
@@ -143,14 +130,100 @@ bool IsValidForOptimization(const Problem& problem, std::string* error) {
       problem.objective.catch_speed_weight < 0.0) {
     return fail("objective.catch_speed_weight must be finite and >= 0");
   }
+  if (problem.objective.robust) {
+    std::string why;
+    if (!IsValidForDispersion(problem, problem.dispersion, &why)) return fail(why);
+    if (!problem.dispersion.HasScatter()) {
+      return fail(
+          "objective.robust needs scatter: give at least one standard deviation > 0 in "
+          "[dispersion]");
+    }
+    if (problem.objective.robust_samples < 1 || problem.objective.robust_samples > 256) {
+      return fail("objective.robust_samples must be in [1, 256]");
+    }
+  }
   return true;
 }
+
+namespace {
+
+// The robust stage: Levenberg-Marquardt on the expected squared miss over the common random
+// samples, from the nominal answer. It starts in the nominal return's basin on purpose: the
+// forgiving throw of interest is the one near a throw that comes back, and a global search on
+// the K-times dearer objective would cost K times the nominal search.
+RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& options,
+                             const OptimizationSummary& nominal, Clock::time_point start_time,
+                             ProgressReporter& reporter) {
+  ThrowObjective objective(problem, problem.simulation);
+  const Clock::time_point deadline =
+      start_time + std::chrono::duration_cast<Clock::duration>(
+                       std::chrono::duration<double>(std::min(options.max_time_s, 1e7)));
+  objective.set_deadline(deadline);
+  const std::vector<double> start = objective.FreeValues(ToThrowVector(nominal.best_throw));
+  const ObjectiveEvaluation at_nominal = objective.Evaluate(start.data());
+  long iterations = 0;
+  const auto on_iteration = [&](double rms) {
+    return reporter.Report("robust", ++iterations, rms);
+  };
+  const double time_left = std::max(0.0, options.max_time_s - SecondsSince(start_time));
+  const internal::LocalPolishResult polish = internal::RunLocalPolish(
+      objective, start, options.max_local_iterations, time_left, on_iteration);
+  std::vector<double> best = polish.best;
+  ObjectiveEvaluation at_best = objective.Evaluate(best.data());
+  // Levenberg-Marquardt accepts only descending steps; keep the start should rounding disagree.
+  if (!(at_best.cost <= at_nominal.cost)) {
+    best = start;
+    at_best = at_nominal;
+  }
+
+  RobustOptimum r;
+  Problem robust_problem = nominal.problem;
+  SetFromThrowVector(objective.FullThrow(best.data()), &robust_problem.throw_parameters);
+  r.robust_throw = robust_problem.throw_parameters;
+  FlightRunOptions run;
+  run.record_samples = options.record_trajectory;
+  r.flight = Simulate(robust_problem, run);
+  r.miss_distance = r.flight.return_point.miss_distance;
+  r.common_samples = objective.num_robust_samples();
+  r.nominal_mean_squared_miss = at_nominal.mean_squared_miss;
+  r.robust_mean_squared_miss = at_best.mean_squared_miss;
+  r.evaluations = polish.evaluations + 2;
+  r.termination = polish.termination;
+
+  DispersionOptions dispersion_options;
+  dispersion_options.num_threads = options.num_threads;
+  dispersion_options.compute_sensitivity = false;
+  const DispersionResult nominal_scatter =
+      RunDispersion(nominal.problem, problem.dispersion, dispersion_options);
+  const DispersionResult robust_scatter =
+      RunDispersion(robust_problem, problem.dispersion, dispersion_options);
+  r.nominal_catch_probability = nominal_scatter.catch_probability;
+  r.robust_catch_probability = robust_scatter.catch_probability;
+  r.nominal_rms_miss = nominal_scatter.rms_miss;
+  r.robust_rms_miss = robust_scatter.rms_miss;
+  return r;
+}
+
+}  // namespace
 
 OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& options) {
   const Clock::time_point start_time = Clock::now();
   std::string error;
   if (!IsValidForOptimization(problem, &error)) throw std::invalid_argument("Optimize: " + error);
   if (!options.IsValid(&error)) throw std::invalid_argument("Optimize: " + error);
+  if (problem.objective.robust) {
+    // First the throw that returns when thrown exactly, then the robust one beside it.
+    Problem nominal_problem = problem;
+    nominal_problem.objective.robust = false;
+    OptimizationSummary summary = Optimize(nominal_problem, options);
+    ProgressReporter reporter(options, start_time);
+    if (summary.termination_type != TerminationType::kForcedStop) {
+      summary.robust = RunRobustStage(problem, options, summary, start_time, reporter);
+    }
+    summary.problem.objective.robust = true;
+    summary.wall_time_s = SecondsSince(start_time);
+    return summary;
+  }
 
   SimulationOptions global_simulation = problem.simulation;
   global_simulation.tolerance =
@@ -182,7 +255,7 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   std::vector<internal::GlobalSearchResult> global(starts);
   std::atomic<long> global_evaluations{0};
   if (options.global_algorithm != GlobalAlgorithm::kNone) {
-    RunParallel(starts, options.num_threads, [&](int k) {
+    internal::RunParallel(starts, options.num_threads, [&](int k) {
       // The budget shared out exactly: the first max_evaluations % starts starts get one more.
       const long budget =
           options.max_evaluations / starts + (k < options.max_evaluations % starts ? 1 : 0);
@@ -236,7 +309,7 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   // the problem's own integrator settings.
   std::vector<Candidate> candidates(global.size());
   std::atomic<long> local_iterations{0};
-  RunParallel(static_cast<int>(global.size()), options.num_threads, [&](int k) {
+  internal::RunParallel(static_cast<int>(global.size()), options.num_threads, [&](int k) {
     Candidate& c = candidates[k];
     c.free_values = global[k].best;
     if (options.local == LocalStage::kCeres && !reporter.stopped() && time_left() > 0.0) {

@@ -41,10 +41,10 @@ bool StringToLocalStage(std::string_view name, LocalStage* stage);
 
 // What the optimizer tells an observer while it works (for progress displays).
 struct OptimizationProgress {
-  std::string_view stage;  // "global" or "local"
-  long evaluations = 0;    // Global: simulations so far (all starts together); local:
-                           // Levenberg-Marquardt iterations so far (all candidates).
-  double best_miss = 0.0;  // Best miss distance so far [m].
+  std::string_view stage;  // "global", "local" or "robust" (objective.robust's stage)
+  long evaluations = 0;    // Global: simulations so far (all starts together); local and
+                           // robust: Levenberg-Marquardt iterations so far (all candidates).
+  double best_miss = 0.0;  // Best miss distance so far [m] (robust: bound on the RMS miss).
   double elapsed_s = 0.0;  // Wall time since Optimize started [s].
 };
 

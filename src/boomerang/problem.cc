@@ -5,7 +5,8 @@
 namespace boomerang {
 
 Eigen::Vector3d Environment::WindVelocityInertial() const {
-  return -wind_speed * Eigen::Vector3d(std::cos(wind_from), std::sin(wind_from), 0.0);
+  return -wind_speed * Eigen::Vector3d(std::cos(wind_from), std::sin(wind_from), 0.0) +
+         gust_inertial;
 }
 
 int OptimizationSpec::FreeParameterCount() const {

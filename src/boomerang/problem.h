@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "boomerang/dispersion_spec.h"
 #include "boomerang/optimizer_options.h"
 
 namespace boomerang {
@@ -41,8 +42,12 @@ struct Environment {
   double wind_speed = 0.0;     // [m/s], uniform and constant.
   double wind_from = 0.0;      // [rad] azimuth the wind blows from, measured like the throw's
                                // azimuth (from X towards Y); the air moves towards wind_from + pi.
+  // A steady extra air velocity [m/s], inertial, added to the wind: how a dispersion models one
+  // throw's gust (constant over the flight; no file key).
+  Eigen::Vector3d gust_inertial = Eigen::Vector3d::Zero();
 
-  // The velocity of the air in the inertial frame: W = -w (cos chi, sin chi, 0) (model.md §7).
+  // The velocity of the air in the inertial frame: W = -w (cos chi, sin chi, 0) (model.md §7),
+  // plus the gust.
   Eigen::Vector3d WindVelocityInertial() const;
 };
 
@@ -95,6 +100,11 @@ struct Objective {
   // Weight [s] of the ground speed at the return point in the optimizer's residuals: > 0 asks for
   // a gentle return, traded against the miss at (weight x speed) metres per metre of miss.
   double catch_speed_weight = 0.0;
+  // Robust optimization (docs/dispersion.md): minimise the expected squared miss over
+  // robust_samples common random samples of the problem's [dispersion] scatter instead of the
+  // miss of the exact throw.
+  bool robust = false;
+  int robust_samples = 16;
 };
 
 // The catch point for a throw released at release_height: the objective's, or by default the
@@ -136,6 +146,7 @@ struct Problem {
   Objective objective;
   OptimizationSpec optimization;
   OptimizerOptions optimizer;  // How to search: the file's [optimize] solver settings.
+  DispersionSpec dispersion;   // How throws scatter: the file's [dispersion] section.
 
   // The catch point, with the default applied.
   Eigen::Vector3d CatchPoint() const;

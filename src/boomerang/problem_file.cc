@@ -30,6 +30,7 @@ enum class Kind {
   kText,      // Any string.
   kVector3,   // An array of exactly three numbers, each with its own range.
   kInterval,  // An array [lower, upper] of two numbers in one range, with lower < upper.
+  kBoolean,   // true or false (never 0 or 1).
 };
 
 // A closed or half-open interval; messages print an open end with ( and a closed one with [.
@@ -52,6 +53,7 @@ constexpr Range AboveZero(double hi) { return {0.0, hi, true, false}; }
 struct Value {
   double number = 0.0;
   std::int64_t integer = 0;
+  bool boolean = false;
   std::string text;
   Eigen::Vector3d vector = Eigen::Vector3d::Zero();
 };
@@ -101,6 +103,17 @@ KeySpec Choice(std::string_view section, std::string_view name,
   spec.choices = std::move(choices);
   spec.default_value = Value{};
   spec.default_value->text = default_value;
+  spec.set = set;
+  return spec;
+}
+
+KeySpec Boolean(std::string_view section, std::string_view name, bool default_value, Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kBoolean;
+  spec.default_value = Value{};
+  spec.default_value->boolean = default_value;
   spec.set = set;
   return spec;
 }
@@ -243,6 +256,12 @@ std::vector<KeySpec> MakeSchema() {
               [](P& p, const V& v) { p.objective.catch_point = v.vector; }),
       Number("objective", "catch_speed_weight", "s", Closed(0, 100), 0.0,
              [](P& p, const V& v) { p.objective.catch_speed_weight = v.number; }),
+      Boolean("objective", "robust", false,
+              [](P& p, const V& v) { p.objective.robust = v.boolean; }),
+      // Each robust sample is one more flight per evaluation (a ~20 ms Jet flight in the local
+      // stage): keep it moderate.
+      Integer("objective", "robust_samples", Closed(1, 256), 16,
+              [](P& p, const V& v) { p.objective.robust_samples = static_cast<int>(v.integer); }),
 
       // [optimize]: constraints (into Problem::optimization) and solver settings (into
       // Problem::optimizer, the OptimizerOptions the CLI passes to Optimize).
@@ -278,6 +297,39 @@ std::vector<KeySpec> MakeSchema() {
               [](P& p, const V& v) { p.optimizer.num_starts = static_cast<int>(v.integer); }),
       Integer("optimize", "num_threads", Closed(1, 256), 2,
               [](P& p, const V& v) { p.optimizer.num_threads = static_cast<int>(v.integer); }),
+
+      // [dispersion]: standard deviations of the throw-to-throw scatter (docs/dispersion.md),
+      // in the unit their name ends with.
+      Number("dispersion", "release_height_sd_m", "m", Closed(0, 10), 0.0,
+             [](P& p, const V& v) { p.dispersion.release_height_sd = v.number; }),
+      Number("dispersion", "speed_sd_m_per_s", "m/s", Closed(0, 50), 0.0,
+             [](P& p, const V& v) { p.dispersion.speed_sd = v.number; }),
+      Number("dispersion", "elevation_sd_deg", "deg", Closed(0, 45), 0.0,
+             [](P& p, const V& v) { p.dispersion.elevation_sd = DegreesToRadians(v.number); }),
+      Number("dispersion", "azimuth_sd_deg", "deg", Closed(0, 45), 0.0,
+             [](P& p, const V& v) { p.dispersion.azimuth_sd = DegreesToRadians(v.number); }),
+      Number("dispersion", "layover_sd_deg", "deg", Closed(0, 45), 0.0,
+             [](P& p, const V& v) { p.dispersion.layover_sd = DegreesToRadians(v.number); }),
+      Number("dispersion", "pitch_sd_deg", "deg", Closed(0, 45), 0.0,
+             [](P& p, const V& v) { p.dispersion.pitch_sd = DegreesToRadians(v.number); }),
+      Number("dispersion", "spin_sd_rev_per_s", "rev/s", Closed(0, 50), 0.0,
+             [](P& p, const V& v) {
+               p.dispersion.spin_rate_sd = RevPerSecondToRadPerSecond(v.number);
+             }),
+      Number("dispersion", "wind_speed_sd_m_per_s", "m/s", Closed(0, 20), 0.0,
+             [](P& p, const V& v) { p.dispersion.wind_speed_sd = v.number; }),
+      Number("dispersion", "wind_direction_sd_deg", "deg", Closed(0, 180), 0.0,
+             [](P& p, const V& v) { p.dispersion.wind_direction_sd = DegreesToRadians(v.number); }),
+      Number("dispersion", "gust_horizontal_sd_m_per_s", "m/s", Closed(0, 20), 0.0,
+             [](P& p, const V& v) { p.dispersion.gust_horizontal_sd = v.number; }),
+      Number("dispersion", "gust_vertical_sd_m_per_s", "m/s", Closed(0, 20), 0.0,
+             [](P& p, const V& v) { p.dispersion.gust_vertical_sd = v.number; }),
+      Integer("dispersion", "samples", Closed(1, kMaxDispersionSamples), 1000,
+              [](P& p, const V& v) { p.dispersion.samples = static_cast<int>(v.integer); }),
+      Integer("dispersion", "seed", Closed(0, 9'007'199'254'740'992.0), 1,
+              [](P& p, const V& v) { p.dispersion.seed = static_cast<std::uint64_t>(v.integer); }),
+      Number("dispersion", "catch_radius_m", "m", AboveZero(100), 2.0,
+             [](P& p, const V& v) { p.dispersion.catch_radius = v.number; }),
 
       // [optimize.bounds]: [lower, upper] in the units of the [throw] key of the same name.
       Interval("optimize.bounds", "release_height", "m", Closed(0, 1000),
@@ -322,6 +374,10 @@ const std::vector<Conflict>& Conflicts() {
         "optimize.bounds.pitch_deg"},
        "with attitude_zxz_deg the layover, spin phase and pitch have no effect, so they cannot "
        "be free; give the attitude by layover_deg, spin_phase_deg and pitch_deg to optimize it"},
+      {"throw.attitude_zxz_deg",
+       {"dispersion.layover_sd_deg", "dispersion.pitch_sd_deg"},
+       "with attitude_zxz_deg the layover and pitch have no effect, so they cannot scatter; give "
+       "the attitude by layover_deg and pitch_deg to disperse them"},
   };
   return conflicts;
 }
@@ -806,6 +862,16 @@ class Reader {
           return std::nullopt;
         }
         value.integer = integer->get();
+        return value;
+      }
+      case Kind::kBoolean: {
+        const auto* boolean = node.as_boolean();
+        if (boolean == nullptr) {
+          Report(where, fmt::format("{} must be a boolean (true or false), not {}", key,
+                                    TypeName(node.type())));
+          return std::nullopt;
+        }
+        value.boolean = boolean->get();
         return value;
       }
       case Kind::kChoice:

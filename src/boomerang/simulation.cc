@@ -23,7 +23,7 @@ bool IsValid(const Problem& p, std::string* error) {
   }
   const auto& e = p.environment;
   if (!(e.air_density >= 0.0) || !std::isfinite(e.air_density) || !std::isfinite(e.gravity) ||
-      !std::isfinite(e.wind_speed) || !std::isfinite(e.wind_from)) {
+      !std::isfinite(e.wind_speed) || !std::isfinite(e.wind_from) || !e.gust_inertial.allFinite()) {
     return fail("environment values must be finite, with air_density >= 0");
   }
   for (double v : ToThrowVector(p.throw_parameters)) {

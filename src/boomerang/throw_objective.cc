@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "boomerang/dispersion.h"
+#include "boomerang/dispersion_sampler.h"
 #include "boomerang/simulation.h"
 
 namespace boomerang {
@@ -34,6 +36,15 @@ Problem CheckedProblem(const Problem& problem) {
       }
     }
   }
+  if (problem.objective.robust) {
+    std::string why;
+    if (!IsValidForDispersion(problem, problem.dispersion, &why)) {
+      throw std::invalid_argument("ThrowObjective: robust objective: " + why);
+    }
+    if (problem.objective.robust_samples < 1) {
+      throw std::invalid_argument("ThrowObjective: robust_samples must be >= 1");
+    }
+  }
   return problem;
 }
 
@@ -51,9 +62,20 @@ ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& 
     upper_.push_back(b->upper);
   }
   const OptimizationSpec& spec = problem.optimization;
-  num_residuals_ = 3 + (problem.objective.catch_speed_weight > 0.0 ? 1 : 0) + 1 +
-                   (spec.max_height ? 1 : 0) + (spec.min_flight_time ? 1 : 0) +
-                   (spec.max_catch_speed ? 1 : 0);
+  residuals_per_sample_ = 3 + (problem.objective.catch_speed_weight > 0.0 ? 1 : 0) + 1 +
+                          (spec.max_height ? 1 : 0) + (spec.min_flight_time ? 1 : 0) +
+                          (spec.max_catch_speed ? 1 : 0);
+  num_residuals_ = residuals_per_sample_;
+  if (problem.objective.robust) {
+    const std::uint64_t seed = RobustSampleSeed(problem.dispersion.seed);
+    for (int k = 0; k < problem.objective.robust_samples; ++k) {
+      const ScatterDraw draw = DrawScatter(problem.dispersion, seed, k);
+      sample_errors_.push_back(ThrowError(draw));
+      sample_dynamics_.emplace_back(problem.boomerang, problem.aerodynamics,
+                                    ScatteredEnvironment(problem.environment, draw));
+    }
+    num_residuals_ = residuals_per_sample_ * problem.objective.robust_samples;
+  }
 }
 
 ThrowVector<double> ThrowObjective::FullThrow(const double* free_values) const {
@@ -77,8 +99,14 @@ ObjectiveEvaluation ThrowObjective::Evaluate(const double* free_values) const {
   double sum = 0.0;
   for (double residual : e.residuals) sum += residual * residual;
   e.cost = 0.5 * sum;
-  e.miss_distance = std::sqrt(e.residuals[0] * e.residuals[0] + e.residuals[1] * e.residuals[1] +
-                              e.residuals[2] * e.residuals[2]);
+  // The miss residuals of each sample block; in robust mode they carry 1/sqrt(K), so the sum is
+  // the mean over the samples.
+  for (int b = 0; b < num_residuals_; b += residuals_per_sample_) {
+    e.mean_squared_miss += e.residuals[b] * e.residuals[b] +
+                           e.residuals[b + 1] * e.residuals[b + 1] +
+                           e.residuals[b + 2] * e.residuals[b + 2];
+  }
+  e.miss_distance = std::sqrt(e.mean_squared_miss);
   e.end_reason = r.end_reason;
   e.return_kind = r.return_point.kind;
   e.outbound_range = r.outbound_range;

@@ -9,6 +9,9 @@
 //   then    one squared-hinge term per constraint, max(0, violation) * scale: the outbound range
 //           below min_range, the peak above max_height, the return time below min_flight_time
 //           (scaled by 10 m/s), the catch speed above max_catch_speed (scaled by 1 s).
+// Robust mode (objective.robust, docs/dispersion.md): this block once for each of K common random
+// samples of the [dispersion] scatter (a fixed set, seeded), scaled by 1/sqrt(K), so that the
+// cost is the sample mean of the nominal cost and stays smooth and deterministic.
 // A flight that cannot be integrated (non-finite state, collapsed step, step budget) gets the
 // finite penalty kFailurePenalty in each miss component, so every evaluation is finite.
 #ifndef BOOMERANG_THROW_OBJECTIVE_H_
@@ -33,8 +36,10 @@ inline constexpr double kCatchSpeedResidualScale = 1.0;   // [s]
 // One evaluation in double, with what a person needs to know about it.
 struct ObjectiveEvaluation {
   std::vector<double> residuals;
-  double cost = 0.0;           // 1/2 sum of squared residuals (Ceres' convention)
-  double miss_distance = 0.0;  // |P(t*) - C| [m]
+  double cost = 0.0;               // 1/2 sum of squared residuals (Ceres' convention)
+  double miss_distance = 0.0;      // |P(t*) - C| [m]; robust: sqrt(mean_squared_miss)
+  double mean_squared_miss = 0.0;  // |P(t*) - C|^2 [m^2]; robust: its mean over the samples
+  // The flight's figures (robust: those of sample 0).
   FlightEndReason end_reason = FlightEndReason::kReachedMaxTime;
   ReturnKind return_kind = ReturnKind::kEndedFirst;
   bool failed = false;  // The flight could not be integrated: penalty applied.
@@ -62,24 +67,56 @@ class ThrowObjective {
 
   ObjectiveEvaluation Evaluate(const double* free_values) const;
 
-  // The residuals for a whole throw vector in any scalar type; false if the flight failed
-  // (the penalty is then written).
-  // `flight` (may be null) receives the flight's summary; the call keeps no state, so one
-  // objective may serve several threads.
+  // The residuals for a whole throw vector in any scalar type; false if a flight failed (its
+  // penalty is then written).
+  // `flight` (may be null) receives the flight's summary (in robust mode, robust sample 0's);
+  // the call keeps no state, so one objective may serve several threads.
   template <typename T>
   bool Residuals(const ThrowVector<T>& full_throw, T* residuals,
                  FlightResult* flight = nullptr) const {
+    // The catch point follows the throw's own release height, not a sample's error in it.
+    const Vector3<T> catch_point = CatchPointFor<T>(
+        problem_.objective, full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
+    if (sample_errors_.empty()) {
+      return SampleResiduals<T>(full_throw, dynamics_, catch_point, residuals, flight);
+    }
+    // Robust: the same residuals for each common random sample, scaled by 1/sqrt(K), so that
+    // the cost is the mean over the samples of the nominal cost.
+    const double scale = 1.0 / std::sqrt(static_cast<double>(sample_errors_.size()));
+    bool all_flew = true;
+    for (std::size_t k = 0; k < sample_errors_.size(); ++k) {
+      ThrowVector<T> sample_throw = full_throw;
+      for (int i = 0; i < kThrowParameterCount; ++i) sample_throw[i] += T(sample_errors_[k][i]);
+      T* block = residuals + k * static_cast<std::size_t>(residuals_per_sample_);
+      all_flew = SampleResiduals<T>(sample_throw, sample_dynamics_[k], catch_point, block,
+                                    k == 0 ? flight : nullptr) &&
+                 all_flew;
+      for (int i = 0; i < residuals_per_sample_; ++i) block[i] *= T(scale);
+    }
+    return all_flew;
+  }
+
+  // Robust mode ([objective] robust): the number of common random samples, else 0.
+  int num_robust_samples() const { return static_cast<int>(sample_errors_.size()); }
+  int residuals_per_sample() const { return residuals_per_sample_; }
+
+  // Flights stop (and count as failed) once this wall-clock time passes.
+  void set_deadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
+
+ private:
+  // One flight's residuals (the layout at the top of this file) for a given air.
+  template <typename T>
+  bool SampleResiduals(const ThrowVector<T>& full_throw, const BoomerangDynamics& dynamics,
+                       const Vector3<T>& catch_point, T* residuals, FlightResult* flight) const {
     const StateVector<T> x0 = InitialState<T>(full_throw, problem_.throw_parameters.attitude_zxz);
     FlightRunOptions run_options;
     run_options.record_samples = false;
     run_options.stop_at_return = true;
     run_options.deadline = deadline_;
-    const Vector3<T> catch_point = CatchPointFor<T>(
-        problem_.objective, full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
-    FlightIntegrator<T> integrator(dynamics_, catch_point, simulation_, run_options);
+    FlightIntegrator<T> integrator(dynamics, catch_point, simulation_, run_options);
     const FlightRun<T> run = integrator.Run(x0);
     if (flight != nullptr) *flight = run.result;
-    for (int i = 0; i < num_residuals_; ++i) residuals[i] = T(0);
+    for (int i = 0; i < residuals_per_sample_; ++i) residuals[i] = T(0);
     if (!run.result.IsPhysical()) {
       for (int i = 0; i < 3; ++i) residuals[i] = T(kFailurePenalty);
       return false;
@@ -108,16 +145,16 @@ class ThrowObjective {
     return true;
   }
 
-  // Flights stop (and count as failed) once this wall-clock time passes.
-  void set_deadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
-
- private:
   Problem problem_;
   SimulationOptions simulation_;
   BoomerangDynamics dynamics_;
   std::vector<ThrowParameter> free_;
   std::vector<double> lower_, upper_;
+  int residuals_per_sample_ = 0;
   int num_residuals_ = 0;
+  // Robust mode: each common sample's throw error and its air (wind and gust).
+  std::vector<ThrowVector<double>> sample_errors_;
+  std::vector<BoomerangDynamics> sample_dynamics_;
   std::optional<std::chrono::steady_clock::time_point> deadline_;
 };
 

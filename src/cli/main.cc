@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/dispersion_command.h"
 #include "cli/optimize_command.h"
 #include "cli/simulate_command.h"
 
@@ -45,6 +46,17 @@ int main(int argc, char** argv) {
   optimize_command->add_option("--seed", optimize.seed,
                                "Seed of the stochastic global algorithms (optimize.seed)");
   optimize_command->add_flag("--quiet", optimize.quiet, "No progress on stderr");
+  boomerang::cli::DispersionArguments dispersion;
+  CLI::App* dispersion_command = AddCommand(
+      app, "dispersion",
+      "Scatter the throw (the [dispersion] section) and report how often it comes back", dispersion,
+      "Write every sample (throw and outcome) as CSV to this path", "dispersion.samples=200");
+  dispersion_command->add_flag("--from-optimum", dispersion.from_optimum,
+                               "Optimize first and scatter around the best throw");
+  dispersion_command
+      ->add_option("--threads", dispersion.threads,
+                   "Threads for the samples (default: every core); results do not depend on it")
+      ->check(CLI::Range(1, 256));
 
   try {
     app.parse(argc, argv);
@@ -64,6 +76,7 @@ int main(int argc, char** argv) {
   try {
     if (simulate_command->parsed()) return boomerang::cli::RunSimulate(simulate);
     if (optimize_command->parsed()) return boomerang::cli::RunOptimize(optimize);
+    if (dispersion_command->parsed()) return boomerang::cli::RunDispersionCommand(dispersion);
   } catch (const std::exception& e) {
     std::cerr << "boomerang: error: " << e.what() << "\n";
     return 2;

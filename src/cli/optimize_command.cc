@@ -10,6 +10,7 @@
 #include "boomerang/problem_file.h"
 #include "boomerang/trajectory_csv.h"
 #include "cli/atomic_file.h"
+#include "cli/dispersion_report.h"
 #include "cli/flight_json.h"
 #include "cli/throw_advice_text.h"
 
@@ -45,7 +46,7 @@ int RunOptimize(const OptimizeArguments& arguments) {
       if (now - last_print >= interval) {
         last_print = now;
         printed = terminal;
-        const bool local = p.stage == "local";
+        const bool local = p.stage != "global";
         std::cerr << fmt::format("{}{:<6} stage: {:>6} {}, best miss {:>10.4g} m, {:6.2f} s{}",
                                  terminal ? "\r" : "", p.stage, p.evaluations,
                                  local ? "iterations " : "evaluations", p.best_miss, p.elapsed_s,
@@ -66,9 +67,11 @@ int RunOptimize(const OptimizeArguments& arguments) {
     }
   }
   if (arguments.json) {
-    std::cout << OptimizationJson(summary).dump(2) << "\n";
+    nlohmann::ordered_json j = OptimizationJson(summary);
+    if (summary.robust) j["robust"] = RobustJson(*summary.robust);
+    std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << ThrowAdviceText(summary);
+    std::cout << ThrowAdviceText(summary) << RobustComparisonText(summary);
   }
   return summary.IsSolutionUsable() ? 0 : 1;
 }

@@ -1,0 +1,61 @@
+#include "cli/dispersion_command.h"
+
+#include <algorithm>
+#include <iostream>
+#include <thread>
+
+#include "boomerang/dispersion.h"
+#include "boomerang/dispersion_csv.h"
+#include "boomerang/optimizer.h"
+#include "boomerang/problem_file.h"
+#include "cli/atomic_file.h"
+#include "cli/dispersion_report.h"
+
+namespace boomerang::cli {
+
+int RunDispersionCommand(const DispersionArguments& arguments) {
+  Problem problem;
+  std::string error;
+  if (!LoadProblemFile(arguments.problem_file, arguments.overrides, &problem, &error)) {
+    std::cerr << "boomerang: " << error << "\n";
+    return 2;
+  }
+  DispersionOptions options;
+  options.num_threads = arguments.threads > 0
+                            ? arguments.threads
+                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (!IsValidForDispersion(problem, problem.dispersion, &error) || !options.IsValid(&error)) {
+    std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
+    return 2;
+  }
+  int status = 0;
+  if (arguments.from_optimum) {
+    if (!IsValidForOptimization(problem, &error) || !problem.optimizer.IsValid(&error)) {
+      std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
+      return 2;
+    }
+    OptimizerOptions optimizer = problem.optimizer;
+    optimizer.record_trajectory = false;
+    const OptimizationSummary summary = Optimize(problem, optimizer);
+    std::cerr << "boomerang: optimum: " << summary.BriefReport() << "\n";
+    if (!summary.IsSolutionUsable()) status = 1;
+    // With objective.robust the robust throw is the one to scatter.
+    problem.throw_parameters = summary.robust ? summary.robust->robust_throw : summary.best_throw;
+  }
+  const DispersionResult result = RunDispersion(problem, problem.dispersion, options);
+  if (!arguments.csv_path.empty()) {
+    const auto write = [&](std::ostream& out) { WriteDispersionCsv(result, out); };
+    if (!WriteFileAtomically(arguments.csv_path, write, &error)) {
+      std::cerr << "boomerang: " << error << "\n";
+      return 2;
+    }
+  }
+  if (arguments.json) {
+    std::cout << DispersionJson(result).dump(2) << "\n";
+  } else {
+    std::cout << DispersionText(problem, result);
+  }
+  return status;
+}
+
+}  // namespace boomerang::cli

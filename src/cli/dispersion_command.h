@@ -1,0 +1,26 @@
+// `boomerang dispersion FILE [--from-optimum] [--json] [--csv PATH] [--set KEY=VALUE]...
+//  [--threads N]`
+#ifndef BOOMERANG_CLI_DISPERSION_COMMAND_H_
+#define BOOMERANG_CLI_DISPERSION_COMMAND_H_
+
+#include <string>
+#include <vector>
+
+namespace boomerang::cli {
+
+struct DispersionArguments {
+  std::string problem_file;
+  bool json = false;
+  std::string csv_path;
+  std::vector<std::string> overrides;
+  bool from_optimum = false;  // Optimize first and scatter around the best throw.
+  int threads = 0;            // 0: every core (std::thread::hardware_concurrency).
+};
+
+// Returns the exit status: 0 done, 1 --from-optimum found no returning throw (the scatter is
+// then about the best attempt), 2 bad input.
+int RunDispersionCommand(const DispersionArguments& arguments);
+
+}  // namespace boomerang::cli
+
+#endif  // BOOMERANG_CLI_DISPERSION_COMMAND_H_

@@ -1,0 +1,208 @@
+#include "cli/dispersion_report.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <utility>
+
+#include "boomerang/units.h"
+#include "cli/flight_json.h"
+
+namespace boomerang::cli {
+namespace {
+
+nlohmann::ordered_json Vector(const Eigen::Vector3d& v) { return {v(0), v(1), v(2)}; }
+
+// A standard deviation in the units of the file key that sets it.
+std::pair<double, std::string_view> InFileUnits(ScatterSource source, double sd) {
+  switch (source) {
+    case ScatterSource::kReleaseHeight:
+      return {sd, "m"};
+    case ScatterSource::kElevation:
+    case ScatterSource::kAzimuth:
+    case ScatterSource::kLayover:
+    case ScatterSource::kPitch:
+    case ScatterSource::kWindDirection:
+      return {RadiansToDegrees(sd), "deg"};
+    case ScatterSource::kSpinRate:
+      return {RadPerSecondToRevPerSecond(sd), "rev/s"};
+    default:
+      return {sd, "m/s"};
+  }
+}
+
+std::string Percent(double p) { return fmt::format("{:.1f} %", 100.0 * p); }
+
+std::string ReturnInWords(const ReturnPoint& r) {
+  switch (r.kind) {
+    case ReturnKind::kClosestApproach:
+      return fmt::format("back after {:.2f} s, {:.3g} m from the catch point", r.time,
+                         r.miss_distance);
+    case ReturnKind::kLandedFirst:
+      return fmt::format("lands after {:.2f} s, {:.3g} m from the catch point", r.time,
+                         r.miss_distance);
+    case ReturnKind::kEndedFirst:
+      break;
+  }
+  return fmt::format("not back after {:.2f} s", r.time);
+}
+
+nlohmann::ordered_json ProportionJson(const ProportionEstimate& p) {
+  return {{"estimate", p.estimate},     {"lower", p.lower},      {"upper", p.upper},
+          {"confidence", p.confidence}, {"caught", p.successes}, {"samples", p.trials}};
+}
+
+}  // namespace
+
+std::string DispersionText(const Problem& problem, const DispersionResult& r) {
+  const DispersionSpec& spec = r.spec;
+  std::string text;
+  text += fmt::format(
+      "{}: {} throws scattered around the nominal one (seed {}, {} thread{}, "
+      "{:.2f} s)\n",
+      problem.name.empty() ? "problem" : problem.name, spec.samples, spec.seed, r.num_threads,
+      r.num_threads == 1 ? "" : "s", r.wall_time_s);
+  text += fmt::format("Thrown exactly: {}.\n", ReturnInWords(r.nominal_return));
+  text += fmt::format("Return points ({} of {} flights used", r.used_samples, spec.samples);
+  if (r.failed_samples > 0) text += fmt::format(", {} could not be integrated", r.failed_samples);
+  if (r.landed_first > 0) {
+    text +=
+        fmt::format("; {} landed before coming back: their landing point counts", r.landed_first);
+  }
+  text += "):\n";
+  const Eigen::Vector3d& m = r.mean_return_point;
+  const Eigen::Matrix3d& c = r.return_point_covariance;
+  text += fmt::format(
+      "  mean       ({:.3f}, {:.3f}, {:.3f}) m; catch point ({:.3f}, {:.3f}, "
+      "{:.3f}) m; RMS miss {:.3g} m\n",
+      m.x(), m.y(), m.z(), r.catch_point.x(), r.catch_point.y(), r.catch_point.z(), r.rms_miss);
+  const double sx = std::sqrt(c(0, 0)), sy = std::sqrt(c(1, 1)), sz = std::sqrt(c(2, 2));
+  text += fmt::format("  std dev    x {:.3g} m, y {:.3g} m, z {:.3g} m; correlation(x, y) {:.2f}\n",
+                      sx, sy, sz, sx > 0.0 && sy > 0.0 ? c(0, 1) / (sx * sy) : 0.0);
+  text +=
+      "  ellipses   horizontal, about the mean; a 2-D Gaussian puts 39.3 / 86.5 / 98.9 % "
+      "inside\n";
+  for (const ErrorEllipse& e : r.horizontal_ellipses) {
+    text += fmt::format(
+        "    {:.0f} sigma  semi-axes {:.3g} x {:.3g} m, major axis {:.1f} deg from X towards Y\n",
+        e.sigma_multiple, e.semi_major, e.semi_minor, RadiansToDegrees(e.orientation));
+  }
+  const ProportionEstimate& p = r.catch_probability;
+  text += fmt::format("Caught within {:.2f} m: {} of {} = {} ({:.0f} % Wilson interval {} to {})\n",
+                      spec.catch_radius, p.successes, p.trials, Percent(p.estimate),
+                      100.0 * p.confidence, Percent(p.lower), Percent(p.upper));
+  if (!r.sensitivities.empty()) {
+    text +=
+        "What matters most (horizontal shift of the return point per standard deviation, "
+        "and its share of the linearised variance):\n";
+    for (const ScatterSensitivity& s : r.sensitivities) {
+      const auto [sd, unit] = InFileUnits(s.source, s.standard_deviation);
+      text += fmt::format("  {:<15} sd {:>7.3g} {:<6} {:>8.3g} m  {:>6}\n", ToString(s.source), sd,
+                          unit, std::sqrt(s.horizontal_variance), Percent(s.share));
+    }
+  } else if (!spec.HasScatter()) {
+    text += "No scatter: every [dispersion] standard deviation is 0.\n";
+  }
+  return text;
+}
+
+nlohmann::ordered_json DispersionJson(const DispersionResult& r) {
+  nlohmann::ordered_json j;
+  j["throw"] = ThrowJson(r.nominal_throw);
+  j["nominal_return"] = {{"kind", std::string(ToString(r.nominal_return.kind))},
+                         {"point", Vector(r.nominal_return.position)},
+                         {"miss_distance", r.nominal_return.miss_distance}};
+  j["samples"] = {{"total", r.spec.samples},
+                  {"used", r.used_samples},
+                  {"failed", r.failed_samples},
+                  {"landed_first", r.landed_first}};
+  j["seed"] = r.spec.seed;
+  j["catch_point"] = Vector(r.catch_point);
+  j["catch_radius"] = r.spec.catch_radius;
+  j["mean_return_point"] = Vector(r.mean_return_point);
+  nlohmann::ordered_json covariance = nlohmann::ordered_json::array();
+  for (int i = 0; i < 3; ++i) {
+    covariance.push_back({r.return_point_covariance(i, 0), r.return_point_covariance(i, 1),
+                          r.return_point_covariance(i, 2)});
+  }
+  j["covariance"] = covariance;
+  j["rms_miss"] = r.rms_miss;
+  nlohmann::ordered_json ellipses = nlohmann::ordered_json::array();
+  for (const ErrorEllipse& e : r.horizontal_ellipses) {
+    ellipses.push_back({{"sigma", e.sigma_multiple},
+                        {"gaussian_probability", e.gaussian_probability},
+                        {"center", {e.center.x(), e.center.y()}},
+                        {"semi_major", e.semi_major},
+                        {"semi_minor", e.semi_minor},
+                        {"orientation_deg", RadiansToDegrees(e.orientation)}});
+  }
+  j["ellipses"] = ellipses;
+  j["catch_probability"] = ProportionJson(r.catch_probability);
+  nlohmann::ordered_json sensitivity = nlohmann::ordered_json::array();
+  for (const ScatterSensitivity& s : r.sensitivities) {
+    sensitivity.push_back({{"source", std::string(ToString(s.source))},
+                           {"standard_deviation", s.standard_deviation},
+                           {"shift_per_sigma", Vector(s.shift_per_sigma)},
+                           {"horizontal_variance", s.horizontal_variance},
+                           {"share", s.share}});
+  }
+  j["sensitivity"] = sensitivity;
+  j["threads"] = r.num_threads;
+  j["wall_time_s"] = r.wall_time_s;
+  return j;
+}
+
+std::string RobustComparisonText(const OptimizationSummary& s) {
+  if (!s.robust) return "";
+  const RobustOptimum& r = *s.robust;
+  const ThrowParameters& n = s.best_throw;
+  const ThrowParameters& b = r.robust_throw;
+  std::string text = "Robust throw (objective.robust) beside the nominal one:\n";
+  text += fmt::format("  {:<34} {:>12} {:>12}\n", "", "nominal", "robust");
+  const auto row = [&](std::string_view name, double a, double c, std::string_view format) {
+    text += fmt::format("  {:<34} {:>12} {:>12}\n", name, fmt::format(fmt::runtime(format), a),
+                        fmt::format(fmt::runtime(format), c));
+  };
+  row("speed [m/s]", n.speed, b.speed, "{:.2f}");
+  row("elevation [deg]", RadiansToDegrees(n.elevation), RadiansToDegrees(b.elevation), "{:.2f}");
+  row("azimuth [deg]", RadiansToDegrees(n.azimuth), RadiansToDegrees(b.azimuth), "{:.2f}");
+  if (!n.attitude_zxz) {
+    row("layover [deg]", RadiansToDegrees(n.layover), RadiansToDegrees(b.layover), "{:.2f}");
+    row("pitch [deg]", RadiansToDegrees(n.pitch), RadiansToDegrees(b.pitch), "{:.2f}");
+  }
+  row("spin [rev/s]", RadPerSecondToRevPerSecond(n.spin_rate),
+      RadPerSecondToRevPerSecond(b.spin_rate), "{:.2f}");
+  row("release height [m]", n.release_height, b.release_height, "{:.2f}");
+  row("miss thrown exactly [m]", s.miss_distance, r.miss_distance, "{:.3g}");
+  row(fmt::format("mean squared miss, {} fit samples [m^2]", r.common_samples),
+      r.nominal_mean_squared_miss, r.robust_mean_squared_miss, "{:.3g}");
+  const ProportionEstimate& pn = r.nominal_catch_probability;
+  const ProportionEstimate& pr = r.robust_catch_probability;
+  row(fmt::format("RMS miss, {} scattered throws [m]", pn.trials), r.nominal_rms_miss,
+      r.robust_rms_miss, "{:.3g}");
+  row(fmt::format("caught within {:.2f} m", s.problem.dispersion.catch_radius), 100.0 * pn.estimate,
+      100.0 * pr.estimate, "{:.1f} %");
+  text += fmt::format("  {:<34} {:>12} {:>12}\n",
+                      fmt::format("  {:.0f} % Wilson interval", 100.0 * pn.confidence),
+                      fmt::format("{:.1f}-{:.1f} %", 100.0 * pn.lower, 100.0 * pn.upper),
+                      fmt::format("{:.1f}-{:.1f} %", 100.0 * pr.lower, 100.0 * pr.upper));
+  text += fmt::format("Robust stage: {} evaluations; {}\n", r.evaluations, r.termination);
+  return text;
+}
+
+nlohmann::ordered_json RobustJson(const RobustOptimum& r) {
+  nlohmann::ordered_json j;
+  j["throw"] = ThrowJson(r.robust_throw);
+  j["miss_distance"] = r.miss_distance;
+  j["common_samples"] = r.common_samples;
+  j["mean_squared_miss"] = {{"nominal", r.nominal_mean_squared_miss},
+                            {"robust", r.robust_mean_squared_miss}};
+  j["catch_probability"] = {{"nominal", ProportionJson(r.nominal_catch_probability)},
+                            {"robust", ProportionJson(r.robust_catch_probability)}};
+  j["rms_miss"] = {{"nominal", r.nominal_rms_miss}, {"robust", r.robust_rms_miss}};
+  j["evaluations"] = r.evaluations;
+  j["termination"] = r.termination;
+  return j;
+}
+
+}  // namespace boomerang::cli
