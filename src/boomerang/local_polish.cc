@@ -30,6 +30,27 @@ struct ThrowResidual {
 
 using ThrowCost = ceres::AutoDiffCostFunction<ThrowResidual, ceres::DYNAMIC, kThrowParameterCount>;
 
+// One common random sample of the robust objective: a residual block of its own, so that Ceres
+// evaluates the samples' flights on several threads.
+struct RobustSampleResidual {
+  RobustSampleResidual(const ThrowObjective* throw_objective, int sample_index)
+      : objective(throw_objective), sample(sample_index) {}
+
+  template <typename T>
+  bool operator()(const T* const throw_values, T* residuals) const {
+    ThrowVector<T> full;
+    for (int i = 0; i < kThrowParameterCount; ++i) full[i] = throw_values[i];
+    objective->RobustSampleResiduals<T>(full, sample, residuals);
+    return true;
+  }
+
+  const ThrowObjective* objective;
+  int sample;
+};
+
+using RobustSampleCost =
+    ceres::AutoDiffCostFunction<RobustSampleResidual, ceres::DYNAMIC, kThrowParameterCount>;
+
 class ProgressCallback : public ceres::IterationCallback {
  public:
   explicit ProgressCallback(const std::function<bool(double)>* on_iteration)
@@ -52,7 +73,7 @@ class ProgressCallback : public ceres::IterationCallback {
 
 LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vector<double>& start,
                                  int max_iterations, double max_time_s,
-                                 const std::function<bool(double)>& on_iteration) {
+                                 const std::function<bool(double)>& on_iteration, int num_threads) {
   ThrowVector<double> full = objective.FullThrow(start.data());
   const std::vector<ThrowParameter>& free = objective.free_parameters();
   for (size_t k = 0; k < free.size(); ++k) {
@@ -61,8 +82,16 @@ LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vec
   }
 
   ceres::Problem problem;
-  auto* cost = new ThrowCost(new ThrowResidual(&objective), objective.num_residuals());
-  problem.AddResidualBlock(cost, nullptr, full.data());
+  if (objective.num_robust_samples() > 0) {
+    for (int k = 0; k < objective.num_robust_samples(); ++k) {
+      problem.AddResidualBlock(new RobustSampleCost(new RobustSampleResidual(&objective, k),
+                                                    objective.residuals_per_sample()),
+                               nullptr, full.data());
+    }
+  } else {
+    auto* cost = new ThrowCost(new ThrowResidual(&objective), objective.num_residuals());
+    problem.AddResidualBlock(cost, nullptr, full.data());
+  }
   std::vector<int> fixed;
   for (int i = 0; i < kThrowParameterCount; ++i) {
     if (std::find(free.begin(), free.end(), static_cast<ThrowParameter>(i)) == free.end()) {
@@ -90,7 +119,9 @@ LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vec
   options.parameter_tolerance = 1e-12;
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
-  options.num_threads = 1;  // the optimizer parallelises over candidates instead
+  // The nominal stage parallelises over candidates instead (num_threads 1); the robust stage
+  // over its samples' residual blocks.
+  options.num_threads = std::max(1, num_threads);
   ProgressCallback callback(&on_iteration);
   options.callbacks.push_back(&callback);
 

@@ -22,10 +22,12 @@ struct LocalPolishResult {
 };
 
 // Polishes `start` within the objective's bounds. `on_iteration(miss)` is called after each
-// Levenberg-Marquardt iteration and returns false to abort.
+// Levenberg-Marquardt iteration and returns false to abort. A robust objective's samples are
+// evaluated on up to num_threads threads (the result does not depend on it).
 LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vector<double>& start,
                                  int max_iterations, double max_time_s,
-                                 const std::function<bool(double)>& on_iteration);
+                                 const std::function<bool(double)>& on_iteration,
+                                 int num_threads = 1);
 
 // The residuals and their Jacobian (row-major, num_residuals x num_free) at `free_values`, by
 // automatic differentiation: the quantity the local stage uses, exposed for tests.

@@ -167,7 +167,7 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   };
   const double time_left = std::max(0.0, options.max_time_s - SecondsSince(start_time));
   const internal::LocalPolishResult polish = internal::RunLocalPolish(
-      objective, start, options.max_local_iterations, time_left, on_iteration);
+      objective, start, options.max_local_iterations, time_left, on_iteration, options.num_threads);
   std::vector<double> best = polish.best;
   ObjectiveEvaluation at_best = objective.Evaluate(best.data());
   // Levenberg-Marquardt accepts only descending steps; keep the start should rounding disagree.

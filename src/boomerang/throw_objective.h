@@ -82,18 +82,29 @@ class ThrowObjective {
     }
     // Robust: the same residuals for each common random sample, scaled by 1/sqrt(K), so that
     // the cost is the mean over the samples of the nominal cost.
-    const double scale = 1.0 / std::sqrt(static_cast<double>(sample_errors_.size()));
     bool all_flew = true;
-    for (std::size_t k = 0; k < sample_errors_.size(); ++k) {
-      ThrowVector<T> sample_throw = full_throw;
-      for (int i = 0; i < kThrowParameterCount; ++i) sample_throw[i] += T(sample_errors_[k][i]);
-      T* block = residuals + k * static_cast<std::size_t>(residuals_per_sample_);
-      all_flew = SampleResiduals<T>(sample_throw, sample_dynamics_[k], catch_point, block,
-                                    k == 0 ? flight : nullptr) &&
-                 all_flew;
-      for (int i = 0; i < residuals_per_sample_; ++i) block[i] *= T(scale);
+    for (int k = 0; k < num_robust_samples(); ++k) {
+      T* block = residuals + static_cast<std::size_t>(k) * residuals_per_sample_;
+      all_flew =
+          RobustSampleResiduals<T>(full_throw, k, block, k == 0 ? flight : nullptr) && all_flew;
     }
     return all_flew;
+  }
+
+  // Robust mode: the residuals_per_sample() residuals of common sample k alone (already scaled
+  // by 1/sqrt(K)), so that the local stage can evaluate the samples in parallel.
+  template <typename T>
+  bool RobustSampleResiduals(const ThrowVector<T>& full_throw, int k, T* residuals,
+                             FlightResult* flight = nullptr) const {
+    const Vector3<T> catch_point = CatchPointFor<T>(
+        problem_.objective, full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
+    const double scale = 1.0 / std::sqrt(static_cast<double>(sample_errors_.size()));
+    ThrowVector<T> sample_throw = full_throw;
+    for (int i = 0; i < kThrowParameterCount; ++i) sample_throw[i] += T(sample_errors_[k][i]);
+    const bool flew =
+        SampleResiduals<T>(sample_throw, sample_dynamics_[k], catch_point, residuals, flight);
+    for (int i = 0; i < residuals_per_sample_; ++i) residuals[i] *= T(scale);
+    return flew;
   }
 
   // Robust mode ([objective] robust): the number of common random samples, else 0.
