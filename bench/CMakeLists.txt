@@ -12,3 +12,9 @@ add_executable(optimizer_benchmark optimizer_benchmark.cc)
 target_link_libraries(optimizer_benchmark PRIVATE boomerang boomerang_warnings
                       benchmark::benchmark_main)
 target_compile_definitions(optimizer_benchmark PRIVATE BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(dispersion_benchmark dispersion_benchmark.cc)
+target_link_libraries(dispersion_benchmark PRIVATE boomerang boomerang_warnings
+                      benchmark::benchmark_main GTest::gtest)
+target_include_directories(dispersion_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(dispersion_benchmark PRIVATE BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

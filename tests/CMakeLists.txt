@@ -7,6 +7,7 @@ add_executable(boomerang_tests
   attitude_test.cc
   boomerang_dynamics_test.cc
   cli_test.cc
+  dispersion_test.cc
   flight_integrator_test.cc
   fuzz_regression_test.cc
   integrator_order_test.cc

@@ -1,0 +1,43 @@
+// Monte Carlo dispersion throughput: 10 000 scattered throws of the paper's standard throw
+// (tests/test_problems.h) on 1 and 2 threads. Parallel efficiency = (flights/s on 2 threads) /
+// (2 x flights/s on 1 thread). Figures in docs/performance.md.
+#include <benchmark/benchmark.h>
+
+#include "boomerang/dispersion.h"
+#include "boomerang/units.h"
+#include "test_problems.h"
+
+namespace boomerang {
+namespace {
+
+void BM_Dispersion10000PaperThrows(benchmark::State& state) {
+  const Problem problem = testing::PaperStandardProblem();
+  DispersionSpec spec;
+  spec.speed_sd = 0.5;
+  spec.elevation_sd = DegreesToRadians(1.0);
+  spec.azimuth_sd = DegreesToRadians(1.0);
+  spec.spin_rate_sd = RevPerSecondToRadPerSecond(0.3);
+  spec.release_height_sd = 0.05;
+  spec.gust_horizontal_sd = 0.3;
+  spec.gust_vertical_sd = 0.1;
+  spec.samples = 10000;
+  DispersionOptions options;
+  options.num_threads = static_cast<int>(state.range(0));
+  options.compute_sensitivity = false;  // the samples only
+  for (auto _ : state) {
+    const DispersionResult result = RunDispersion(problem, spec, options);
+    benchmark::DoNotOptimize(result.mean_return_point);
+  }
+  state.counters["flights_per_s"] = benchmark::Counter(
+      static_cast<double>(spec.samples) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Dispersion10000PaperThrows)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(3);
+
+}  // namespace
+}  // namespace boomerang

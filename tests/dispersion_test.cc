@@ -1,0 +1,328 @@
+// Monte Carlo dispersion: the sampler, the statistics, determinism across threads, the match
+// with the linearised covariance, and the robust objective.
+#include "boomerang/dispersion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "boomerang/dispersion_sampler.h"
+#include "boomerang/optimizer.h"
+#include "boomerang/simulation.h"
+#include "boomerang/throw_objective.h"
+#include "boomerang/units.h"
+#include "test_problems.h"
+
+namespace boomerang {
+namespace {
+
+FlightRunOptions ReturnOnly() {
+  FlightRunOptions run;
+  run.record_samples = false;
+  run.stop_at_return = true;
+  return run;
+}
+
+// Scatter of every kind that the paper's attitude_zxz throw allows.
+DispersionSpec EveryThrowAndAirScatter(double scale) {
+  DispersionSpec spec;
+  spec.release_height_sd = 0.05 * scale;
+  spec.speed_sd = 0.5 * scale;
+  spec.elevation_sd = DegreesToRadians(1.0) * scale;
+  spec.azimuth_sd = DegreesToRadians(1.0) * scale;
+  spec.spin_rate_sd = RevPerSecondToRadPerSecond(0.3) * scale;
+  spec.wind_speed_sd = 0.3 * scale;
+  spec.wind_direction_sd = DegreesToRadians(5.0) * scale;
+  spec.gust_horizontal_sd = 0.3 * scale;
+  spec.gust_vertical_sd = 0.1 * scale;
+  return spec;
+}
+
+Problem WindyPaperProblem() {
+  Problem p = testing::PaperStandardProblem();
+  p.environment.wind_speed = 1.0;  // so that the wind direction's scatter acts
+  p.environment.wind_from = DegreesToRadians(30.0);
+  return p;
+}
+
+TEST(DispersionSampler, DrawsIndependentStandardNormals) {
+  constexpr int kN = 20000;
+  std::array<double, kScatterSourceCount> sum{}, sum_squares{};
+  double cross = 0.0;  // neighbours in a Box-Muller pair: the likeliest to be correlated
+  for (int k = 0; k < kN; ++k) {
+    const auto z = StandardNormalDraws(7, k);
+    for (int i = 0; i < kScatterSourceCount; ++i) {
+      sum[i] += z[i];
+      sum_squares[i] += z[i] * z[i];
+    }
+    cross += z[0] * z[1];
+  }
+  // Four standard errors: the mean's is 1/sqrt(N), the variance's sqrt(2/(N-1)), the product's
+  // 1/sqrt(N).
+  for (int i = 0; i < kScatterSourceCount; ++i) {
+    const double mean = sum[i] / kN;
+    const double variance = (sum_squares[i] - kN * mean * mean) / (kN - 1);
+    EXPECT_NEAR(mean, 0.0, 4.0 / std::sqrt(kN)) << i;
+    EXPECT_NEAR(variance, 1.0, 4.0 * std::sqrt(2.0 / (kN - 1))) << i;
+  }
+  EXPECT_NEAR(cross / kN, 0.0, 4.0 / std::sqrt(kN));
+}
+
+TEST(DispersionSampler, SampleDependsOnlyOnSeedAndIndex) {
+  const DispersionSpec spec = EveryThrowAndAirScatter(1.0);
+  const ScatterDraw a = DrawScatter(spec, 3, 17);
+  const ScatterDraw b = DrawScatter(spec, 3, 17);
+  EXPECT_EQ(a.error, b.error);
+  EXPECT_NE(a.error, DrawScatter(spec, 4, 17).error);
+  EXPECT_NE(a.error, DrawScatter(spec, 3, 18).error);
+  // A source's draw does not depend on the other sources' standard deviations.
+  DispersionSpec speed_only;
+  speed_only.speed_sd = spec.speed_sd;
+  EXPECT_EQ(DrawScatter(speed_only, 3, 17)[ScatterSource::kSpeed], a[ScatterSource::kSpeed]);
+  EXPECT_EQ(DrawScatter(speed_only, 3, 17)[ScatterSource::kElevation], 0.0);
+}
+
+TEST(Dispersion, ZeroScatterGivesTheNominalFlightExactly) {
+  const Problem problem = WindyPaperProblem();
+  DispersionSpec spec;
+  spec.samples = 4;
+  const DispersionResult r = RunDispersion(problem, spec);
+  const FlightResult nominal = Simulate(problem, ReturnOnly());
+  ASSERT_EQ(r.samples.size(), 4u);
+  for (const DispersionSampleOutcome& s : r.samples) {
+    EXPECT_EQ(s.return_point.position, nominal.return_point.position);
+    EXPECT_EQ(s.return_point.time, nominal.return_point.time);
+    EXPECT_EQ(s.end_reason, nominal.end_reason);
+  }
+  EXPECT_EQ(r.mean_return_point, nominal.return_point.position);
+  EXPECT_EQ(r.return_point_covariance, Eigen::Matrix3d::Zero());
+  EXPECT_EQ(r.horizontal_ellipses[0].semi_major, 0.0);
+  EXPECT_TRUE(r.sensitivities.empty());
+}
+
+TEST(Dispersion, OneAndTwoThreadsGiveIdenticalResults) {
+  const Problem problem = WindyPaperProblem();
+  DispersionSpec spec = EveryThrowAndAirScatter(1.0);
+  spec.samples = 60;
+  spec.seed = 11;
+  DispersionOptions one, two;
+  one.num_threads = 1;
+  two.num_threads = 2;
+  const DispersionResult a = RunDispersion(problem, spec, one);
+  const DispersionResult b = RunDispersion(problem, spec, two);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    EXPECT_EQ(a.samples[k].return_point.position, b.samples[k].return_point.position) << k;
+    EXPECT_EQ(a.samples[k].throw_parameters.speed, b.samples[k].throw_parameters.speed) << k;
+    EXPECT_EQ(a.samples[k].caught, b.samples[k].caught) << k;
+  }
+  EXPECT_EQ(a.mean_return_point, b.mean_return_point);
+  EXPECT_EQ(a.return_point_covariance, b.return_point_covariance);
+  EXPECT_EQ(a.catch_probability.successes, b.catch_probability.successes);
+  EXPECT_EQ(a.horizontal_ellipses[2].semi_major, b.horizontal_ellipses[2].semi_major);
+  ASSERT_EQ(a.sensitivities.size(), b.sensitivities.size());
+  for (std::size_t i = 0; i < a.sensitivities.size(); ++i) {
+    EXPECT_EQ(a.sensitivities[i].source, b.sensitivities[i].source);
+    EXPECT_EQ(a.sensitivities[i].shift_per_sigma, b.sensitivities[i].shift_per_sigma);
+  }
+  // More samples extend the sequence: the first ones stay the same.
+  spec.samples = 80;
+  const DispersionResult c = RunDispersion(problem, spec, two);
+  EXPECT_EQ(c.samples[59].return_point.position, a.samples[59].return_point.position);
+}
+
+// With small scatter the return point is linear in the errors, so its covariance is
+// J Sigma J^T (J by central differences with a step far below the scatter). The sample
+// covariance differs from it by sampling error only: a variance estimate's standard error is
+// sqrt(2/(N-1)) relative, a covariance's sqrt((S_xx S_yy + S_xy^2)/(N-1)); we allow four.
+TEST(Dispersion, SmallScatterCovarianceMatchesTheLinearisedOne) {
+  const Problem problem = WindyPaperProblem();
+  DispersionSpec spec = EveryThrowAndAirScatter(0.1);
+  spec.samples = 1000;
+  const DispersionResult r = RunDispersion(problem, spec);
+  ASSERT_EQ(r.used_samples, spec.samples);
+
+  Eigen::Matrix3d linear = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < kScatterSourceCount; ++i) {
+    const auto source = static_cast<ScatterSource>(i);
+    const double sd = StandardDeviation(spec, source);
+    if (sd == 0.0) continue;
+    const double h = 1e-3 * sd;
+    ScatterDraw plus, minus;
+    plus[source] = h;
+    minus[source] = -h;
+    const Eigen::Vector3d derivative =
+        (Simulate(ScatteredProblem(problem, plus), ReturnOnly()).return_point.position -
+         Simulate(ScatteredProblem(problem, minus), ReturnOnly()).return_point.position) /
+        (2.0 * h);
+    linear += sd * sd * derivative * derivative.transpose();
+  }
+  const double n = spec.samples;
+  const Eigen::Matrix3d& s = r.return_point_covariance;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(s(i, i) / linear(i, i), 1.0, 4.0 * std::sqrt(2.0 / (n - 1.0))) << i;
+    for (int j = 0; j < i; ++j) {
+      const double se =
+          std::sqrt((linear(i, i) * linear(j, j) + linear(i, j) * linear(i, j)) / (n - 1.0));
+      EXPECT_NEAR(s(i, j), linear(i, j), 4.0 * se) << i << "," << j;
+    }
+  }
+  // The mean is the nominal return point within four standard errors of a mean.
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(r.mean_return_point(i), r.nominal_return.position(i),
+                4.0 * std::sqrt(linear(i, i) / n))
+        << i;
+  }
+}
+
+TEST(Dispersion, EllipseAxesAndOrientationOfARotatedCovariance) {
+  const double angle = DegreesToRadians(30.0);
+  Eigen::Matrix2d rotation;
+  rotation << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  const Eigen::Matrix2d covariance =
+      rotation * Eigen::Vector2d(4.0, 1.0).asDiagonal() * rotation.transpose();
+  for (double n : {1.0, 2.0, 3.0}) {
+    const ErrorEllipse e = ErrorEllipseFor(covariance, Eigen::Vector2d(1, 2), n);
+    EXPECT_NEAR(e.semi_major, 2.0 * n, 1e-12);
+    EXPECT_NEAR(e.semi_minor, 1.0 * n, 1e-12);
+    EXPECT_NEAR(e.orientation, angle, 1e-12);
+    EXPECT_EQ(e.center, Eigen::Vector2d(1, 2));
+    EXPECT_DOUBLE_EQ(e.gaussian_probability, 1.0 - std::exp(-n * n / 2.0));
+  }
+  // Round: any orientation; a major axis along Y is +90 deg, not -90.
+  const ErrorEllipse along_y =
+      ErrorEllipseFor(Eigen::Vector2d(1.0, 9.0).asDiagonal(), Eigen::Vector2d::Zero(), 1.0);
+  EXPECT_NEAR(along_y.orientation, kPi / 2.0, 1e-15);
+  EXPECT_NEAR(along_y.semi_major, 3.0, 1e-15);
+}
+
+// The Wilson interval's closed forms at the ends, its symmetry, and that it holds the estimate.
+TEST(Dispersion, WilsonIntervalEndsAndSymmetry) {
+  const double z2 = kZ95 * kZ95;
+  const ProportionEstimate none = WilsonInterval(0, 50);
+  EXPECT_EQ(none.lower, 0.0);
+  EXPECT_NEAR(none.upper, z2 / (50.0 + z2), 1e-15);
+  const ProportionEstimate all = WilsonInterval(50, 50);
+  EXPECT_EQ(all.upper, 1.0);
+  EXPECT_NEAR(all.lower, 50.0 / (50.0 + z2), 1e-15);
+  const ProportionEstimate a = WilsonInterval(13, 40);
+  const ProportionEstimate b = WilsonInterval(27, 40);
+  EXPECT_NEAR(a.lower, 1.0 - b.upper, 1e-15);
+  EXPECT_LT(a.lower, a.estimate);
+  EXPECT_GT(a.upper, a.estimate);
+  EXPECT_NEAR(a.confidence, 0.95, 1e-9);
+  EXPECT_THROW(WilsonInterval(3, 2), std::invalid_argument);
+  EXPECT_THROW(WilsonInterval(0, 0), std::invalid_argument);
+}
+
+TEST(Dispersion, BadSettingsAreRefusedWithTheReason) {
+  const Problem problem = testing::PaperStandardProblem();
+  std::string error;
+  DispersionSpec spec;
+  spec.speed_sd = -0.1;
+  EXPECT_FALSE(IsValidForDispersion(problem, spec, &error));
+  EXPECT_NE(error.find("speed_sd"), std::string::npos) << error;
+  spec.speed_sd = std::nan("");
+  EXPECT_FALSE(IsValidForDispersion(problem, spec, &error));
+  spec = DispersionSpec{};
+  spec.samples = 0;
+  EXPECT_FALSE(IsValidForDispersion(problem, spec, &error));
+  EXPECT_NE(error.find("samples"), std::string::npos) << error;
+  spec.samples = kMaxDispersionSamples + 1;
+  EXPECT_FALSE(IsValidForDispersion(problem, spec, &error));
+  spec = DispersionSpec{};
+  spec.catch_radius = 0.0;
+  EXPECT_FALSE(IsValidForDispersion(problem, spec, &error));
+  spec = DispersionSpec{};
+  spec.layover_sd = 0.01;  // the paper's throw gives attitude_zxz
+  EXPECT_FALSE(IsValidForDispersion(problem, spec, &error));
+  EXPECT_NE(error.find("attitude_zxz"), std::string::npos) << error;
+  EXPECT_THROW(RunDispersion(problem, spec), std::invalid_argument);
+  DispersionOptions options;
+  options.num_threads = 0;
+  EXPECT_THROW(RunDispersion(problem, DispersionSpec{}, options), std::invalid_argument);
+}
+
+// paper_calm's returning throw, with a scatter under which it is caught about half the time.
+Problem ScatteredCalmProblem(int robust_samples) {
+  Problem p = testing::LoadShippedProblem("paper_calm.toml");
+  p.dispersion.spin_rate_sd = RevPerSecondToRadPerSecond(0.3);
+  p.dispersion.layover_sd = DegreesToRadians(2.0);
+  p.dispersion.gust_horizontal_sd = 0.3;
+  p.dispersion.samples = 300;
+  p.objective.robust = true;
+  p.objective.robust_samples = robust_samples;
+  return p;
+}
+
+// The robust cost is the mean of the nominal cost over the common samples: the stacked miss
+// residuals scaled by 1/sqrt(K) give the mean squared miss of the K scattered flights.
+TEST(RobustObjective, IsTheMeanOverTheCommonSamples) {
+  const Problem robust_problem = ScatteredCalmProblem(5);
+  const ThrowObjective robust(robust_problem, robust_problem.simulation);
+  EXPECT_EQ(robust.num_robust_samples(), 5);
+  EXPECT_EQ(robust.num_residuals(), 5 * robust.residuals_per_sample());
+  const std::vector<double> x = robust.FreeValues(ToThrowVector(robust_problem.throw_parameters));
+  const ObjectiveEvaluation e = robust.Evaluate(x.data());
+
+  Problem nominal_problem = robust_problem;
+  nominal_problem.objective.robust = false;
+  double sum = 0.0;
+  for (int k = 0; k < 5; ++k) {
+    const Problem p = ScatteredProblem(
+        nominal_problem, DrawScatter(robust_problem.dispersion,
+                                     RobustSampleSeed(robust_problem.dispersion.seed), k));
+    const FlightResult flight = Simulate(p, ReturnOnly());
+    sum += flight.return_point.miss_vector.squaredNorm();
+  }
+  EXPECT_NEAR(e.mean_squared_miss, sum / 5.0, 1e-9 * sum);
+}
+
+// Levenberg-Marquardt from the nominal answer accepts only steps that lower the robust cost, so
+// the robust throw's mean squared miss on the fit samples is at most the nominal one's. Its catch
+// probability on the (independent, larger) evaluation samples is at least the nominal's within
+// three standard errors of the paired difference.
+TEST(RobustObjective, RobustThrowIsCaughtAtLeastAsOftenAsTheNominalThrow) {
+  const Problem problem = ScatteredCalmProblem(4);
+  OptimizerOptions options = problem.optimizer;
+  options.max_local_iterations = 8;
+  options.record_trajectory = false;
+  const OptimizationSummary summary = Optimize(problem, options);
+  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.message;
+  ASSERT_TRUE(summary.robust.has_value());
+  const RobustOptimum& r = *summary.robust;
+  EXPECT_LE(r.robust_mean_squared_miss, r.nominal_mean_squared_miss);
+
+  Problem nominal = summary.problem;
+  Problem robust = summary.problem;
+  robust.throw_parameters = r.robust_throw;
+  DispersionOptions no_sensitivity;
+  no_sensitivity.compute_sensitivity = false;
+  const DispersionResult a = RunDispersion(nominal, problem.dispersion, no_sensitivity);
+  const DispersionResult b = RunDispersion(robust, problem.dispersion, no_sensitivity);
+  EXPECT_EQ(a.catch_probability.successes, r.nominal_catch_probability.successes);
+  EXPECT_EQ(b.catch_probability.successes, r.robust_catch_probability.successes);
+  double only_nominal = 0, only_robust = 0;
+  for (std::size_t k = 0; k < a.samples.size(); ++k) {
+    only_nominal += a.samples[k].caught && !b.samples[k].caught ? 1 : 0;
+    only_robust += b.samples[k].caught && !a.samples[k].caught ? 1 : 0;
+  }
+  const double n = static_cast<double>(a.samples.size());
+  const double difference = (only_robust - only_nominal) / n;
+  const double se =
+      std::sqrt((only_robust + only_nominal) / n - difference * difference) / std::sqrt(n);
+  EXPECT_GE(difference, -3.0 * se)
+      << "nominal " << a.catch_probability.estimate << ", robust " << b.catch_probability.estimate;
+}
+
+TEST(RobustObjective, NeedsScatter) {
+  Problem problem = testing::LoadShippedProblem("paper_calm.toml");
+  problem.objective.robust = true;
+  std::string error;
+  EXPECT_FALSE(IsValidForOptimization(problem, &error));
+  EXPECT_NE(error.find("[dispersion]"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace boomerang
