@@ -243,5 +243,65 @@ TEST(Cli, JsonIsByteIdenticalAcrossRunsAndThreadCounts) {
   EXPECT_EQ(RunCli(sim).out, RunCli(sim).out);
 }
 
+TEST(Cli, DispersionJsonIsTheSameOnOneAndTwoThreads) {
+  const std::string command = "dispersion " + ProblemPath("paper_calm_dispersion.toml") +
+                              " --json --set dispersion.samples=40 --threads ";
+  const CommandResult one = RunCli(command + "1");
+  const CommandResult two = RunCli(command + "2");
+  ASSERT_EQ(one.exit_status, 0) << one.err;
+  ASSERT_EQ(two.exit_status, 0) << two.err;
+  nlohmann::json a = nlohmann::json::parse(one.out);
+  nlohmann::json b = nlohmann::json::parse(two.out);
+  for (const char* key : {"throw", "nominal_return", "samples", "mean_return_point", "covariance",
+                          "ellipses", "catch_probability", "sensitivity"}) {
+    EXPECT_TRUE(a.contains(key)) << key;
+  }
+  EXPECT_EQ(a["samples"]["total"].get<int>(), 40);
+  EXPECT_EQ(a["ellipses"].size(), 3u);
+  EXPECT_EQ(b["threads"].get<int>(), 2);
+  for (nlohmann::json* j : {&a, &b}) {
+    j->erase("threads");
+    j->erase("wall_time_s");
+  }
+  EXPECT_EQ(a, b);
+}
+
+TEST(Cli, DispersionCsvHasOneRowPerSample) {
+  const fs::path csv = TempPath("dispersion.csv");
+  fs::remove(csv);
+  const CommandResult r = RunCli("dispersion " + ProblemPath("paper_calm_dispersion.toml") +
+                                 " --set dispersion.samples=25 --csv " + csv.string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("Caught within 2.00 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 sigma"), std::string::npos) << r.out;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("sample,release_height_m,speed_m_per_s", 0), 0u) << line;
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 25);
+}
+
+TEST(Cli, DispersionBadSettingsExitTwoAndWriteNothing) {
+  const fs::path csv = TempPath("dispersion_bad.csv");
+  fs::remove(csv);
+  const std::string file = ProblemPath("paper_calm_dispersion.toml");
+  const CommandResult zero =
+      RunCli("dispersion " + file + " --set dispersion.samples=0 --csv " + csv.string());
+  EXPECT_EQ(zero.exit_status, 2);
+  EXPECT_NE(zero.err.find("dispersion.samples"), std::string::npos) << zero.err;
+  EXPECT_FALSE(fs::exists(csv));
+  const CommandResult negative =
+      RunCli("dispersion " + file + " --set dispersion.spin_sd_rev_per_s=-1");
+  EXPECT_EQ(negative.exit_status, 2);
+  EXPECT_NE(negative.err.find("[0, 50] (rev/s)"), std::string::npos) << negative.err;
+  EXPECT_EQ(RunCli("dispersion " + file + " --threads 0").exit_status, 2);
+  const CommandResult zxz = RunCli("dispersion " + ProblemPath("paper_standard.toml") +
+                                   " --set dispersion.pitch_sd_deg=1");
+  EXPECT_EQ(zxz.exit_status, 2);
+  EXPECT_NE(zxz.err.find("attitude_zxz"), std::string::npos) << zxz.err;
+}
+
 }  // namespace
 }  // namespace boomerang

@@ -317,10 +317,11 @@ TEST(ProblemFile, UnknownTopLevelKey) {
 }
 
 TEST(ProblemFile, UnknownSectionListsTheValidSections) {
-  EXPECT_EQ(ErrorOf("description = \"x\"\n\n[trow]\nspeed = 3\n"),
-            "problems/a.toml:3: unknown section [trow]; valid sections: boomerang, aerodynamics, "
-            "environment, throw, simulation, objective, optimize, optimize.bounds; did you mean "
-            "[throw]?");
+  EXPECT_EQ(
+      ErrorOf("description = \"x\"\n\n[trow]\nspeed = 3\n"),
+      "problems/a.toml:3: unknown section [trow]; valid sections: boomerang, aerodynamics, "
+      "environment, throw, simulation, objective, optimize, optimize.bounds, dispersion; did you "
+      "mean [throw]?");
 }
 
 TEST(ProblemFile, NestingDeeperThanTheSchemaIsAnUnknownSection) {
@@ -810,6 +811,108 @@ TEST(ProblemFileOptimize, AttitudeZxzCannotHaveFreeLayover) {
       "problems/o.toml", {}, &p, &error));
   EXPECT_NE(error.find("optimize.bounds.layover_deg"), std::string::npos) << error;
   EXPECT_NE(error.find("throw.attitude_zxz_deg"), std::string::npos) << error;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [dispersion] and the robust objective
+
+TEST(ProblemFile, DispersionKeysAreReadAndConverted) {
+  const Parsed parsed = Parse(R"(
+[objective]
+robust = true
+robust_samples = 24
+
+[dispersion]
+release_height_sd_m = 0.05
+speed_sd_m_per_s = 0.5
+elevation_sd_deg = 1.0
+azimuth_sd_deg = 2.0
+layover_sd_deg = 3.0
+pitch_sd_deg = 4.0
+spin_sd_rev_per_s = 0.25
+wind_speed_sd_m_per_s = 0.6
+wind_direction_sd_deg = 10.0
+gust_horizontal_sd_m_per_s = 0.7
+gust_vertical_sd_m_per_s = 0.2
+samples = 500
+seed = 42
+catch_radius_m = 1.5
+)");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  const DispersionSpec& d = parsed.problem.dispersion;
+  EXPECT_EQ(d.release_height_sd, 0.05);
+  EXPECT_EQ(d.speed_sd, 0.5);
+  EXPECT_DOUBLE_EQ(d.elevation_sd, 1.0 * kDegree);
+  EXPECT_DOUBLE_EQ(d.azimuth_sd, 2.0 * kDegree);
+  EXPECT_DOUBLE_EQ(d.layover_sd, 3.0 * kDegree);
+  EXPECT_DOUBLE_EQ(d.pitch_sd, 4.0 * kDegree);
+  EXPECT_DOUBLE_EQ(d.spin_rate_sd, 0.25 * 2.0 * std::numbers::pi);
+  EXPECT_EQ(d.wind_speed_sd, 0.6);
+  EXPECT_DOUBLE_EQ(d.wind_direction_sd, 10.0 * kDegree);
+  EXPECT_EQ(d.gust_horizontal_sd, 0.7);
+  EXPECT_EQ(d.gust_vertical_sd, 0.2);
+  EXPECT_EQ(d.samples, 500);
+  EXPECT_EQ(d.seed, 42u);
+  EXPECT_EQ(d.catch_radius, 1.5);
+  EXPECT_TRUE(parsed.problem.objective.robust);
+  EXPECT_EQ(parsed.problem.objective.robust_samples, 24);
+}
+
+TEST(ProblemFile, DispersionDefaultsAreTheLibrarys) {
+  const Parsed parsed = Parse("[dispersion]\n");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  const DispersionSpec& d = parsed.problem.dispersion;
+  const DispersionSpec defaults;
+  EXPECT_FALSE(d.HasScatter());
+  EXPECT_EQ(d.samples, defaults.samples);
+  EXPECT_EQ(d.seed, defaults.seed);
+  EXPECT_EQ(d.catch_radius, defaults.catch_radius);
+  EXPECT_EQ(parsed.problem.objective.robust, Objective{}.robust);
+  EXPECT_EQ(parsed.problem.objective.robust_samples, Objective{}.robust_samples);
+}
+
+TEST(ProblemFile, NegativeStandardDeviationIsRefused) {
+  const std::string error = ErrorOf("[dispersion]\nspeed_sd_m_per_s = -0.5\n");
+  EXPECT_TRUE(StartsWith(error,
+                         "problems/a.toml:2: dispersion.speed_sd_m_per_s = -0.5 is out of "
+                         "range"))
+      << error;
+  EXPECT_TRUE(ContainsAll(error, {"[0, 50] (m/s)"}));
+}
+
+TEST(ProblemFile, NanStandardDeviationIsRefused) {
+  const std::string error = ErrorOf("[dispersion]\nelevation_sd_deg = nan\n");
+  EXPECT_TRUE(ContainsAll(error, {"dispersion.elevation_sd_deg", "not finite", "(deg)"})) << error;
+}
+
+TEST(ProblemFile, SampleCountMustBeAPositiveIntegerAndNotTooLarge) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[dispersion]\nsamples = 0\n"),
+                          {"dispersion.samples = 0 is out of range", "[1, 1000000]"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[dispersion]\nsamples = 1000001\n"),
+                          {"dispersion.samples = 1000001 is out of range"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[dispersion]\nsamples = 10.5\n"),
+                          {"dispersion.samples must be an integer"}));
+}
+
+TEST(ProblemFile, CatchRadiusMustBePositive) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[dispersion]\ncatch_radius_m = 0\n"),
+                          {"dispersion.catch_radius_m = 0 is out of range", "(0, 100] (m)"}));
+}
+
+TEST(ProblemFile, RobustMustBeABoolean) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[objective]\nrobust = 1\n"),
+                          {"objective.robust must be a boolean (true or false), not an integer"}));
+  const Parsed parsed = Parse("", {"objective.robust=true"});
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  EXPECT_TRUE(parsed.problem.objective.robust);
+}
+
+TEST(ProblemFile, LayoverScatterConflictsWithTheZxzAttitude) {
+  const std::string error =
+      ErrorOf("[throw]\nattitude_zxz_deg = [180, 10, 90]\n[dispersion]\nlayover_sd_deg = 2\n");
+  EXPECT_TRUE(ContainsAll(
+      error, {"throw.attitude_zxz_deg conflicts with dispersion.layover_sd_deg", "cannot scatter"}))
+      << error;
 }
 
 }  // namespace

@@ -298,6 +298,24 @@ std::vector<KeySpec> MakeSchema() {
       Integer("optimize", "num_threads", Closed(1, 256), 2,
               [](P& p, const V& v) { p.optimizer.num_threads = static_cast<int>(v.integer); }),
 
+      // [optimize.bounds]: [lower, upper] in the units of the [throw] key of the same name.
+      Interval("optimize.bounds", "release_height", "m", Closed(0, 1000),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kReleaseHeight, v, 1.0); }),
+      Interval("optimize.bounds", "speed", "m/s", Closed(0, 200),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kSpeed, v, 1.0); }),
+      Interval("optimize.bounds", "elevation_deg", "deg", Closed(-90, 90),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kElevation, v, kDegree); }),
+      Interval("optimize.bounds", "azimuth_deg", "deg", Closed(-360, 360),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kAzimuth, v, kDegree); }),
+      Interval("optimize.bounds", "layover_deg", "deg", Closed(-180, 180),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kLayover, v, kDegree); }),
+      Interval("optimize.bounds", "spin_rev_per_s", "rev/s", Closed(-100, 100),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kSpinRate, v, kRevolution); }),
+      Interval("optimize.bounds", "spin_phase_deg", "deg", Closed(-360, 360),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kSpinPhase, v, kDegree); }),
+      Interval("optimize.bounds", "pitch_deg", "deg", Closed(-90, 90),
+               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kPitch, v, kDegree); }),
+
       // [dispersion]: standard deviations of the throw-to-throw scatter (docs/dispersion.md),
       // in the unit their name ends with.
       Number("dispersion", "release_height_sd_m", "m", Closed(0, 10), 0.0,
@@ -330,24 +348,6 @@ std::vector<KeySpec> MakeSchema() {
               [](P& p, const V& v) { p.dispersion.seed = static_cast<std::uint64_t>(v.integer); }),
       Number("dispersion", "catch_radius_m", "m", AboveZero(100), 2.0,
              [](P& p, const V& v) { p.dispersion.catch_radius = v.number; }),
-
-      // [optimize.bounds]: [lower, upper] in the units of the [throw] key of the same name.
-      Interval("optimize.bounds", "release_height", "m", Closed(0, 1000),
-               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kReleaseHeight, v, 1.0); }),
-      Interval("optimize.bounds", "speed", "m/s", Closed(0, 200),
-               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kSpeed, v, 1.0); }),
-      Interval("optimize.bounds", "elevation_deg", "deg", Closed(-90, 90),
-               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kElevation, v, kDegree); }),
-      Interval("optimize.bounds", "azimuth_deg", "deg", Closed(-360, 360),
-               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kAzimuth, v, kDegree); }),
-      Interval("optimize.bounds", "layover_deg", "deg", Closed(-180, 180),
-               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kLayover, v, kDegree); }),
-      Interval("optimize.bounds", "spin_rev_per_s", "rev/s", Closed(-100, 100),
-               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kSpinRate, v, kRevolution); }),
-      Interval("optimize.bounds", "spin_phase_deg", "deg", Closed(-360, 360),
-               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kSpinPhase, v, kDegree); }),
-      Interval("optimize.bounds", "pitch_deg", "deg", Closed(-90, 90),
-               [](P& p, const V& v) { SetBounds(p, ThrowParameter::kPitch, v, kDegree); }),
   };
 }
 
