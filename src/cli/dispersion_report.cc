@@ -158,9 +158,9 @@ std::string RobustComparisonText(const OptimizationSummary& s) {
   const ThrowParameters& n = s.best_throw;
   const ThrowParameters& b = r.robust_throw;
   std::string text = "Robust throw (objective.robust) beside the nominal one:\n";
-  text += fmt::format("  {:<34} {:>12} {:>12}\n", "", "nominal", "robust");
+  text += fmt::format("  {:<40} {:>12} {:>12}\n", "", "nominal", "robust");
   const auto row = [&](std::string_view name, double a, double c, std::string_view format) {
-    text += fmt::format("  {:<34} {:>12} {:>12}\n", name, fmt::format(fmt::runtime(format), a),
+    text += fmt::format("  {:<40} {:>12} {:>12}\n", name, fmt::format(fmt::runtime(format), a),
                         fmt::format(fmt::runtime(format), c));
   };
   row("speed [m/s]", n.speed, b.speed, "{:.2f}");
@@ -182,7 +182,7 @@ std::string RobustComparisonText(const OptimizationSummary& s) {
       r.robust_rms_miss, "{:.3g}");
   row(fmt::format("caught within {:.2f} m", s.problem.dispersion.catch_radius), 100.0 * pn.estimate,
       100.0 * pr.estimate, "{:.1f} %");
-  text += fmt::format("  {:<34} {:>12} {:>12}\n",
+  text += fmt::format("  {:<40} {:>12} {:>12}\n",
                       fmt::format("  {:.0f} % Wilson interval", 100.0 * pn.confidence),
                       fmt::format("{:.1f}-{:.1f} %", 100.0 * pn.lower, 100.0 * pn.upper),
                       fmt::format("{:.1f}-{:.1f} %", 100.0 * pr.lower, 100.0 * pr.upper));
