@@ -4,6 +4,10 @@ add_library(boomerang
   boomerang/airfoil_polar.cc
   boomerang/blade_element_aerodynamics.cc
   boomerang/boomerang_dynamics.cc
+  boomerang/dispersion.cc
+  boomerang/dispersion_sampler.cc
+  boomerang/dispersion_csv.cc
+  boomerang/dispersion_spec.cc
   boomerang/flight_result.cc
   boomerang/gauss_legendre.cc
   boomerang/global_search.cc
@@ -48,6 +52,8 @@ target_link_libraries(boomerang_plot PUBLIC boomerang PRIVATE boomerang_warnings
 # The command line, as a library of its commands (tested directly) and a thin main.
 add_library(boomerang_cli_commands STATIC
   cli/atomic_file.cc
+  cli/dispersion_command.cc
+  cli/dispersion_report.cc
   cli/flight_json.cc
   cli/flight_summary_text.cc
   cli/html_report.cc

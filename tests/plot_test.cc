@@ -309,24 +309,24 @@ TEST(GnuplotProcess, ALabelWithQuotesAndNewlinesIsDrawnAsText) {
 }
 
 // The k-sigma ellipse of a covariance with principal variances 4 and 1 along 30 deg.
-TEST(DispersionFigure, EllipseFromCovarianceHasTheEigenAxes) {
+TEST(DispersionFigure, TheOutlineOfAnErrorEllipseLiesOnIt) {
   const double angle = DegreesToRadians(30.0);
   Eigen::Matrix2d rotation;
   rotation << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
   const Eigen::Matrix2d covariance =
       rotation * Eigen::Vector2d(4.0, 1.0).asDiagonal() * rotation.transpose();
-  const DispersionEllipse e = EllipseFromCovariance({1.0, -2.0}, covariance, 3.0);
-  EXPECT_NEAR(e.semi_axis_a_m, 6.0, 1e-12);
-  EXPECT_NEAR(e.semi_axis_b_m, 3.0, 1e-12);
+  const DispersionEllipse e = ErrorEllipseFor(covariance, {1.0, -2.0}, 3.0);
+  EXPECT_NEAR(e.semi_major, 6.0, 1e-12);
+  EXPECT_NEAR(e.semi_minor, 3.0, 1e-12);
   // An axis has no sign: the angle is 30 deg modulo 180.
-  EXPECT_NEAR(std::remainder(e.angle_rad - angle, std::numbers::pi), 0.0, 1e-12);
+  EXPECT_NEAR(std::remainder(e.orientation - angle, std::numbers::pi), 0.0, 1e-12);
   // Every outline point lies on the ellipse (p - c)^T (9 C)^-1 (p - c) = 1.
   const Eigen::Matrix2d inverse = (9.0 * covariance).inverse();
   const std::vector<Eigen::Vector2d> outline = EllipseOutline(e);
   ASSERT_EQ(outline.size(), static_cast<size_t>(kEllipseSegments + 1));
   EXPECT_EQ(outline.front(), outline.back());
   for (const Eigen::Vector2d& p : outline) {
-    const Eigen::Vector2d d = p - e.center_m;
+    const Eigen::Vector2d d = p - e.center;
     EXPECT_NEAR(d.dot(inverse * d), 1.0, 1e-12);
   }
 }
@@ -353,7 +353,7 @@ DispersionFigure SyntheticDispersion() {
     covariance += (p - mean) * (p - mean).transpose() / 199.0;
   }
   for (const double k : {1.0, 2.0, 3.0}) {
-    figure.ellipses.push_back(EllipseFromCovariance(mean, covariance, k));
+    figure.ellipses.push_back(ErrorEllipseFor(covariance, mean, k));
   }
   figure.catch_point_m = Eigen::Vector2d::Zero();
   figure.catch_radius_m = 0.5;
@@ -372,7 +372,7 @@ TEST(DispersionFigure, TheScriptHoldsThePointsAndTheEllipses) {
   }
   EXPECT_EQ(DataBlock(script, "ellipse3").size(), static_cast<size_t>(kEllipseSegments + 1));
   DispersionFigure bad = figure;
-  bad.ellipses[0].semi_axis_a_m = -1.0;
+  bad.ellipses[0].semi_major = -1.0;
   EXPECT_THROW(DispersionFigureScript(bad), std::invalid_argument);
 }
 

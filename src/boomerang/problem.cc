@@ -4,8 +4,12 @@
 
 namespace boomerang {
 
-Eigen::Vector3d Environment::WindVelocityInertial() const {
+Eigen::Vector3d Environment::MeanWindInertial() const {
   return -wind_speed * Eigen::Vector3d(std::cos(wind_from), std::sin(wind_from), 0.0);
+}
+
+Eigen::Vector3d Environment::WindVelocityInertial() const {
+  return MeanWindInertial() + gust_inertial;
 }
 
 int OptimizationSpec::FreeParameterCount() const {

@@ -12,6 +12,7 @@
 #include <vector>
 #include <cmath>
 
+#include "boomerang/dispersion_spec.h"
 #include "boomerang/optimizer_options.h"
 #include "boomerang/units.h"
 
@@ -131,22 +132,30 @@ struct Environment {
   WindProfile wind_profile = WindProfile::kUniform;
   double wind_reference_height = 10.0;  // Z_ref [m]
   double wind_exponent = 0.14;          // p (0.14: open grass land)
+  // A steady extra air velocity [m/s], inertial, added to the wind at every height: how a
+  // dispersion models one throw's gust (constant over the flight; no file key).
+  Eigen::Vector3d gust_inertial = Eigen::Vector3d::Zero();
 
   // Below this height the power law keeps its value: it would go to zero at the ground with an
   // infinite gradient, and G never flies that low except when landing.
   static constexpr double kMinWindHeight = 0.1;  // [m]
 
-  // The velocity of the air at the reference height (the uniform wind): W = -w (cos chi, sin
-  // chi, 0) (model.md §7).
+  // The mean wind at the reference height: W = -w (cos chi, sin chi, 0) (model.md §7).
+  Eigen::Vector3d MeanWindInertial() const;
+  // The air's velocity at the reference height (everywhere for the uniform wind): the mean wind
+  // plus the gust.
   Eigen::Vector3d WindVelocityInertial() const;
   // The air's velocity at height z [m]; templated so that the optimizer differentiates it.
   template <typename T>
   Eigen::Matrix<T, 3, 1> WindVelocityAt(const T& z) const {
-    const Eigen::Matrix<T, 3, 1> reference = WindVelocityInertial().cast<T>();
-    if (wind_profile == WindProfile::kUniform || wind_speed == 0.0) return reference;
+    if (wind_profile == WindProfile::kUniform || wind_speed == 0.0) {
+      return WindVelocityInertial().cast<T>();
+    }
     using std::pow;
     const T clamped = z > T(kMinWindHeight) ? z : T(kMinWindHeight);
-    return reference * pow(clamped / T(wind_reference_height), T(wind_exponent));
+    return MeanWindInertial().cast<T>() * pow(clamped / T(wind_reference_height),
+                                              T(wind_exponent)) +
+           gust_inertial.cast<T>();
   }
 };
 
@@ -199,6 +208,11 @@ struct Objective {
   // Weight [s] of the ground speed at the return point in the optimizer's residuals: > 0 asks for
   // a gentle return, traded against the miss at (weight x speed) metres per metre of miss.
   double catch_speed_weight = 0.0;
+  // Robust optimization (docs/dispersion.md): minimise the expected squared miss over
+  // robust_samples common random samples of the problem's [dispersion] scatter instead of the
+  // miss of the exact throw.
+  bool robust = false;
+  int robust_samples = 16;
 };
 
 // The catch point for a throw released at release_height: the objective's, or by default the
@@ -240,6 +254,7 @@ struct Problem {
   Objective objective;
   OptimizationSpec optimization;
   OptimizerOptions optimizer;  // How to search: the file's [optimize] solver settings.
+  DispersionSpec dispersion;   // How throws scatter: the file's [dispersion] section.
 
   // The catch point, with the default applied.
   Eigen::Vector3d CatchPoint() const;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/dispersion_command.h"
 #include "cli/optimize_command.h"
 #include "cli/simulate_command.h"
 
@@ -60,6 +61,28 @@ int main(int argc, char** argv) {
   optimize_command->add_option("--seed", optimize.seed,
                                "Seed of the stochastic global algorithms (optimize.seed)");
   optimize_command->add_flag("--quiet", optimize.quiet, "No progress on stderr");
+  boomerang::cli::DispersionArguments dispersion;
+  CLI::App* dispersion_command = app.add_subcommand(
+      "dispersion",
+      "Scatter the throw (the [dispersion] section) and report how often it comes back");
+  dispersion_command->add_option("file", dispersion.problem_file, "Problem file (TOML)")
+      ->required();
+  dispersion_command->add_flag("--json", dispersion.json, "Print one JSON object instead of words");
+  dispersion_command->add_option("--csv", dispersion.csv_path,
+                                 "Write every sample (throw and outcome) as CSV to this path");
+  dispersion_command->add_option(
+      "--plot", dispersion.plot_path,
+      "Draw the return points and their 1/2/3-sigma ellipses with gnuplot (.svg or .png)");
+  dispersion_command
+      ->add_option("--set", dispersion.overrides,
+                   "Override a key of the file, e.g. --set dispersion.samples=200")
+      ->take_all();
+  dispersion_command->add_flag("--from-optimum", dispersion.from_optimum,
+                               "Optimize first and scatter around the best throw");
+  dispersion_command
+      ->add_option("--threads", dispersion.threads,
+                   "Threads for the samples (default: every core); results do not depend on it")
+      ->check(CLI::Range(1, 256));
 
   try {
     app.parse(argc, argv);
@@ -79,6 +102,7 @@ int main(int argc, char** argv) {
   try {
     if (simulate_command->parsed()) return boomerang::cli::RunSimulate(simulate);
     if (optimize_command->parsed()) return boomerang::cli::RunOptimize(optimize);
+    if (dispersion_command->parsed()) return boomerang::cli::RunDispersionCommand(dispersion);
   } catch (const std::exception& e) {
     std::cerr << "boomerang: error: " << e.what() << "\n";
     return 2;

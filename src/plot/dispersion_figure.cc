@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -12,38 +11,22 @@
 
 namespace boomerang::plot {
 
-DispersionEllipse EllipseFromCovariance(const Eigen::Vector2d& center_m,
-                                        const Eigen::Matrix2d& covariance_m2, double k_sigma) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(covariance_m2);
-  // Eigenvalues come in increasing order: the last is the major axis. A tiny negative value
-  // from rounding is a zero width.
-  const Eigen::Vector2d values = solver.eigenvalues().cwiseMax(0.0);
-  const Eigen::Vector2d major = solver.eigenvectors().col(1);
-  DispersionEllipse e;
-  e.sigma_level = k_sigma;
-  e.center_m = center_m;
-  e.semi_axis_a_m = k_sigma * std::sqrt(values(1));
-  e.semi_axis_b_m = k_sigma * std::sqrt(values(0));
-  e.angle_rad = std::atan2(major(1), major(0));
-  return e;
-}
-
 std::vector<Eigen::Vector2d> EllipseOutline(const DispersionEllipse& e) {
   std::vector<Eigen::Vector2d> outline;
-  const Eigen::Vector2d along(std::cos(e.angle_rad), std::sin(e.angle_rad));
+  const Eigen::Vector2d along(std::cos(e.orientation), std::sin(e.orientation));
   const Eigen::Vector2d across(-along(1), along(0));
   for (int i = 0; i <= kEllipseSegments; ++i) {
     const double t = 2.0 * std::numbers::pi * (i % kEllipseSegments) / kEllipseSegments;
-    outline.push_back(e.center_m + e.semi_axis_a_m * std::cos(t) * along +
-                      e.semi_axis_b_m * std::sin(t) * across);
+    outline.push_back(e.center + e.semi_major * std::cos(t) * along +
+                      e.semi_minor * std::sin(t) * across);
   }
   return outline;
 }
 
 std::string DispersionFigureScript(const DispersionFigure& figure) {
   for (const DispersionEllipse& e : figure.ellipses) {
-    if (!(e.semi_axis_a_m >= 0.0) || !(e.semi_axis_b_m >= 0.0) || !std::isfinite(e.semi_axis_a_m) ||
-        !std::isfinite(e.semi_axis_b_m)) {
+    if (!(e.semi_major >= 0.0) || !(e.semi_minor >= 0.0) || !std::isfinite(e.semi_major) ||
+        !std::isfinite(e.semi_minor)) {
       throw std::invalid_argument(
           "DispersionFigureScript: ellipse semi-axes must be finite and >= 0");
     }
@@ -76,7 +59,7 @@ std::string DispersionFigureScript(const DispersionFigure& figure) {
   for (size_t k = 0; k < figure.ellipses.size(); ++k) {
     plot += fmt::format(", \\\n    $ellipse{} using 1:2 with lines lw 2 lc rgb '{}' title {}",
                         k + 1, CurveColour(k + 2),
-                        GnuplotQuoted(fmt::format("{:g} sigma", figure.ellipses[k].sigma_level)));
+                        GnuplotQuoted(fmt::format("{:g} sigma", figure.ellipses[k].sigma_multiple)));
   }
   if (figure.catch_point_m) {
     const Eigen::Vector2d& c = *figure.catch_point_m;

@@ -10,25 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "boomerang/dispersion.h"
 #include "plot/picture_format.h"
 #include "plot/rendered_picture.h"
 
 namespace boomerang::plot {
 
-// The ellipse (p - c)^T R(angle) diag(1/a^2, 1/b^2) R(angle)^T (p - c) = 1 in the horizontal
-// plane: semi-axis a along the direction `angle_rad` from X towards Y, b across it.
-struct DispersionEllipse {
-  double sigma_level = 1.0;  // 1, 2, 3...: for the key ("2 sigma").
-  Eigen::Vector2d center_m = Eigen::Vector2d::Zero();
-  double semi_axis_a_m = 0.0;  // >= 0
-  double semi_axis_b_m = 0.0;  // >= 0
-  double angle_rad = 0.0;
-};
-
-// The k-sigma ellipse of a 2x2 covariance [m^2] (symmetric, positive semi-definite): semi-axes
-// k sqrt(eigenvalues), along the eigenvectors.
-DispersionEllipse EllipseFromCovariance(const Eigen::Vector2d& center_m,
-                                        const Eigen::Matrix2d& covariance_m2, double k_sigma);
+// The library's n-sigma error ellipse (boomerang/dispersion.h): centre, semi-axes, orientation.
+using DispersionEllipse = ErrorEllipse;
 
 struct DispersionFigure {
   std::string title;
