@@ -158,6 +158,30 @@ TEST(PlotCli, WithoutGnuplotTheNumbersArePrintedAndNothingIsWritten) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+// dispersion --plot: one point per used sample, three ellipses, and the numbers even without
+// gnuplot.
+TEST(PlotCli, DispersionDrawsTheReturnPointsAndTheirEllipses) {
+  BOOMERANG_SKIP_WITHOUT_GNUPLOT();
+  const fs::path dir = FreshDirectory("dispersion");
+  const fs::path svg = dir / "scatter.svg";
+  const std::string command = "dispersion " + ProblemPath("paper_calm_dispersion.toml") +
+                              " --set dispersion.samples=40 --json --plot " + svg.string();
+  const CommandResult r = RunCli(command);
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_TRUE(testing::IsWholeSvg(FileBytes(svg.string())));
+  const std::string bytes = FileBytes(svg.string());
+  for (const char* key : {"1 sigma", "2 sigma", "3 sigma", "return points (40)"}) {
+    EXPECT_NE(bytes.find(key), std::string::npos) << key;
+  }
+  const fs::path empty = FreshDirectory("dispersion_empty_path");
+  fs::remove(svg);
+  const CommandResult no_gnuplot = RunCli(command, "PATH=" + empty.string());
+  EXPECT_EQ(no_gnuplot.exit_status, 2);
+  EXPECT_NE(no_gnuplot.err.find("gnuplot-nox"), std::string::npos) << no_gnuplot.err;
+  EXPECT_TRUE(nlohmann::json::parse(no_gnuplot.out).is_object());
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
 TEST(PlotCli, AFailingGnuplotLeavesAnExistingPictureAsItWas) {
   const fs::path fake = FreshDirectory("fake_gnuplot");
   std::ofstream(fake / "gnuplot") << "#!/bin/sh\n"
