@@ -67,5 +67,48 @@ void BM_FlightRk4Step1ms(benchmark::State& state) {
 }
 BENCHMARK(BM_FlightRk4Step1ms)->Arg(0)->Arg(1)->ArgName("samples")->Unit(benchmark::kMicrosecond);
 
+// The Azuma-type boomerang (tests/test_problems.h), released high enough to fly 5 s, with the
+// blade elements resolved (8 Gauss-Legendre stations per arm) or averaged over the spin.
+Problem FiveSecondBladeProblem(AerodynamicModel model, int phases) {
+  Problem p = testing::AzumaVShapeProblem();
+  p.aerodynamics.model = model;
+  p.aerodynamics.stations_per_arm = 8;
+  if (phases > 0) p.aerodynamics.averaged_phases = phases;
+  p.throw_parameters.release_height = 50.0;
+  p.simulation.max_time = 5.0;
+  return p;
+}
+
+void BM_BladeElementRightHandSide(benchmark::State& state) {
+  const Problem p = FiveSecondBladeProblem(
+      state.range(0) == 0 ? AerodynamicModel::kBladeElement : AerodynamicModel::kAveraged,
+      static_cast<int>(state.range(0)));
+  const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
+  StateVector<double> x = InitialState(p.throw_parameters);
+  StateVector<double> dxdt;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    dynamics.operator()<double>(x, &dxdt);
+    benchmark::DoNotOptimize(dxdt);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+// 0: resolved; n > 0: averaged over n spin phases.
+BENCHMARK(BM_BladeElementRightHandSide)->Arg(0)->Arg(4)->Arg(8)->ArgName("averaged_phases");
+
+void BM_BladeElementFlightDopri5Tolerance1e8(benchmark::State& state) {
+  RunFlight(state,
+            FiveSecondBladeProblem(
+                state.range(0) == 0 ? AerodynamicModel::kBladeElement : AerodynamicModel::kAveraged,
+                static_cast<int>(state.range(0))),
+            false);
+}
+BENCHMARK(BM_BladeElementFlightDopri5Tolerance1e8)
+    ->Arg(0)
+    ->Arg(4)
+    ->Arg(8)
+    ->ArgName("averaged_phases")
+    ->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace boomerang

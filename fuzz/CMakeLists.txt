@@ -1,5 +1,5 @@
-# libFuzzer targets (scripts/fuzz builds this with clang): the problem-file reader and the --set
-# override parser. Only the sources they need are compiled, so Ceres is not involved.
+# libFuzzer targets (scripts/fuzz builds this with clang): the problem-file reader, the --set
+# override parser and the polar-table reader. Only the sources they need are compiled, so Ceres is not involved.
 cmake_minimum_required(VERSION 3.22)
 project(boomerang_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -11,9 +11,13 @@ find_package(tomlplusplus 3 REQUIRED)
 
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 add_library(boomerang_fuzz_core STATIC
+  ${src}/boomerang/airfoil_polar.cc
+  ${src}/boomerang/blade_element_aerodynamics.cc
   ${src}/boomerang/boomerang_dynamics.cc
   ${src}/boomerang/flight_result.cc
+  ${src}/boomerang/gauss_legendre.cc
   ${src}/boomerang/optimizer_options.cc
+  ${src}/boomerang/planform.cc
   ${src}/boomerang/problem.cc
   ${src}/boomerang/problem_file.cc
   ${src}/boomerang/simulation.cc
@@ -27,7 +31,7 @@ target_compile_options(boomerang_fuzz_core PUBLIC -fsanitize=fuzzer-no-link,addr
                        -fno-sanitize-recover=undefined -g -O1)
 target_link_options(boomerang_fuzz_core PUBLIC -fsanitize=address,undefined)
 
-foreach(target problem_file_fuzzer override_fuzzer)
+foreach(target problem_file_fuzzer override_fuzzer polar_table_fuzzer)
   add_executable(${target} ${target}.cc)
   target_link_libraries(${target} PRIVATE boomerang_fuzz_core)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

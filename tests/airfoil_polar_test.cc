@@ -41,8 +41,7 @@ TEST(AirfoilPolar, HessIsAttachedBelowStallAndContinuousEverywhere) {
   const double lift = spec.lift_at_zero + spec.lift_slope * std::sin(a);
   EXPECT_NEAR(At(hess, 5).lift, lift, 1e-15);
   EXPECT_NEAR(At(hess, 5).drag,
-              spec.drag_minimum + spec.drag_factor * std::pow(lift - spec.lift_at_zero, 2),
-              1e-15);
+              spec.drag_minimum + spec.drag_factor * std::pow(lift - spec.lift_at_zero, 2), 1e-15);
   // Past the blend, and in reversed flow, the flat plate.
   const AirfoilPolar plate(Spec(PolarKind::kFlatPlate));
   for (double alpha : {40.0, 90.0, 135.0, 180.0, -100.0, -30.0}) {

@@ -1,12 +1,11 @@
 // The blade-element and averaged models: agreement with the paper's closed forms where their
 // assumptions coincide, convergence in the number of stations, mirror symmetry, Galilean
 // invariance under a steady wind, the wind's power law, and the averaged loads.
-#include "boomerang/blade_element_aerodynamics.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "boomerang/blade_element_aerodynamics.h"
 #include "boomerang/boomerang_dynamics.h"
 #include "boomerang/flight_integrator.h"
 #include "boomerang/simulation.h"
@@ -40,8 +39,7 @@ TEST(BladeElement, EqualsThePaperClosedFormsWhereTheirAssumptionsCoincide) {
   const double rho = p.environment.air_density;
   const PaperAerodynamics paper(g, p.aerodynamics, rho);
   for (int stations : {2, 3, 8}) {
-    const BladeElementAerodynamics blade(lifting_spans, AirfoilPolar(constant), rho, stations,
-                                         0.5);
+    const BladeElementAerodynamics blade(lifting_spans, AirfoilPolar(constant), rho, stations, 0.5);
     // u_c = V_y + w3 x on arm 1 and w3 y - V_x on arm 2: positive with V_x < 0 < V_y.
     for (const Eigen::Vector3d& v : {Eigen::Vector3d(-3, 4, 0), Eigen::Vector3d(-20, 1, 0)}) {
       const Eigen::Vector3d omega(0, 0, 60);
@@ -137,8 +135,7 @@ TEST(BladeElement, AMirroredLeftHandedBoomerangFliesTheMirroredPath) {
     const Eigen::Vector3d pb = PositionInertial(b.samples[k].state);
     worst = std::max(worst, (pb - Eigen::Vector3d(pa.x(), -pa.y(), pa.z())).norm());
     // The spin turns the other way.
-    EXPECT_NEAR(OmegaBody(b.samples[k].state)(2), -OmegaBody(a.samples[k].state)(2),
-                bound * 100.0);
+    EXPECT_NEAR(OmegaBody(b.samples[k].state)(2), -OmegaBody(a.samples[k].state)(2), bound * 100.0);
   }
   EXPECT_LT(worst, bound);
   EXPECT_GT(a.max_range, 5.0);  // it flew somewhere worth mirroring
@@ -149,8 +146,8 @@ TEST(BladeElement, AMirroredLeftHandedBoomerangFliesTheMirroredPath) {
 // flight released at V0 - W. Every model sees only the air-relative velocity, so it holds for
 // each.
 TEST(BladeElement, ASteadyWindIsAThrowerMovingWithTheAir) {
-  for (AerodynamicModel model : {AerodynamicModel::kPaper, AerodynamicModel::kBladeElement,
-                                 AerodynamicModel::kAveraged}) {
+  for (AerodynamicModel model :
+       {AerodynamicModel::kPaper, AerodynamicModel::kBladeElement, AerodynamicModel::kAveraged}) {
     Problem windy = model == AerodynamicModel::kPaper ? testing::PaperStandardProblem()
                                                       : testing::AzumaVShapeProblem();
     windy.aerodynamics.model = model;
@@ -181,6 +178,43 @@ TEST(BladeElement, ASteadyWindIsAThrowerMovingWithTheAir) {
     }
     EXPECT_LT(worst, bound) << static_cast<int>(model);
   }
+}
+
+// The averaged model against the resolved blade elements on a three-bladed boomerang (isotropic
+// in-plane inertia, where the gyroscope of docs/physics.md §10 is exact). First-order averaging
+// leaves an error of order epsilon = |omega_transverse| / |omega_3|, the ratio of the slow
+// (precession) to the fast (spin) rate, per unit of path flown: the positions must agree to
+// 2 epsilon times the path length at every sample, epsilon taken as its largest value along the
+// resolved flight.
+TEST(BladeElement, AveragedFollowsResolvedToFirstOrderInThePrecessionOverSpinRatio) {
+  Problem resolved = testing::AzumaVShapeProblem();
+  resolved.boomerang.planform = PlanformKind::kTriBlade;
+  resolved.boomerang.arm_length = 0.25;
+  resolved.boomerang.arm_width = 0.045;
+  resolved.boomerang.mass = 0.110;
+  resolved.throw_parameters.speed = 22.0;
+  resolved.simulation.max_time = 1.2;
+  Problem averaged = resolved;
+  averaged.aerodynamics.model = AerodynamicModel::kAveraged;
+  averaged.aerodynamics.averaged_phases = 12;
+  const FlightResult a = Simulate(resolved), b = Simulate(averaged);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  double epsilon = 0.0;
+  for (const FlightSample& s : a.samples) {
+    const Eigen::Vector3d w = OmegaBody(s.state);
+    epsilon = std::max(epsilon, w.head<2>().norm() / std::abs(w(2)));
+  }
+  ASSERT_LT(epsilon, 0.2) << "the spin must dominate for averaging to apply";
+  double path = 0.0;
+  for (std::size_t k = 1; k < a.samples.size(); ++k) {
+    path +=
+        (PositionInertial(a.samples[k].state) - PositionInertial(a.samples[k - 1].state)).norm();
+    const double gap =
+        (PositionInertial(a.samples[k].state) - PositionInertial(b.samples[k].state)).norm();
+    EXPECT_LT(gap, 2.0 * epsilon * path) << "t = " << a.samples[k].time;
+  }
+  // And it needs far fewer steps: it does not follow the spin.
+  EXPECT_LT(b.steps * 10, a.steps);
 }
 
 TEST(Wind, PowerLawGrowsWithHeightFromTheReferenceValue) {

@@ -718,9 +718,6 @@ TEST(ProblemFileOverride, SectionThatIsNotATableInTheFile) {
             "problems/a.toml:1: throw must be a section (a table), not an integer");
 }
 
-}  // namespace
-}  // namespace boomerang
-
 namespace boomerang {
 namespace {
 
@@ -913,6 +910,144 @@ TEST(ProblemFile, LayoverScatterConflictsWithTheZxzAttitude) {
   EXPECT_TRUE(ContainsAll(
       error, {"throw.attitude_zxz_deg conflicts with dispersion.layover_sd_deg", "cannot scatter"}))
       << error;
+}
+
+}  // namespace
+}  // namespace boomerang
+
+// ---------------------------------------------------------------------------------------------
+// Planforms, blade elements, polars and the wind profile (issue 4)
+
+TEST(ProblemFilePlanform, BuiltInShapesAndTheirKeysAreReadAndConverted) {
+  const Parsed parsed = Parse(R"(
+[boomerang]
+shape = "v_shape"
+handedness = "left"
+arm_length = 0.3
+arm_width = 0.05
+tip_chord = 0.04
+fold_angle_deg = 110
+coning_deg = 2
+arm_pitch_deg = 1.5
+mass = 0.12
+inertia_diagonal = [1e-3, 2e-3, 2.9e-3]
+inertia_products = [1e-4, 0, 0]
+[aerodynamics]
+model = "averaged"
+polar = "flat_plate"
+polar_cd0 = 0.03
+stations_per_arm = 12
+averaged_phases = 6
+load_line_chord_fraction = 0.5
+[environment]
+wind_speed = 3
+wind_profile = "power_law"
+wind_reference_height = 5
+wind_exponent = 0.2
+)");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  const Problem& p = parsed.problem;
+  EXPECT_EQ(p.boomerang.planform, PlanformKind::kVShape);
+  EXPECT_EQ(p.boomerang.handedness, Handedness::kLeft);
+  EXPECT_EQ(*p.boomerang.tip_chord, 0.04);
+  EXPECT_NEAR(p.boomerang.fold_angle, 110 * kDegree, 1e-15);
+  EXPECT_NEAR(p.boomerang.coning, 2 * kDegree, 1e-15);
+  EXPECT_NEAR(p.boomerang.arm_pitch, 1.5 * kDegree, 1e-15);
+  EXPECT_EQ(*p.boomerang.mass, 0.12);
+  ASSERT_TRUE(p.boomerang.inertia.has_value());
+  EXPECT_EQ((*p.boomerang.inertia)(0, 1), 1e-4);
+  EXPECT_EQ((*p.boomerang.inertia)(1, 0), 1e-4);
+  EXPECT_EQ((*p.boomerang.inertia)(2, 2), 2.9e-3);
+  EXPECT_EQ(p.aerodynamics.model, AerodynamicModel::kAveraged);
+  EXPECT_EQ(p.aerodynamics.polar.kind, PolarKind::kFlatPlate);
+  EXPECT_EQ(p.aerodynamics.polar.drag_minimum, 0.03);
+  EXPECT_EQ(p.aerodynamics.stations_per_arm, 12);
+  EXPECT_EQ(p.aerodynamics.averaged_phases, 6);
+  EXPECT_EQ(p.aerodynamics.load_line_chord_fraction, 0.5);
+  EXPECT_EQ(p.environment.wind_profile, WindProfile::kPowerLaw);
+  EXPECT_EQ(p.environment.wind_reference_height, 5.0);
+  EXPECT_EQ(p.environment.wind_exponent, 0.2);
+}
+
+TEST(ProblemFilePlanform, ArmsAreReadFromTheirTables) {
+  const Parsed parsed = Parse(R"(
+[boomerang]
+shape = "arms"
+[[boomerang.arms]]
+direction_deg = -60
+length = 0.3
+root_chord = 0.05
+tip_chord = 0.035
+coning_deg = 1
+[[boomerang.arms]]
+root_x = 0.01
+root_y = -0.02
+direction_deg = 60
+length = 0.25
+root_chord = 0.045
+pitch_deg = 2
+[aerodynamics]
+model = "blade_element"
+)");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  const std::vector<ArmSpec>& arms = parsed.problem.boomerang.arms;
+  ASSERT_EQ(arms.size(), 2u);
+  EXPECT_NEAR(arms[0].direction, -60 * kDegree, 1e-15);
+  EXPECT_EQ(arms[0].tip_chord, 0.035);
+  EXPECT_NEAR(arms[0].coning, 1 * kDegree, 1e-15);
+  EXPECT_EQ(arms[1].root, Eigen::Vector2d(0.01, -0.02));
+  EXPECT_EQ(arms[1].tip_chord, 0.045) << "an untapered arm by default";
+  EXPECT_NEAR(arms[1].pitch, 2 * kDegree, 1e-15);
+}
+
+TEST(ProblemFilePlanform, ArmMistakesNameTheArmAndTheKey) {
+  const std::string head =
+      "[aerodynamics]\nmodel = \"blade_element\"\n[boomerang]\nshape = \"arms\"\n";
+  EXPECT_TRUE(ContainsAll(
+      ErrorOf(head + "[[boomerang.arms]]\nlength = 0.3\nroot_chrod = 0.05\n"),
+      {"a.toml:7", "unknown key 'root_chrod' in boomerang.arms[1]", "did you mean 'root_chord'?"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf(head + "[[boomerang.arms]]\nlength = 0.3\n"),
+                          {"boomerang.arms[1] needs root_chord"}));
+  EXPECT_TRUE(ContainsAll(
+      ErrorOf(head + "[[boomerang.arms]]\nlength = 30\nroot_chord = 0.05\n"),
+      {"a.toml:6", "boomerang.arms[1].length = 30 is out of range", "[0.001, 10] (m)"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf(head + "arms = 3\n"), {"must be an array of tables"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf(head), {"needs at least one [[boomerang.arms]]"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("", {"boomerang.arms=[]"}), {"write the arms in the file"}));
+}
+
+TEST(ProblemFilePlanform, ThePaperModelFliesOnlyTheRightHandedTwoWing) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[boomerang]\nshape = \"cross\"\n"),
+                          {"a.toml:2", "boomerang.shape = \"cross\" needs aerodynamics.model"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[boomerang]\nhandedness = \"left\"\n"),
+                          {"a.toml:2", "paper model is written for a right-handed boomerang"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[optimize]\naveraged_global_stage = true\n"),
+                          {"optimize.averaged_global_stage needs aerodynamics.model"}));
+}
+
+TEST_F(ProblemFileOnDisk, APolarTableIsReadBesideTheProblemFile) {
+  Write("section.csv", "alpha_deg cl cd\n-180 0 0.05\n0 0.4 0.02\n180 0 0.05\n");
+  const std::filesystem::path problem =
+      Write("p.toml",
+            "[aerodynamics]\nmodel = \"blade_element\"\npolar = \"table\"\n"
+            "polar_file = \"section.csv\"\n");
+  Problem p;
+  std::string error;
+  ASSERT_TRUE(LoadProblemFile(problem, {}, &p, &error)) << error;
+  EXPECT_EQ(p.aerodynamics.polar.kind, PolarKind::kTable);
+  ASSERT_EQ(p.aerodynamics.polar.table.alpha.size(), 3u);
+  EXPECT_EQ(p.aerodynamics.polar.table.lift[1], 0.4);
+
+  // Its own mistakes are reported at its own line; a missing file names the key.
+  Write("section.csv", "-180 0 0.05\n0 0.4\n180 0 0.05\n");
+  EXPECT_FALSE(LoadProblemFile(problem, {}, &p, &error));
+  EXPECT_TRUE(ContainsAll(error, {"section.csv:2:", "each row is alpha_deg, C_L, C_D"}));
+  EXPECT_FALSE(LoadProblemFile(problem, {"aerodynamics.polar_file=missing.csv"}, &p, &error));
+  EXPECT_TRUE(ContainsAll(error, {"aerodynamics.polar_file", "missing.csv", "No such file"}));
+  EXPECT_FALSE(LoadProblemFile(problem, {"aerodynamics.polar=hess"}, &p, &error));
+  EXPECT_TRUE(ContainsAll(error, {"polar_file is read only with aerodynamics.polar = \"table\""}));
+  EXPECT_FALSE(ParseProblemText("[aerodynamics]\npolar = \"table\"\n", "x.toml", {}, &p, &error));
+  EXPECT_TRUE(ContainsAll(error, {"x.toml:2", "needs aerodynamics.polar_file"}));
 }
 
 }  // namespace

@@ -18,8 +18,8 @@ std::vector<std::string_view> Fields(std::string_view line) {
   std::vector<std::string_view> fields;
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == ',' ||
-                               line[i] == '\r')) {
+    while (i < line.size() &&
+           (line[i] == ' ' || line[i] == '\t' || line[i] == ',' || line[i] == '\r')) {
       ++i;
     }
     const std::size_t start = i;
@@ -61,9 +61,8 @@ bool ParsePolarTable(std::string_view text, std::string_view source_name, PolarT
   double first_deg = 0.0, last_deg = 0.0;
   for (std::size_t start = 0; start <= text.size();) {
     const std::size_t newline = text.find('\n', start);
-    std::string_view line = text.substr(start, newline == std::string_view::npos
-                                                   ? std::string_view::npos
-                                                   : newline - start);
+    std::string_view line = text.substr(
+        start, newline == std::string_view::npos ? std::string_view::npos : newline - start);
     start = newline == std::string_view::npos ? text.size() + 1 : newline + 1;
     ++line_number;
     if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
@@ -158,8 +157,8 @@ bool IsValid(const AirfoilPolarSpec& s, std::string* error) {
   }
   if (s.kind == PolarKind::kTable) {
     const PolarTable& t = s.table;
-    if (t.alpha.size() < 2 || t.lift.size() != t.alpha.size() ||
-        t.drag.size() != t.alpha.size() || t.moment.size() != t.alpha.size()) {
+    if (t.alpha.size() < 2 || t.lift.size() != t.alpha.size() || t.drag.size() != t.alpha.size() ||
+        t.moment.size() != t.alpha.size()) {
       return fail("a polar table needs at least two rows with C_L, C_D and C_M");
     }
     for (std::size_t i = 1; i < t.alpha.size(); ++i) {

@@ -40,7 +40,8 @@ class AirfoilPolar {
   explicit AirfoilPolar(const AirfoilPolarSpec& spec)
       : spec_(spec),
         sin_stall_(std::sin(spec.stall_angle)),
-        sin_stall_end_(std::sin(std::min(spec.stall_angle + spec.stall_blend, 1.5707963267948966))) {}
+        sin_stall_end_(
+            std::sin(std::min(spec.stall_angle + spec.stall_blend, 1.5707963267948966))) {}
 
   const AirfoilPolarSpec& spec() const { return spec_; }
 
@@ -95,7 +96,8 @@ class AirfoilPolar {
     const T alpha = atan2(s, c);
     const std::vector<double>& a = spec_.table.alpha;
     const double value = std::clamp(ScalarPart(alpha), a.front(), a.back());
-    std::size_t i = static_cast<std::size_t>(std::upper_bound(a.begin(), a.end(), value) - a.begin());
+    std::size_t i =
+        static_cast<std::size_t>(std::upper_bound(a.begin(), a.end(), value) - a.begin());
     i = std::clamp<std::size_t>(i, 1, a.size() - 1);
     const T f = (alpha - T(a[i - 1])) * T(1.0 / (a[i] - a[i - 1]));
     const auto lerp = [&f, i](const std::vector<double>& y) {

@@ -27,13 +27,13 @@ BladeElementAerodynamics::BladeElementAerodynamics(const std::vector<AeroStrip>&
     for (const AeroStrip& strip : strips) {
       for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
         const double s = 0.5 * strip.length * (rule.nodes[k] + 1.0);  // from the root
-        const double chord = strip.root_chord + (strip.tip_chord - strip.root_chord) * s /
-                                                    strip.length;
+        const double chord =
+            strip.root_chord + (strip.tip_chord - strip.root_chord) * s / strip.length;
         const double span_weight = 0.5 * strip.length * rule.weights[k] / phases;
         // The strip runs on the mid-chord line; the load line is (1/2 - f) c ahead of it.
-        const Eigen::Vector3d position = strip.root_body + s * strip.span_body +
-                                         (0.5 - load_line_chord_fraction) * chord *
-                                             strip.chord_body;
+        const Eigen::Vector3d position =
+            strip.root_body + s * strip.span_body +
+            (0.5 - load_line_chord_fraction) * chord * strip.chord_body;
         BladeStation station;
         station.position_body = turn * position;
         station.chord_body = turn * strip.chord_body;

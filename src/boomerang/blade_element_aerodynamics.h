@@ -55,7 +55,8 @@ class BladeElementAerodynamics {
       const T speed = sqrt(speed_squared);
       const T inverse_speed = T(1) / speed;
       // alpha = atan2(-u_n, u_c): positive when the air meets the lower face.
-      const SectionCoefficients<T> c = polar_.At<T>(u_chord * inverse_speed, -u_normal * inverse_speed);
+      const SectionCoefficients<T> c =
+          polar_.At<T>(u_chord * inverse_speed, -u_normal * inverse_speed);
       // dF = 1/2 rho c |u|^2 (C_L L + C_D D), L = (-u_n chord + u_c normal)/|u|,
       // D = -(u_c chord + u_n normal)/|u|.
       const T along_chord = speed * (-c.lift * u_normal - c.drag * u_chord);
@@ -63,8 +64,8 @@ class BladeElementAerodynamics {
       const Vector3<T> d_force = T(s.force_factor) * (along_chord * s.chord_body.cast<T>() +
                                                       along_normal * s.normal_body.cast<T>());
       force += d_force;
-      torque += r.cross(d_force) + (T(s.moment_factor) * speed_squared * c.moment) *
-                                       s.nose_up_axis.cast<T>();
+      torque += r.cross(d_force) +
+                (T(s.moment_factor) * speed_squared * c.moment) * s.nose_up_axis.cast<T>();
     }
     return {force, torque};
   }

@@ -41,9 +41,7 @@ class BoomerangDynamics {
   const Eigen::Matrix3d& inertia_body() const { return inertia_; }
   const Environment& environment() const { return environment_; }
   // The blade elements (blade_element and averaged models; null for the paper model).
-  const BladeElementAerodynamics* blade_elements() const {
-    return blade_ ? &*blade_ : nullptr;
-  }
+  const BladeElementAerodynamics* blade_elements() const { return blade_ ? &*blade_ : nullptr; }
 
   // The air's velocity at height z, inertial frame [m/s].
   template <typename T>
@@ -118,9 +116,8 @@ class BoomerangDynamics {
     const Vector3<T> torque_q = (with_q.torque_body - at_rest.torque_body) / probe;
 
     const double s = ScalarPart(spin);
-    const T limited = std::abs(s) >= kMinAveragedSpin ? spin
-                                                      : T(s >= 0.0 ? kMinAveragedSpin
-                                                                   : -kMinAveragedSpin);
+    const T limited =
+        std::abs(s) >= kMinAveragedSpin ? spin : T(s >= 0.0 ? kMinAveragedSpin : -kMinAveragedSpin);
     // The spin angular momentum I_zz r. Exact for a rotor whose in-plane moments are equal
     // (tri_blade, cross); a two-blade boomerang with I_1 != I_2 also wobbles at twice the spin,
     // which an average over the spin cannot represent (docs/physics.md §10, validation.md).
@@ -136,8 +133,7 @@ class BoomerangDynamics {
 
     VelocityInertial(*dxdt) =
         r_bi.transpose() * (force * T(inverse_mass_)) + gravity_inertial_.cast<T>();
-    AttitudeQuaternion(*dxdt) =
-        QuaternionRate<T>(AttitudeQuaternion(x), Vector3<T>(p, q, T(0)));
+    AttitudeQuaternion(*dxdt) = QuaternionRate<T>(AttitudeQuaternion(x), Vector3<T>(p, q, T(0)));
     OmegaBody(*dxdt) = Vector3<T>(T(0), T(0), torque(2) * T(1.0 / inertia_(2, 2)));
   }
 

@@ -228,7 +228,12 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   SimulationOptions global_simulation = problem.simulation;
   global_simulation.tolerance =
       std::max(problem.simulation.tolerance, options.global_stage_tolerance);
-  ThrowObjective global_objective(problem, global_simulation);
+  Problem global_problem = problem;
+  if (options.averaged_global_stage &&
+      problem.aerodynamics.model == AerodynamicModel::kBladeElement) {
+    global_problem.aerodynamics.model = AerodynamicModel::kAveraged;
+  }
+  ThrowObjective global_objective(global_problem, global_simulation);
   ThrowObjective final_objective(problem, problem.simulation);
   // max_time_s reaches into every flight, so that one long flight cannot overrun it.
   const Clock::time_point deadline =

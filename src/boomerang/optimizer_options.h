@@ -74,6 +74,10 @@ struct OptimizerOptions {
   // Integrator tolerance of the global stage's simulations, looser than the problem's own for
   // speed; the local stage and the final report use the problem's [simulation] settings.
   double global_stage_tolerance = 1e-6;
+  // With aerodynamics.model = blade_element: true flies the global stage's throws with the
+  // averaged model (large steps, docs/physics.md §10) and keeps the blade elements for the Ceres
+  // polish and the final report, which therefore answer for the full model.
+  bool averaged_global_stage = false;
   // Record the answer's trajectory (OptimizationSummary::flight.samples) every output_interval.
   bool record_trajectory = true;
   // Called (never concurrently) as the search progresses; may be empty. Returning false stops

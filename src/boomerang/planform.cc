@@ -78,9 +78,11 @@ std::vector<ArmLayout> Layout(const BoomerangShape& s) {
       // bisector (the x axis). The outer corner lies (l/2) cot(F/2) behind each root.
       const double half = 0.5 * s.fold_angle;
       const double back = 0.5 * l / std::tan(half);
-      ArmLayout arm1{BuiltInArm(s, Eigen::Vector2d::Zero(), -half, s.arm_length), back,
+      ArmLayout arm1{BuiltInArm(s, Eigen::Vector2d::Zero(), -half, s.arm_length),
+                     back,
                      {{Eigen::Vector2d::Zero(), Eigen::Vector2d(0.0, -1.0)}}};
-      ArmLayout arm2{BuiltInArm(s, Eigen::Vector2d::Zero(), half, s.arm_length), back,
+      ArmLayout arm2{BuiltInArm(s, Eigen::Vector2d::Zero(), half, s.arm_length),
+                     back,
                      {{Eigen::Vector2d::Zero(), Eigen::Vector2d(0.0, 1.0)}}};
       return {arm1, arm2};
     }
@@ -155,8 +157,8 @@ PolygonMoments IntegratePolygon(const ArmPolygon& polygon) {
     m.v += (p.y() + q.y()) * cross / 6.0;
     m.uu += (p.x() * p.x() + p.x() * q.x() + q.x() * q.x()) * cross / 12.0;
     m.vv += (p.y() * p.y() + p.y() * q.y() + q.y() * q.y()) * cross / 12.0;
-    m.uv += (p.x() * q.y() + 2.0 * p.x() * p.y() + 2.0 * q.x() * q.y() + q.x() * p.y()) * cross /
-            24.0;
+    m.uv +=
+        (p.x() * q.y() + 2.0 * p.x() * p.y() + 2.0 * q.x() * q.y() + q.x() * p.y()) * cross / 24.0;
   }
   if (m.area < 0.0) {  // clockwise: every moment changes sign with the orientation.
     m = {-m.area, -m.u, -m.v, -m.uu, -m.uv, -m.vv};
@@ -208,8 +210,8 @@ bool Planform::IsValid(const BoomerangShape& s, std::string* error) {
   }
   if (s.planform == PlanformKind::kVShape &&
       !(s.fold_angle >= DegreesToRadians(45.0) && s.fold_angle <= DegreesToRadians(170.0))) {
-    return fail(fmt::format("fold_angle {} deg must be in [45, 170] deg",
-                            RadiansToDegrees(s.fold_angle)));
+    return fail(
+        fmt::format("fold_angle {} deg must be in [45, 170] deg", RadiansToDegrees(s.fold_angle)));
   }
   if (!(std::abs(s.coning) <= DegreesToRadians(45.0)) ||
       !(std::abs(s.arm_pitch) <= DegreesToRadians(45.0))) {
@@ -270,9 +272,9 @@ Planform::Planform(const BoomerangShape& shape) {
     // The leading edge faces z x a for a right-handed arm, -z x a for a left-handed one.
     const Eigen::Vector2d c2 = spin_sign_ * Eigen::Vector2d(-a2.y(), a2.x());
     const double back = layout.back_extension;
-    ArmPolygon polygon = {{-back, -0.5 * arm.root_chord}, {0.0, -0.5 * arm.root_chord},
+    ArmPolygon polygon = {{-back, -0.5 * arm.root_chord},     {0.0, -0.5 * arm.root_chord},
                           {arm.length, -0.5 * arm.tip_chord}, {arm.length, 0.5 * arm.tip_chord},
-                          {0.0, 0.5 * arm.root_chord}, {-back, 0.5 * arm.root_chord}};
+                          {0.0, 0.5 * arm.root_chord},        {-back, 0.5 * arm.root_chord}};
     for (const ClipLine& clip : layout.clips) {
       const Eigen::Vector2d d = clip.point - arm.root;
       polygon = ClipPolygon(polygon, {d.dot(a2), d.dot(c2)},
@@ -306,9 +308,10 @@ Planform::Planform(const BoomerangShape& shape) {
   cg_planform_ = first / area;
   const Eigen::Matrix3d second_about_g =
       density * (second - area * cg_planform_ * cg_planform_.transpose());
-  inertia_body_ = shape.inertia ? *shape.inertia
-                                : Eigen::Matrix3d(second_about_g.trace() * Eigen::Matrix3d::Identity() -
-                                                  second_about_g);
+  inertia_body_ =
+      shape.inertia
+          ? *shape.inertia
+          : Eigen::Matrix3d(second_about_g.trace() * Eigen::Matrix3d::Identity() - second_about_g);
   for (AeroStrip& strip : strips) {
     strip.root_body -= cg_planform_;
     tip_radius_ = std::max(tip_radius_, (strip.root_body + strip.length * strip.span_body).norm());

@@ -15,10 +15,10 @@ namespace boomerang {
 
 // One arm as the aerodynamics see it: a straight strip in the body frame.
 struct AeroStrip {
-  Eigen::Vector3d root_body;   // [m] from G: where the load line starts.
-  Eigen::Vector3d span_body;   // unit, outward along the arm.
-  Eigen::Vector3d chord_body;  // unit, towards the leading edge (the direction of motion when the
-                               // boomerang spins the way its handedness says).
+  Eigen::Vector3d root_body;    // [m] from G: where the load line starts.
+  Eigen::Vector3d span_body;    // unit, outward along the arm.
+  Eigen::Vector3d chord_body;   // unit, towards the leading edge (the direction of motion when the
+                                // boomerang spins the way its handedness says).
   Eigen::Vector3d normal_body;  // unit, out of the upper (lifting) face: chord x normal = span
                                 // for a right-handed arm.
   double length = 0.0;          // [m]
@@ -56,8 +56,8 @@ class Planform {
   // physical).
   static bool IsValid(const BoomerangShape& shape, std::string* error);
 
-  double mass() const { return mass_; }                    // [kg]
-  double area() const { return area_; }                    // [m^2]
+  double mass() const { return mass_; }  // [kg]
+  double area() const { return area_; }  // [m^2]
   // G in the planform's own coordinates (those of ArmSpec::root) [m]; z is out of the plane.
   const Eigen::Vector3d& centre_of_gravity_planform() const { return cg_planform_; }
   const Eigen::Matrix3d& inertia_body() const { return inertia_body_; }  // about G [kg m^2]

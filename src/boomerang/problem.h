@@ -7,10 +7,10 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
-#include <cmath>
 
 #include "boomerang/dispersion_spec.h"
 #include "boomerang/optimizer_options.h"
@@ -55,8 +55,8 @@ struct BoomerangShape {
   double areal_density = 2.56;  // sigma [kg/m^2], uniform over the planform.
   std::optional<double> tip_chord;  // [m] built-in planforms other than two_wing; default l.
   double fold_angle = DegreesToRadians(120.0);  // [rad] between the v_shape's arms.
-  double coning = 0.0;     // [rad] every arm of a built-in planform (two_wing: none).
-  double arm_pitch = 0.0;  // [rad] every arm of a built-in planform (two_wing: none).
+  double coning = 0.0;        // [rad] every arm of a built-in planform (two_wing: none).
+  double arm_pitch = 0.0;     // [rad] every arm of a built-in planform (two_wing: none).
   std::vector<ArmSpec> arms;  // planform = kArms only.
   Handedness handedness = Handedness::kRight;
   // A measured boomerang: the mass replaces sigma (spread uniformly over the planform); the
@@ -94,13 +94,13 @@ struct PolarTable {
 // The airfoil of every arm (blade_element and averaged models). Coefficients refer to the chord.
 struct AirfoilPolarSpec {
   PolarKind kind = PolarKind::kHess;
-  double lift_at_zero = 0.35;                       // C_L0
-  double lift_slope = 2.0 * kPi;  // dC_L/d(sin alpha) while attached [1/rad]
-  double drag_minimum = 0.02;                       // C_D0
-  double drag_factor = 0.05;                        // k in C_D0 + k (C_L - C_L0)^2 (hess)
+  double lift_at_zero = 0.35;                   // C_L0
+  double lift_slope = 2.0 * kPi;                // dC_L/d(sin alpha) while attached [1/rad]
+  double drag_minimum = 0.02;                   // C_D0
+  double drag_factor = 0.05;                    // k in C_D0 + k (C_L - C_L0)^2 (hess)
   double stall_angle = DegreesToRadians(12.0);  // [rad]
   double stall_blend = DegreesToRadians(8.0);   // [rad] to reach the flat plate
-  PolarTable table;                                       // kind = kTable only.
+  PolarTable table;                             // kind = kTable only.
 };
 
 struct AerodynamicsConfig {
@@ -153,8 +153,8 @@ struct Environment {
     }
     using std::pow;
     const T clamped = z > T(kMinWindHeight) ? z : T(kMinWindHeight);
-    return MeanWindInertial().cast<T>() * pow(clamped / T(wind_reference_height),
-                                              T(wind_exponent)) +
+    return MeanWindInertial().cast<T>() *
+               pow(clamped / T(wind_reference_height), T(wind_exponent)) +
            gust_inertial.cast<T>();
   }
 };

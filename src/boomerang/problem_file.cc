@@ -225,8 +225,10 @@ std::vector<KeySpec> MakeSchema() {
              "two_wing",
              [](P& p, const V& v) {
                const std::pair<std::string_view, PlanformKind> kinds[] = {
-                   {"two_wing", PlanformKind::kTwoWing}, {"v_shape", PlanformKind::kVShape},
-                   {"tri_blade", PlanformKind::kTriBlade}, {"cross", PlanformKind::kCross},
+                   {"two_wing", PlanformKind::kTwoWing},
+                   {"v_shape", PlanformKind::kVShape},
+                   {"tri_blade", PlanformKind::kTriBlade},
+                   {"cross", PlanformKind::kCross},
                    {"arms", PlanformKind::kArms}};
                for (const auto& [name, kind] : kinds) {
                  if (v.text == name) p.boomerang.planform = kind;
@@ -305,20 +307,20 @@ std::vector<KeySpec> MakeSchema() {
              [](P& p, const V& v) { p.aerodynamics.polar.drag_minimum = v.number; }),
       Number("aerodynamics", "polar_drag_factor", "", Closed(0, 10), 0.05,
              [](P& p, const V& v) { p.aerodynamics.polar.drag_factor = v.number; }),
-      Number("aerodynamics", "polar_stall_deg", "deg", Closed(1, 60), 12.0,
-             [](P& p, const V& v) { p.aerodynamics.polar.stall_angle = DegreesToRadians(v.number); }),
-      Number("aerodynamics", "polar_stall_blend_deg", "deg", Closed(1, 45), 8.0,
-             [](P& p, const V& v) { p.aerodynamics.polar.stall_blend = DegreesToRadians(v.number); }),
-      Integer("aerodynamics", "stations_per_arm", Closed(1, 64), 8,
-              [](P& p, const V& v) {
-                p.aerodynamics.stations_per_arm = static_cast<int>(v.integer);
-              }),
+      Number(
+          "aerodynamics", "polar_stall_deg", "deg", Closed(1, 60), 12.0,
+          [](P& p, const V& v) { p.aerodynamics.polar.stall_angle = DegreesToRadians(v.number); }),
+      Number(
+          "aerodynamics", "polar_stall_blend_deg", "deg", Closed(1, 45), 8.0,
+          [](P& p, const V& v) { p.aerodynamics.polar.stall_blend = DegreesToRadians(v.number); }),
+      Integer(
+          "aerodynamics", "stations_per_arm", Closed(1, 64), 8,
+          [](P& p, const V& v) { p.aerodynamics.stations_per_arm = static_cast<int>(v.integer); }),
       Number("aerodynamics", "load_line_chord_fraction", "", Closed(0, 1), 0.25,
              [](P& p, const V& v) { p.aerodynamics.load_line_chord_fraction = v.number; }),
-      Integer("aerodynamics", "averaged_phases", Closed(1, 64), 8,
-              [](P& p, const V& v) {
-                p.aerodynamics.averaged_phases = static_cast<int>(v.integer);
-              }),
+      Integer(
+          "aerodynamics", "averaged_phases", Closed(1, 64), 8,
+          [](P& p, const V& v) { p.aerodynamics.averaged_phases = static_cast<int>(v.integer); }),
 
       Number("environment", "air_density", "kg/m^3", Closed(0, 10), 1.225,
              [](P& p, const V& v) { p.environment.air_density = v.number; }),
@@ -422,6 +424,8 @@ std::vector<KeySpec> MakeSchema() {
           [](P& p, const V& v) { p.optimizer.max_local_iterations = static_cast<int>(v.integer); }),
       Number("optimize", "tolerance", "m", AboveZero(100), 0.01,
              [](P& p, const V& v) { p.optimizer.tolerance = v.number; }),
+      Boolean("optimize", "averaged_global_stage", false,
+              [](P& p, const V& v) { p.optimizer.averaged_global_stage = v.boolean; }),
       Integer("optimize", "num_starts", Closed(1, 64), 2,
               [](P& p, const V& v) { p.optimizer.num_starts = static_cast<int>(v.integer); }),
       Integer("optimize", "num_threads", Closed(1, 256), 2,
@@ -777,8 +781,8 @@ std::string SyntaxErrorMessage(std::string_view source_name, const toml::parse_e
 }
 
 // Reads a whole file of at most max_bytes; *error says "cannot read PATH: why" otherwise.
-bool ReadSmallFile(const std::filesystem::path& path, std::size_t max_bytes,
-                   std::string_view what, std::string* text, std::string* error) {
+bool ReadSmallFile(const std::filesystem::path& path, std::size_t max_bytes, std::string_view what,
+                   std::string* text, std::string* error) {
   const std::string source_name = path.string();
   const auto cannot_read = [&](int error_number) {
     *error = fmt::format("cannot read {}: {}", source_name,
@@ -953,25 +957,35 @@ class Reader {
           LabelOf("boomerang.handedness"));
     }
     if (shape.planform == PlanformKind::kArms && shape.arms.empty()) {
-      return fmt::format("{}: boomerang.shape = \"arms\" needs at least one [[boomerang.arms]] "
-                         "table",
-                         LabelOf("boomerang.shape"));
+      return fmt::format(
+          "{}: boomerang.shape = \"arms\" needs at least one [[boomerang.arms]] "
+          "table",
+          LabelOf("boomerang.shape"));
     }
     if (shape.planform != PlanformKind::kArms && !shape.arms.empty()) {
       return fmt::format("{}: [[boomerang.arms]] is read only with boomerang.shape = \"arms\"",
                          LabelOf("boomerang.arms"));
     }
+    if (problem->optimizer.averaged_global_stage && aero.model != AerodynamicModel::kBladeElement) {
+      return fmt::format(
+          "{}: optimize.averaged_global_stage needs aerodynamics.model = "
+          "\"blade_element\" (it flies the global stage with the averaged "
+          "blade elements)",
+          LabelOf("optimize.averaged_global_stage"));
+    }
     const bool table = aero.polar.kind == PolarKind::kTable;
     const std::string polar_file = aero.polar.table.source;
     if (table && polar_file.empty()) {
-      return fmt::format("{}: aerodynamics.polar = \"table\" needs aerodynamics.polar_file, the "
-                         "path of the table (alpha_deg, C_L, C_D[, C_M])",
-                         LabelOf("aerodynamics.polar"));
+      return fmt::format(
+          "{}: aerodynamics.polar = \"table\" needs aerodynamics.polar_file, the "
+          "path of the table (alpha_deg, C_L, C_D[, C_M])",
+          LabelOf("aerodynamics.polar"));
     }
     if (!table && !polar_file.empty()) {
-      return fmt::format("{}: aerodynamics.polar_file is read only with aerodynamics.polar = "
-                         "\"table\"",
-                         LabelOf("aerodynamics.polar_file"));
+      return fmt::format(
+          "{}: aerodynamics.polar_file is read only with aerodynamics.polar = "
+          "\"table\"",
+          LabelOf("aerodynamics.polar_file"));
     }
     if (!table) return std::nullopt;
     std::filesystem::path path(polar_file);
@@ -1155,10 +1169,9 @@ class Reader {
         bool ok = true;
         for (std::size_t i = 0; i < array->size(); ++i) {
           const toml::table& arm_table = *array->get(i)->as_table();
-          const Location arm_where =
-              where.rank == 0 ? FileLocation(arm_table.source()) : where;
-          std::optional<ArmSpec> arm = CheckArm(arm_table, fmt::format("{}[{}]", key, i + 1),
-                                                arm_where);
+          const Location arm_where = where.rank == 0 ? FileLocation(arm_table.source()) : where;
+          std::optional<ArmSpec> arm =
+              CheckArm(arm_table, fmt::format("{}[{}]", key, i + 1), arm_where);
           if (arm) {
             value.arms.push_back(*arm);
           } else {
@@ -1217,8 +1230,8 @@ class Reader {
     for (const ArmKey& arm_key : ArmKeys()) names.push_back(arm_key.name);
     for (auto&& [name, node] : table) {
       if (std::find(names.begin(), names.end(), name.str()) == names.end()) {
-        std::string message = fmt::format("unknown key '{}' in {}; valid keys: {}", name.str(),
-                                          label, Join(names));
+        std::string message =
+            fmt::format("unknown key '{}' in {}; valid keys: {}", name.str(), label, Join(names));
         if (auto suggestion = Closest(name.str(), names)) {
           message += fmt::format("; did you mean '{}'?", *suggestion);
         }
@@ -1231,16 +1244,17 @@ class Reader {
       if (node == nullptr) {
         if (arm_key.default_value) {
           arm_key.set(arm, *arm_key.default_value);
-        } else if (arm_key.name != "tip_chord") {  // tip_chord defaults to root_chord
+        } else if (arm_key.name != "tip_chord" && ok) {
+          // tip_chord defaults to root_chord. A missing key is reported only when no key was
+          // unknown: a misspelt root_chord should be named as a typo, not as missing.
           Report(where, fmt::format("{} needs {} [{}]", label, arm_key.name, arm_key.unit));
           ok = false;
         }
         continue;
       }
       const Location key_where = where.rank == 0 ? FileLocation(node->source()) : where;
-      const std::optional<double> number =
-          ReadNumber(*node, fmt::format("{}.{}", label, arm_key.name), arm_key.range,
-                     arm_key.unit, key_where);
+      const std::optional<double> number = ReadNumber(
+          *node, fmt::format("{}.{}", label, arm_key.name), arm_key.range, arm_key.unit, key_where);
       if (number) {
         arm_key.set(arm, *number);
       } else {

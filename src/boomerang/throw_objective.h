@@ -119,8 +119,8 @@ class ThrowObjective {
   template <typename T>
   bool SampleResiduals(const ThrowVector<T>& full_throw, const BoomerangDynamics& dynamics,
                        const Vector3<T>& catch_point, T* residuals, FlightResult* flight) const {
-    const StateVector<T> x0 = InitialState<T>(
-        full_throw, problem_.throw_parameters.attitude_zxz, problem_.boomerang.handedness);
+    const StateVector<T> x0 = InitialState<T>(full_throw, problem_.throw_parameters.attitude_zxz,
+                                              problem_.boomerang.handedness);
     FlightRunOptions run_options;
     run_options.record_samples = false;
     run_options.stop_at_return = true;

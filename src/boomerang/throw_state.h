@@ -65,12 +65,11 @@ StateVector<T> InitialState(const ThrowVector<T>& p,
   const auto at = [&](ThrowParameter k) -> const T& { return p[static_cast<int>(k)]; };
   const T& elevation = at(ThrowParameter::kElevation);
   const T& azimuth = at(ThrowParameter::kAzimuth);
-  const Matrix3<T> r_bi = attitude_zxz
-                              ? RotationFromZxz<T>(attitude_zxz->cast<T>())
-                              : ReleaseRotationBodyFromInertial<T>(
-                                    elevation, azimuth, at(ThrowParameter::kLayover),
-                                    at(ThrowParameter::kSpinPhase), at(ThrowParameter::kPitch),
-                                    spin_sign);
+  const Matrix3<T> r_bi =
+      attitude_zxz ? RotationFromZxz<T>(attitude_zxz->cast<T>())
+                   : ReleaseRotationBodyFromInertial<T>(
+                         elevation, azimuth, at(ThrowParameter::kLayover),
+                         at(ThrowParameter::kSpinPhase), at(ThrowParameter::kPitch), spin_sign);
   StateVector<T> x;
   PositionInertial(x) = Vector3<T>(T(0), T(0), at(ThrowParameter::kReleaseHeight));
   VelocityInertial(x) =

@@ -57,9 +57,10 @@ std::string DispersionFigureScript(const DispersionFigure& figure) {
       "title {}",
       GnuplotQuoted(fmt::format("return points ({})", figure.return_points_m.size())));
   for (size_t k = 0; k < figure.ellipses.size(); ++k) {
-    plot += fmt::format(", \\\n    $ellipse{} using 1:2 with lines lw 2 lc rgb '{}' title {}",
-                        k + 1, CurveColour(k + 2),
-                        GnuplotQuoted(fmt::format("{:g} sigma", figure.ellipses[k].sigma_multiple)));
+    plot +=
+        fmt::format(", \\\n    $ellipse{} using 1:2 with lines lw 2 lc rgb '{}' title {}", k + 1,
+                    CurveColour(k + 2),
+                    GnuplotQuoted(fmt::format("{:g} sigma", figure.ellipses[k].sigma_multiple)));
   }
   if (figure.catch_point_m) {
     const Eigen::Vector2d& c = *figure.catch_point_m;
