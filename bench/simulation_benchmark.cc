@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "boomerang/boomerang_dynamics.h"
+#include "boomerang/flight_integrator.h"
 #include "boomerang/simulation.h"
 #include "boomerang/throw_state.h"
 #include "boomerang/units.h"
@@ -94,19 +95,47 @@ void BM_BladeElementRightHandSide(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 // 0: resolved; n > 0: averaged over n spin phases.
-BENCHMARK(BM_BladeElementRightHandSide)->Arg(0)->Arg(4)->Arg(8)->ArgName("averaged_phases");
+BENCHMARK(BM_BladeElementRightHandSide)->Arg(0)->Arg(8)->ArgName("averaged_phases");
 
-void BM_BladeElementFlightDopri5Tolerance1e8(benchmark::State& state) {
-  RunFlight(state,
-            FiveSecondBladeProblem(
-                state.range(0) == 0 ? AerodynamicModel::kBladeElement : AerodynamicModel::kAveraged,
-                static_cast<int>(state.range(0))),
-            false);
+// The dynamics (and the averaged model's table) are built once, outside the timing: the flight
+// alone, as the optimizer and a dispersion fly it again and again.
+void BM_BladeElementFlightDopri5(benchmark::State& state) {
+  const int phases = static_cast<int>(state.range(0));
+  Problem p = FiveSecondBladeProblem(
+      phases == 0 ? AerodynamicModel::kBladeElement : AerodynamicModel::kAveraged, phases);
+  p.simulation.tolerance = state.range(1) == 8 ? 1e-8 : 1e-6;
+  const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
+  const StateVector<double> x0 = InitialState(p.throw_parameters, p.boomerang.handedness);
+  FlightRunOptions options;
+  options.record_samples = false;
+  long evaluations = 0, steps = 0;
+  for (auto _ : state) {
+    FlightIntegrator<double> integrator(dynamics, p.CatchPoint(), p.simulation, options);
+    const FlightResult r = integrator.Run(x0).result;
+    evaluations = r.rhs_evaluations;
+    steps = r.steps;
+    benchmark::DoNotOptimize(r.return_point.position);
+  }
+  state.counters["rhs_evaluations"] = static_cast<double>(evaluations);
+  state.counters["steps"] = static_cast<double>(steps);
 }
-BENCHMARK(BM_BladeElementFlightDopri5Tolerance1e8)
-    ->Arg(0)
-    ->Arg(4)
+BENCHMARK(BM_BladeElementFlightDopri5)
+    ->ArgsProduct({{0, 8, 16}, {8, 6}})
+    ->ArgNames({"averaged_phases", "minus_log10_tolerance"})
+    ->Unit(benchmark::kMillisecond);
+
+// Building the averaged model: the phase copies and the 49 x 41 table of the averaged loads.
+void BM_AveragedModelConstruction(benchmark::State& state) {
+  const Problem p =
+      FiveSecondBladeProblem(AerodynamicModel::kAveraged, static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
+    benchmark::DoNotOptimize(&dynamics);
+  }
+}
+BENCHMARK(BM_AveragedModelConstruction)
     ->Arg(8)
+    ->Arg(16)
     ->ArgName("averaged_phases")
     ->Unit(benchmark::kMillisecond);
 

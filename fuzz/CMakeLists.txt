@@ -12,6 +12,7 @@ find_package(tomlplusplus 3 REQUIRED)
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 add_library(boomerang_fuzz_core STATIC
   ${src}/boomerang/airfoil_polar.cc
+  ${src}/boomerang/averaged_load_table.cc
   ${src}/boomerang/blade_element_aerodynamics.cc
   ${src}/boomerang/boomerang_dynamics.cc
   ${src}/boomerang/flight_result.cc

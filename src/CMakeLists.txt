@@ -2,6 +2,7 @@
 # sources in boomerang/ and are included as "boomerang/<name>.h".
 add_library(boomerang
   boomerang/airfoil_polar.cc
+  boomerang/averaged_load_table.cc
   boomerang/blade_element_aerodynamics.cc
   boomerang/boomerang_dynamics.cc
   boomerang/dispersion.cc

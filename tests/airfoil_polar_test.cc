@@ -57,6 +57,18 @@ TEST(AirfoilPolar, HessIsAttachedBelowStallAndContinuousEverywhere) {
     EXPECT_LT(std::abs(above.lift - below.lift), 20 * 2 * step) << join_deg;
     EXPECT_LT(std::abs(above.drag - below.drag), 20 * 2 * step) << join_deg;
   }
+  // Continuous slopes too (C^1): one-sided differences over h on either side of a join differ
+  // by O(h) times the second derivative (|C''| < 500 per rad^2 in the blend), not by O(1).
+  const double h = 1e-4;
+  for (double join_deg : {12.0, 20.0, -12.0, -20.0, 90.0, -90.0}) {
+    const double j = DegreesToRadians(join_deg);
+    const auto cl = [&](double x) { return At(hess, RadiansToDegrees(x)).lift; };
+    const auto cd = [&](double x) { return At(hess, RadiansToDegrees(x)).drag; };
+    const double left_lift = (cl(j) - cl(j - h)) / h, right_lift = (cl(j + h) - cl(j)) / h;
+    const double left_drag = (cd(j) - cd(j - h)) / h, right_drag = (cd(j + h) - cd(j)) / h;
+    EXPECT_LT(std::abs(right_lift - left_lift), 500 * 2 * h) << join_deg;
+    EXPECT_LT(std::abs(right_drag - left_drag), 500 * 2 * h) << join_deg;
+  }
 }
 
 constexpr const char* kSmallTable = R"(# a test table
@@ -91,7 +103,7 @@ TEST(AirfoilPolar, MalformedTablesAreRefusedWithTheLine) {
   const BadTable cases[] = {
       {"-180,0,0.1\n0,0.3\n180,0,0.1\n", "small.csv:2:"},
       {"-180,0,0.1\n10,0.3,0.02\n5,0.3,0.02\n180,0,0.1\n", "strictly increasing"},
-      {"-180,0,0.1\n0,nan,0.02\n180,0,0.1\n", "small.csv:2:"},
+      {"-180,0,0.1\n0,nan,0.02\n180,0,0.1\n", "small.csv:2: numbers must be finite"},
       {"-180,0,0.1\n0,0.3,-0.02\n180,0,0.1\n", "C_D -0.02 is outside [0, 5]"},
       {"-90,0,0.1\n90,0,0.1\n", "from -180 to 180"},
       {"-180,0,0.1\n180,0.2,0.1\n", "same angle"},

@@ -63,16 +63,21 @@ TEST(BladeElement, LoadsConvergeAsTheStationsAreDoubled) {
     const BladeElementAerodynamics blade(planform.strips(), polar, 1.225, n, 0.25);
     // 12 m/s in the plane at 63 rad/s: the retreating arm's inner part sees reversed flow; the
     // inflow of 2 m/s and the tumbling rates put stalled and attached stations on one arm.
-    const AerodynamicLoads<double> l =
-        blade.Loads<double>(Eigen::Vector3d(12, 3, -2), Eigen::Vector3d(4, -6, 63));
-    Eigen::Matrix<double, 6, 1> v;
-    v << l.force_body, l.torque_body;
-    return v;
+    return blade.Loads<double>(Eigen::Vector3d(12, 3, -2), Eigen::Vector3d(4, -6, 63));
   };
-  const Eigen::Matrix<double, 6, 1> reference = loads(256);
-  const double e8 = (loads(8) - reference).norm(), e32 = (loads(32) - reference).norm();
-  EXPECT_LT(e32, e8 / 16.0) << e8 << " " << e32;
-  EXPECT_LT(e8, 0.05 * reference.norm());
+  const AerodynamicLoads<double> reference = loads(256), l8 = loads(8), l32 = loads(32);
+  const auto relative = [](const Eigen::Vector3d& v, const Eigen::Vector3d& exact) {
+    return (v - exact).norm() / exact.norm();
+  };
+  const double force8 = relative(l8.force_body, reference.force_body);
+  const double force32 = relative(l32.force_body, reference.force_body);
+  const double torque8 = relative(l8.torque_body, reference.torque_body);
+  const double torque32 = relative(l32.torque_body, reference.torque_body);
+  EXPECT_LT(force32, force8 / 16.0) << force8 << " " << force32;
+  EXPECT_LT(torque32, torque8 / 16.0) << torque8 << " " << torque32;
+  // docs/physics.md §10.2 quotes the 8-station accuracy of this state.
+  EXPECT_LT(force8, 5e-3) << force8;
+  EXPECT_LT(torque8, 5e-3) << torque8;
 }
 
 // The averaged model's loads are the resolved loads averaged over `phases` spin phases: turning
@@ -129,13 +134,15 @@ TEST(BladeElement, AMirroredLeftHandedBoomerangFliesTheMirroredPath) {
   const FlightResult b = Simulate(left);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   const double bound = GlobalErrorBound(a, 1e-10, 30.0) + GlobalErrorBound(b, 1e-10, 30.0);
+  // The spin's own size (|omega_3| up to about 80 rad/s) in the same bound.
+  const double spin_bound = GlobalErrorBound(a, 1e-10, 80.0) + GlobalErrorBound(b, 1e-10, 80.0);
   double worst = 0.0;
   for (std::size_t k = 0; k < a.samples.size(); ++k) {
     const Eigen::Vector3d pa = PositionInertial(a.samples[k].state);
     const Eigen::Vector3d pb = PositionInertial(b.samples[k].state);
     worst = std::max(worst, (pb - Eigen::Vector3d(pa.x(), -pa.y(), pa.z())).norm());
     // The spin turns the other way.
-    EXPECT_NEAR(OmegaBody(b.samples[k].state)(2), -OmegaBody(a.samples[k].state)(2), bound * 100.0);
+    EXPECT_NEAR(OmegaBody(b.samples[k].state)(2), -OmegaBody(a.samples[k].state)(2), spin_bound);
   }
   EXPECT_LT(worst, bound);
   EXPECT_GT(a.max_range, 5.0);  // it flew somewhere worth mirroring

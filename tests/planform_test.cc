@@ -119,6 +119,15 @@ TEST(Planform, LeftHandedIsTheMirrorImage) {
   EXPECT_LT((left.inertia_body() - mirror * right.inertia_body() * mirror).norm(),
             kRoundoff * right.inertia_body().norm());
   EXPECT_EQ(left.spin_sign(), -1.0);
+  // A measured inertia is the described (right-handed) shape's: the left hand mirrors it too.
+  shape.inertia = right.inertia_body();
+  shape.handedness = Handedness::kRight;
+  const Planform measured_right(shape);
+  shape.handedness = Handedness::kLeft;
+  const Planform measured_left(shape);
+  EXPECT_EQ(measured_right.inertia_body(), right.inertia_body());
+  EXPECT_LT((measured_left.inertia_body() - left.inertia_body()).norm(),
+            kRoundoff * right.inertia_body().norm());
   for (std::size_t k = 0; k < 2; ++k) {
     const AeroStrip& r = right.strips()[k];
     const AeroStrip& l = left.strips()[k];

@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -58,11 +57,18 @@ inline int DataBlockCount(const std::string& script) {
 // counted once). Series per panel letter ('\0' for a single plot without a letter).
 inline std::map<char, int> SeriesPerPanel(const std::string& svg) {
   std::map<char, std::set<std::string>> ids;
-  const std::regex id("<g id=\"gnuplot_plot_([0-9]+)([a-z]?)\"");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), id); it != std::sregex_iterator();
-       ++it) {
-    const std::string letter = (*it)[2];
-    ids[letter.empty() ? '\0' : letter[0]].insert((*it)[1]);
+  // A plain scan rather than std::regex, whose inlined code trips GCC 12's
+  // -Wmaybe-uninitialized under the sanitizer build's -O1.
+  const std::string prefix = "<g id=\"gnuplot_plot_";
+  for (size_t at = svg.find(prefix); at != std::string::npos; at = svg.find(prefix, at + 1)) {
+    size_t end = at + prefix.size();
+    const size_t digits_begin = end;
+    while (end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
+    if (end == digits_begin) continue;
+    const std::string number = svg.substr(digits_begin, end - digits_begin);
+    char letter = '\0';
+    if (end < svg.size() && svg[end] >= 'a' && svg[end] <= 'z') letter = svg[end++];
+    if (end < svg.size() && svg[end] == '"') ids[letter].insert(number);
   }
   std::map<char, int> counts;
   for (const auto& [panel, set] : ids) counts[panel] = static_cast<int>(set.size());

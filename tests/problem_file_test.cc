@@ -1046,8 +1046,33 @@ TEST_F(ProblemFileOnDisk, APolarTableIsReadBesideTheProblemFile) {
   EXPECT_TRUE(ContainsAll(error, {"aerodynamics.polar_file", "missing.csv", "No such file"}));
   EXPECT_FALSE(LoadProblemFile(problem, {"aerodynamics.polar=hess"}, &p, &error));
   EXPECT_TRUE(ContainsAll(error, {"polar_file is read only with aerodynamics.polar = \"table\""}));
-  EXPECT_FALSE(ParseProblemText("[aerodynamics]\npolar = \"table\"\n", "x.toml", {}, &p, &error));
-  EXPECT_TRUE(ContainsAll(error, {"x.toml:2", "needs aerodynamics.polar_file"}));
+  EXPECT_FALSE(ParseProblemText("[aerodynamics]\nmodel = \"blade_element\"\npolar = \"table\"\n",
+                                "x.toml", {}, &p, &error));
+  EXPECT_TRUE(ContainsAll(error, {"x.toml:3", "needs aerodynamics.polar_file"}));
+}
+
+// A key that other settings make pointless is refused with the reason, not silently ignored.
+TEST(ProblemFilePlanform, KeysWithoutEffectAreRefused) {
+  const std::string blade = "[aerodynamics]\nmodel = \"blade_element\"\n";
+  EXPECT_TRUE(ContainsAll(ErrorOf(blade + "lift_coefficient = 0.5\n"),
+                          {"a.toml:3", "aerodynamics.lift_coefficient has no effect", "polar_"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[aerodynamics]\npolar_cd0 = 0.05\n"),
+                          {"a.toml:2", "polar_cd0 has no effect with the paper model"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf(blade + "polar = \"flat_plate\"\npolar_stall_deg = 10\n"),
+                          {"a.toml:4", "unless aerodynamics.polar = \"hess\""}));
+  EXPECT_TRUE(ContainsAll(ErrorOf(blade + "averaged_phases = 8\n"),
+                          {"unless aerodynamics.model = \"averaged\""}));
+  EXPECT_TRUE(ContainsAll(ErrorOf(blade + "[boomerang]\nshape = \"cross\"\nfold_angle_deg = 90\n"),
+                          {"a.toml:5", "unless boomerang.shape = \"v_shape\""}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[boomerang]\nconing_deg = 2\n"), {"two_wing is flat"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[environment]\nwind_exponent = 0.2\n"),
+                          {"unless environment.wind_profile = \"power_law\""}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[boomerang]\nmass = 0.1\nareal_density = 2\n"),
+                          {"boomerang.mass conflicts with boomerang.areal_density"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[boomerang]\ninertia_products = [0, 0, 0]\n"),
+                          {"inertia_products needs boomerang.inertia_diagonal"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf(blade + "polar_stall_deg = 50\npolar_stall_blend_deg = 45\n"),
+                          {"a.toml:3", "95 deg must stay below 90 deg"}));
 }
 
 }  // namespace

@@ -151,8 +151,9 @@ bool IsValid(const AirfoilPolarSpec& s, std::string* error) {
       s.drag_factor < 0.0) {
     return fail("polar coefficients must be finite, with drag >= 0");
   }
-  if (!(s.stall_angle >= DegreesToRadians(1.0)) || !(s.stall_blend >= DegreesToRadians(1.0)) ||
-      !(s.stall_angle + s.stall_blend < DegreesToRadians(90.0))) {
+  if (s.kind == PolarKind::kHess &&
+      (!(s.stall_angle >= DegreesToRadians(1.0)) || !(s.stall_blend >= DegreesToRadians(1.0)) ||
+       !(s.stall_angle + s.stall_blend < DegreesToRadians(90.0)))) {
     return fail("the stall angle and the blend must each be at least 1 deg, summing below 90 deg");
   }
   if (s.kind == PolarKind::kTable) {

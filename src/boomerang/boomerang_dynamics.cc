@@ -34,8 +34,9 @@ bool BoomerangDynamics::IsValid(const BoomerangShape& shape, const AerodynamicsC
   if (a.stations_per_arm < 1 || a.stations_per_arm > 256) {
     return fail("stations_per_arm must be in [1, 256]");
   }
-  if (a.averaged_phases < 1 || a.averaged_phases > 256) {
-    return fail("averaged_phases must be in [1, 256]");
+  // Fewer than 3 phases is no average of a boomerang's loads (they have every harmonic).
+  if (a.averaged_phases < 3 || a.averaged_phases > 256) {
+    return fail("averaged_phases must be in [3, 256]");
   }
   if (!(a.load_line_chord_fraction >= 0.0 && a.load_line_chord_fraction <= 1.0)) {
     return fail("load_line_chord_fraction must be in [0, 1]");
@@ -63,6 +64,9 @@ BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
     blade_.emplace(planform_.strips(), AirfoilPolar(aerodynamics.polar), environment.air_density,
                    aerodynamics.stations_per_arm, aerodynamics.load_line_chord_fraction,
                    model_ == AerodynamicModel::kAveraged ? aerodynamics.averaged_phases : 1);
+    if (model_ == AerodynamicModel::kAveraged) {
+      averaged_table_.emplace(*blade_, planform_.tip_radius(), planform_.spin_sign());
+    }
   }
 }
 

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "boomerang/attitude.h"
+#include "boomerang/averaged_load_table.h"
 #include "boomerang/blade_element_aerodynamics.h"
 #include "boomerang/paper_aerodynamics.h"
 #include "boomerang/planform.h"
@@ -49,7 +50,8 @@ class BoomerangDynamics {
     return environment_.WindVelocityAt<T>(z);
   }
 
-  // The loads at a state, body frame (for the averaged model: disc frame, averaged).
+  // The loads at a state, body frame (for the averaged model: disc frame, averaged, at zero
+  // precession rate).
   template <typename T>
   AerodynamicLoads<T> Loads(const StateVector<T>& x) const {
     const Matrix3<T> r_bi = RotationBodyFromInertial<T>(AttitudeQuaternion(x));
@@ -91,45 +93,36 @@ class BoomerangDynamics {
   // Below this spin rate [rad/s] (1 rev/s) the averaged model's gyroscope has lost its meaning;
   // the precession rate is computed with this spin instead of dividing by a vanishing one.
   static constexpr double kMinAveragedSpin = 6.283185307179586;
-  // The secant step in the precession rate for the averaged model's load derivatives [rad/s].
-  static constexpr double kPrecessionProbe = 1.0;
 
  private:
-  // The averaged model's rates (docs/physics.md §10). The disc precesses as a gyroscope,
+  // The averaged model's rates (docs/physics.md §10.4). The disc precesses as a gyroscope,
   // I_zz r (q, -p) = (M_x, M_y), and the torque itself depends on the precession rate (p, q):
   // the arms sweep up and down through the air as the disc turns, which damps the precession and
-  // makes the boomerang lie down. The loads are linear enough in (p, q) over the few rad/s of a
-  // flight that a secant over kPrecessionProbe rad/s gives their derivatives; the 2 x 2 linear
-  // system then gives the consistent (p, q).
+  // makes the boomerang lie down. The table gives the loads at (p, q) = 0 and their derivatives
+  // in (p, q); the 2 x 2 linear system then gives the consistent (p, q).
   template <typename T>
   void AveragedRates(const StateVector<T>& x, const Matrix3<T>& r_bi, StateVector<T>* dxdt) const {
     const Vector3<T> wind = environment_.WindVelocityAt<T>(PositionInertial(x)(2));
     const Vector3<T> v_air_disc = r_bi * (VelocityInertial(x) - wind);
     const T& spin = OmegaBody(x)(2);
-    const T probe(kPrecessionProbe);
-    const AerodynamicLoads<T> at_rest = blade_->Loads<T>(v_air_disc, Vector3<T>(T(0), T(0), spin));
-    const AerodynamicLoads<T> with_p = blade_->Loads<T>(v_air_disc, Vector3<T>(probe, T(0), spin));
-    const AerodynamicLoads<T> with_q = blade_->Loads<T>(v_air_disc, Vector3<T>(T(0), probe, spin));
-    const Vector3<T> force_p = (with_p.force_body - at_rest.force_body) / probe;
-    const Vector3<T> force_q = (with_q.force_body - at_rest.force_body) / probe;
-    const Vector3<T> torque_p = (with_p.torque_body - at_rest.torque_body) / probe;
-    const Vector3<T> torque_q = (with_q.torque_body - at_rest.torque_body) / probe;
-
-    const double s = ScalarPart(spin);
+    const LinearizedAveragedLoads<T> l = averaged_table_->Lookup<T>(v_air_disc, spin);
+    // Held at kMinAveragedSpin in the boomerang's own spin direction, so that the rates stay
+    // continuous even if the spin runs down to zero.
+    const double sign = planform_.spin_sign();
     const T limited =
-        std::abs(s) >= kMinAveragedSpin ? spin : T(s >= 0.0 ? kMinAveragedSpin : -kMinAveragedSpin);
+        sign * ScalarPart(spin) >= kMinAveragedSpin ? spin : T(sign * kMinAveragedSpin);
     // The spin angular momentum I_zz r. Exact for a rotor whose in-plane moments are equal
     // (tri_blade, cross); a two-blade boomerang with I_1 != I_2 also wobbles at twice the spin,
-    // which an average over the spin cannot represent (docs/physics.md §10, validation.md).
+    // which an average over the spin cannot represent (docs/physics.md §10.4, validation.md).
     const T h = T(inertia_(2, 2)) * limited;
     // h p = -M_y(p, q), h q = M_x(p, q) with M = M0 + M_p p + M_q q.
-    const T a11 = h + torque_p(1), a12 = torque_q(1), b1 = -at_rest.torque_body(1);
-    const T a21 = -torque_p(0), a22 = h - torque_q(0), b2 = at_rest.torque_body(0);
+    const T a11 = h + l.torque_p(1), a12 = l.torque_q(1), b1 = -l.at_rest.torque_body(1);
+    const T a21 = -l.torque_p(0), a22 = h - l.torque_q(0), b2 = l.at_rest.torque_body(0);
     const T inverse_determinant = T(1) / (a11 * a22 - a12 * a21);
     const T p = (b1 * a22 - a12 * b2) * inverse_determinant;
     const T q = (a11 * b2 - a21 * b1) * inverse_determinant;
-    const Vector3<T> force = at_rest.force_body + force_p * p + force_q * q;
-    const Vector3<T> torque = at_rest.torque_body + torque_p * p + torque_q * q;
+    const Vector3<T> force = l.at_rest.force_body + l.force_p * p + l.force_q * q;
+    const Vector3<T> torque = l.at_rest.torque_body + l.torque_p * p + l.torque_q * q;
 
     VelocityInertial(*dxdt) =
         r_bi.transpose() * (force * T(inverse_mass_)) + gravity_inertial_.cast<T>();
@@ -148,8 +141,9 @@ class BoomerangDynamics {
       case AerodynamicModel::kBladeElement:
         return blade_->Loads<T>(v_air_body, omega_body);
       case AerodynamicModel::kAveraged:
-        // The disc frame does not spin; the arms sweep past at omega_3 alone.
-        return blade_->Loads<T>(v_air_body, Vector3<T>(T(0), T(0), omega_body(2)));
+        // The disc frame does not spin; the arms sweep past at omega_3 alone. (The flight
+        // integrates these plus their change with the precession rate, AveragedRates.)
+        return averaged_table_->Lookup<T>(v_air_body, omega_body(2)).at_rest;
     }
     return {Vector3<T>::Zero(), Vector3<T>::Zero()};
   }
@@ -158,7 +152,8 @@ class BoomerangDynamics {
   Planform planform_;
   Environment environment_;
   std::optional<PaperAerodynamics> paper_;
-  std::optional<BladeElementAerodynamics> blade_;
+  std::optional<BladeElementAerodynamics> blade_;  // averaged: the phase copies
+  std::optional<AveragedLoadTable> averaged_table_;
   Eigen::Vector3d gravity_inertial_;
   double inverse_mass_;
   Eigen::Matrix3d inertia_;

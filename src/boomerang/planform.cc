@@ -308,9 +308,12 @@ Planform::Planform(const BoomerangShape& shape) {
   cg_planform_ = first / area;
   const Eigen::Matrix3d second_about_g =
       density * (second - area * cg_planform_ * cg_planform_.transpose());
+  // A measured inertia is given for the shape as described; the left-handed boomerang is its
+  // mirror image y -> -y, whose inertia is M I M with M = diag(1, -1, 1).
+  const Eigen::Matrix3d mirror = Eigen::Vector3d(1.0, spin_sign_, 1.0).asDiagonal();
   inertia_body_ =
       shape.inertia
-          ? *shape.inertia
+          ? Eigen::Matrix3d(mirror * *shape.inertia * mirror)
           : Eigen::Matrix3d(second_about_g.trace() * Eigen::Matrix3d::Identity() - second_about_g);
   for (AeroStrip& strip : strips) {
     strip.root_body -= cg_planform_;

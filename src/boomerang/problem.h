@@ -14,6 +14,7 @@
 
 #include "boomerang/dispersion_spec.h"
 #include "boomerang/optimizer_options.h"
+#include "boomerang/scalar.h"
 #include "boomerang/units.h"
 
 namespace boomerang {
@@ -152,7 +153,7 @@ struct Environment {
       return WindVelocityInertial().cast<T>();
     }
     using std::pow;
-    const T clamped = z > T(kMinWindHeight) ? z : T(kMinWindHeight);
+    const T clamped = ScalarPart(z) > kMinWindHeight ? z : T(kMinWindHeight);
     return MeanWindInertial().cast<T>() *
                pow(clamped / T(wind_reference_height), T(wind_exponent)) +
            gust_inertial.cast<T>();

@@ -319,7 +319,7 @@ std::vector<KeySpec> MakeSchema() {
       Number("aerodynamics", "load_line_chord_fraction", "", Closed(0, 1), 0.25,
              [](P& p, const V& v) { p.aerodynamics.load_line_chord_fraction = v.number; }),
       Integer(
-          "aerodynamics", "averaged_phases", Closed(1, 64), 8,
+          "aerodynamics", "averaged_phases", Closed(3, 64), 8,
           [](P& p, const V& v) { p.aerodynamics.averaged_phases = static_cast<int>(v.integer); }),
 
       Number("environment", "air_density", "kg/m^3", Closed(0, 10), 1.225,
@@ -498,6 +498,10 @@ struct Conflict {
 
 const std::vector<Conflict>& Conflicts() {
   static const std::vector<Conflict> conflicts = {
+      {"boomerang.mass",
+       {"boomerang.areal_density"},
+       "a measured mass replaces the areal density (it is spread uniformly over the planform); "
+       "give one of them"},
       {"throw.attitude_zxz_deg",
        {"throw.layover_deg", "throw.spin_phase_deg", "throw.pitch_deg"},
        "both give the attitude at release; use either attitude_zxz_deg or layover_deg, "
@@ -513,6 +517,76 @@ const std::vector<Conflict>& Conflicts() {
        "the attitude by layover_deg and pitch_deg to disperse them"},
   };
   return conflicts;
+}
+
+// Keys that some settings of other keys make pointless: a file that gives one of them expects it
+// to matter, so it is refused with the reason rather than silently ignored.
+struct IneffectiveKey {
+  std::string_view key;
+  bool (*ineffective)(const Problem&);
+  std::string_view reason;
+};
+
+bool IsPaperModel(const Problem& p) { return p.aerodynamics.model == AerodynamicModel::kPaper; }
+
+const std::vector<IneffectiveKey>& IneffectiveKeys() {
+  using P = Problem;
+  static const auto not_paper = [](const P& p) { return !IsPaperModel(p); };
+  static const auto not_hess = [](const P& p) {
+    return !IsPaperModel(p) && p.aerodynamics.polar.kind != PolarKind::kHess;
+  };
+  static const auto built_in_tapered = [](const P& p) {
+    return p.boomerang.planform == PlanformKind::kTwoWing ||
+           p.boomerang.planform == PlanformKind::kArms;
+  };
+  static const std::string_view kPaperOnly =
+      "with a blade-element model (the paper model's coefficient; the blade elements take the "
+      "polar_ keys)";
+  static const std::string_view kBladeOnly =
+      "with the paper model (it applies to aerodynamics.model = \"blade_element\" or "
+      "\"averaged\")";
+  static const std::string_view kHessOnly = "unless aerodynamics.polar = \"hess\"";
+  static const std::vector<IneffectiveKey> keys = {
+      {"aerodynamics.lift_coefficient", not_paper, kPaperOnly},
+      {"aerodynamics.drag_coefficient", not_paper, kPaperOnly},
+      {"aerodynamics.lift_curve", not_paper, kPaperOnly},
+      {"boomerang.thickness", not_paper,
+       "with a blade-element model (only the paper model's drag uses it)"},
+      {"aerodynamics.polar", IsPaperModel, kBladeOnly},
+      {"aerodynamics.polar_cl0", IsPaperModel, kBladeOnly},
+      {"aerodynamics.polar_cd0", IsPaperModel, kBladeOnly},
+      {"aerodynamics.stations_per_arm", IsPaperModel, kBladeOnly},
+      {"aerodynamics.load_line_chord_fraction", IsPaperModel, kBladeOnly},
+      {"aerodynamics.averaged_phases",
+       [](const P& p) { return p.aerodynamics.model != AerodynamicModel::kAveraged; },
+       "unless aerodynamics.model = \"averaged\""},
+      {"aerodynamics.polar_lift_slope_per_rad", not_hess, kHessOnly},
+      {"aerodynamics.polar_drag_factor", not_hess, kHessOnly},
+      {"aerodynamics.polar_stall_deg", not_hess, kHessOnly},
+      {"aerodynamics.polar_stall_blend_deg", not_hess, kHessOnly},
+      {"boomerang.fold_angle_deg",
+       [](const P& p) { return p.boomerang.planform != PlanformKind::kVShape; },
+       "unless boomerang.shape = \"v_shape\""},
+      {"boomerang.tip_chord", built_in_tapered,
+       "with this shape (two_wing is untapered; the arms of \"arms\" have their own)"},
+      {"boomerang.coning_deg", built_in_tapered,
+       "with this shape (two_wing is flat; the arms of \"arms\" have their own)"},
+      {"boomerang.arm_pitch_deg", built_in_tapered,
+       "with this shape (two_wing is flat; the arms of \"arms\" have their own)"},
+      {"boomerang.arm_length",
+       [](const P& p) { return p.boomerang.planform == PlanformKind::kArms; },
+       "with boomerang.shape = \"arms\" (each arm has its length)"},
+      {"boomerang.arm_width",
+       [](const P& p) { return p.boomerang.planform == PlanformKind::kArms; },
+       "with boomerang.shape = \"arms\" (each arm has its chords)"},
+      {"environment.wind_reference_height",
+       [](const P& p) { return p.environment.wind_profile != WindProfile::kPowerLaw; },
+       "unless environment.wind_profile = \"power_law\""},
+      {"environment.wind_exponent",
+       [](const P& p) { return p.environment.wind_profile != WindProfile::kPowerLaw; },
+       "unless environment.wind_profile = \"power_law\""},
+  };
+  return keys;
 }
 
 // smaller < larger must hold between two numbers of the same unit once every key is known.
@@ -944,6 +1018,28 @@ class Reader {
   std::optional<std::string> CheckModelAndReadPolar(Problem* problem) const {
     const BoomerangShape& shape = problem->boomerang;
     AerodynamicsConfig& aero = problem->aerodynamics;
+    for (const IneffectiveKey& k : IneffectiveKeys()) {
+      if (GivenFor(k.key) != nullptr && k.ineffective(*problem)) {
+        return fmt::format("{}: {} has no effect {}; remove it", LabelOf(k.key), k.key, k.reason);
+      }
+    }
+    if (GivenFor("boomerang.inertia_products") != nullptr &&
+        GivenFor("boomerang.inertia_diagonal") == nullptr) {
+      return fmt::format(
+          "{}: boomerang.inertia_products needs boomerang.inertia_diagonal: a "
+          "measured inertia is given whole",
+          LabelOf("boomerang.inertia_products"));
+    }
+    const AirfoilPolarSpec& polar = aero.polar;
+    if (!IsPaperModel(*problem) && polar.kind == PolarKind::kHess &&
+        !(polar.stall_angle + polar.stall_blend < DegreesToRadians(90.0))) {
+      return fmt::format(
+          "{}: aerodynamics.polar_stall_deg + polar_stall_blend_deg = {} deg must "
+          "stay below 90 deg (the attached polar must hand over before the flow "
+          "turns edgewise)",
+          LabelOf("aerodynamics.polar_stall_deg"),
+          RadiansToDegrees(polar.stall_angle + polar.stall_blend));
+    }
     if (aero.model == AerodynamicModel::kPaper && shape.planform != PlanformKind::kTwoWing) {
       return fmt::format(
           "{}: boomerang.shape = \"{}\" needs aerodynamics.model = \"blade_element\" or "
