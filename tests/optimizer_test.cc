@@ -114,6 +114,31 @@ TEST(Optimizer, FixedParametersStayExactlyFixed) {
   EXPECT_NE(out.speed, in.speed);
 }
 
+// With averaged_global_stage the global stage searches with the averaged model, but the answer is
+// judged by the problem's own blade elements: the reported flight is exactly the blade-element
+// flight of the best throw, and the search's cost differs from the report's because the models
+// differ.
+TEST(Optimizer, AnAveragedGlobalStageIsJudgedByTheBladeElements) {
+  Problem problem = testing::AzumaVShapeProblem();
+  problem.simulation.max_time = 8.0;
+  problem.optimization.bounds[static_cast<int>(ThrowParameter::kLayover)] =
+      ParameterBounds{DegreesToRadians(0.0), DegreesToRadians(40.0)};
+  problem.optimization.bounds[static_cast<int>(ThrowParameter::kElevation)] =
+      ParameterBounds{DegreesToRadians(-5.0), DegreesToRadians(20.0)};
+  OptimizerOptions options;
+  options.max_evaluations = 40;
+  options.local = LocalStage::kNone;
+  options.averaged_global_stage = true;
+  const OptimizationSummary s = Optimize(problem, options);
+  Problem flown = problem;
+  flown.throw_parameters = s.best_throw;
+  const FlightResult blade = Simulate(flown);
+  EXPECT_EQ(s.flight.return_point.position, blade.return_point.position);
+  EXPECT_EQ(s.miss_distance, blade.return_point.miss_distance);
+  flown.aerodynamics.model = AerodynamicModel::kAveraged;
+  EXPECT_NE(Simulate(flown).return_point.position, blade.return_point.position);
+}
+
 // Same seed, same answer; and the answer does not depend on the number of threads.
 TEST(Optimizer, IsDeterministicForAGivenSeedWhateverTheThreads) {
   const Problem problem = ThreeParameterProblem();
