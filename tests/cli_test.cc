@@ -267,5 +267,14 @@ TEST(Cli, DispersionBadSettingsExitTwoAndWriteNothing) {
   EXPECT_NE(zxz.err.find("attitude_zxz"), std::string::npos) << zxz.err;
 }
 
+// A file without scatter is refused before any flight, with what to add.
+TEST(Cli, DispersionWithoutScatterExitsTwo) {
+  const CommandResult r = RunCli("dispersion " + ProblemPath("paper_calm.toml"));
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("nothing to scatter"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("paper_calm.toml"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 }  // namespace
 }  // namespace boomerang

@@ -37,6 +37,14 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
     std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
     return 2;
   }
+  // Every sample would be the nominal throw: a question without content, refused before any
+  // flight (the library answers it, with zero spread, for callers that want that).
+  if (!problem.dispersion.HasScatter()) {
+    std::cerr << "boomerang: " << arguments.problem_file
+              << ": nothing to scatter: every [dispersion] standard deviation is 0; give at least "
+                 "one, e.g. dispersion.spin_sd_rev_per_s = 0.5 (docs/dispersion.md)\n";
+    return 2;
+  }
   int status = 0;
   if (arguments.from_optimum) {
     if (!IsValidForOptimization(problem, &error) || !problem.optimizer.IsValid(&error)) {
