@@ -124,13 +124,19 @@ BENCHMARK(BM_BladeElementFlightDopri5)
     ->ArgNames({"averaged_phases", "minus_log10_tolerance"})
     ->Unit(benchmark::kMillisecond);
 
-// Building the averaged model: the phase copies and the 49 x 41 table of the averaged loads.
+// Building the averaged model's 49 x 41 table of the averaged loads (done once per boomerang:
+// BoomerangDynamics shares it through SharedAveragedLoadTable, so it is built here directly).
 void BM_AveragedModelConstruction(benchmark::State& state) {
   const Problem p =
       FiveSecondBladeProblem(AerodynamicModel::kAveraged, static_cast<int>(state.range(0)));
+  const Planform planform(p.boomerang);
+  const BladeElementAerodynamics blades(planform.strips(), AirfoilPolar(p.aerodynamics.polar),
+                                        p.environment.air_density, p.aerodynamics.stations_per_arm,
+                                        p.aerodynamics.load_line_chord_fraction,
+                                        p.aerodynamics.averaged_phases);
   for (auto _ : state) {
-    const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
-    benchmark::DoNotOptimize(&dynamics);
+    const AveragedLoadTable table(blades, planform.tip_radius(), planform.spin_sign());
+    benchmark::DoNotOptimize(&table);
   }
 }
 BENCHMARK(BM_AveragedModelConstruction)

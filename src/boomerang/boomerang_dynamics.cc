@@ -1,11 +1,66 @@
 #include "boomerang/boomerang_dynamics.h"
 
 #include <Eigen/LU>  // inverse
+#include <mutex>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "boomerang/two_wing_geometry.h"
 
 namespace boomerang {
+namespace {
+
+// Everything the averaged load table depends on, as numbers: the stations (the planform, the
+// station count, the load line and the phases), the polar, the air density.
+std::vector<double> TableKey(const BladeElementAerodynamics& blades, const Planform& planform,
+                             const AerodynamicsConfig& a, double air_density) {
+  std::vector<double> key = {air_density,          planform.tip_radius(),
+                             planform.spin_sign(), static_cast<double>(a.polar.kind),
+                             a.polar.lift_at_zero, a.polar.lift_slope,
+                             a.polar.drag_minimum, a.polar.drag_factor,
+                             a.polar.stall_angle,  a.polar.stall_blend};
+  for (const std::vector<double>* column :
+       {&a.polar.table.alpha, &a.polar.table.lift, &a.polar.table.drag, &a.polar.table.moment}) {
+    key.push_back(static_cast<double>(column->size()));
+    key.insert(key.end(), column->begin(), column->end());
+  }
+  for (const BladeStation& s : blades.stations()) {
+    key.insert(key.end(), s.position_body.data(), s.position_body.data() + 3);
+    key.insert(key.end(), s.chord_body.data(), s.chord_body.data() + 3);
+    key.insert(key.end(), s.normal_body.data(), s.normal_body.data() + 3);
+    key.push_back(s.force_factor);
+    key.push_back(s.moment_factor);
+  }
+  return key;
+}
+
+}  // namespace
+
+std::shared_ptr<const AveragedLoadTable> SharedAveragedLoadTable(
+    const BladeElementAerodynamics& averaged_blades, const Planform& planform,
+    const AerodynamicsConfig& aerodynamics, double air_density) {
+  // A few recent tables, so that a dispersion or a robust objective builds one table, not one per
+  // sample; keys compare exactly, so a table is only ever reused for identical inputs.
+  static std::mutex mutex;
+  static std::vector<std::pair<std::vector<double>, std::shared_ptr<const AveragedLoadTable>>>
+      cache;
+  constexpr std::size_t kCachedTables = 4;
+  std::vector<double> key = TableKey(averaged_blades, planform, aerodynamics, air_density);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& [cached_key, table] : cache) {
+      if (cached_key == key) return table;
+    }
+  }
+  // Built outside the lock: two threads may build the same table once each, never wait long.
+  auto table = std::make_shared<const AveragedLoadTable>(averaged_blades, planform.tip_radius(),
+                                                         planform.spin_sign());
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() >= kCachedTables) cache.erase(cache.begin());
+  cache.emplace_back(std::move(key), table);
+  return table;
+}
 
 bool BoomerangDynamics::IsValid(const BoomerangShape& shape, const AerodynamicsConfig& a,
                                 std::string* error) {
@@ -65,7 +120,8 @@ BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
                    aerodynamics.stations_per_arm, aerodynamics.load_line_chord_fraction,
                    model_ == AerodynamicModel::kAveraged ? aerodynamics.averaged_phases : 1);
     if (model_ == AerodynamicModel::kAveraged) {
-      averaged_table_.emplace(*blade_, planform_.tip_radius(), planform_.spin_sign());
+      averaged_table_ =
+          SharedAveragedLoadTable(*blade_, planform_, aerodynamics, environment.air_density);
     }
   }
 }

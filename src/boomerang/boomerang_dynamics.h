@@ -12,6 +12,7 @@
 #define BOOMERANG_BOOMERANG_DYNAMICS_H_
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -24,6 +25,12 @@
 #include "boomerang/state.h"
 
 namespace boomerang {
+
+// The averaged model's table for these phase-replicated blade elements: built once and shared by
+// every BoomerangDynamics of the same boomerang, polar and air density (thread-safe).
+std::shared_ptr<const AveragedLoadTable> SharedAveragedLoadTable(
+    const BladeElementAerodynamics& averaged_blades, const Planform& planform,
+    const AerodynamicsConfig& aerodynamics, double air_density);
 
 class BoomerangDynamics {
  public:
@@ -153,7 +160,9 @@ class BoomerangDynamics {
   Environment environment_;
   std::optional<PaperAerodynamics> paper_;
   std::optional<BladeElementAerodynamics> blade_;  // averaged: the phase copies
-  std::optional<AveragedLoadTable> averaged_table_;
+  // Shared between the dynamics of one boomerang in one air (a dispersion's samples, a robust
+  // objective's): the table depends on neither the wind nor the throw (docs/physics.md §10.4).
+  std::shared_ptr<const AveragedLoadTable> averaged_table_;
   Eigen::Vector3d gravity_inertial_;
   double inverse_mass_;
   Eigen::Matrix3d inertia_;
