@@ -1,6 +1,6 @@
 // The command line's picture and report files: checking the paths an option names, drawing, and
 // writing the result whole (atomic_file.h) or not at all. Shared by simulate, optimize and
-// (after its merge) dispersion.
+// dispersion.
 #ifndef BOOMERANG_CLI_PICTURE_OUTPUT_H_
 #define BOOMERANG_CLI_PICTURE_OUTPUT_H_
 
