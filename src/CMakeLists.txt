@@ -20,6 +20,7 @@ add_library(boomerang
   boomerang/problem.cc
   boomerang/problem_file.cc
   boomerang/simulation.cc
+  boomerang/spelling_suggestion.cc
   boomerang/throw_objective.cc
   boomerang/throw_state.cc
   boomerang/trajectory_csv.cc
@@ -53,6 +54,7 @@ target_link_libraries(boomerang_plot PUBLIC boomerang PRIVATE boomerang_warnings
 # The command line, as a library of its commands (tested directly) and a thin main.
 add_library(boomerang_cli_commands STATIC
   cli/atomic_file.cc
+  cli/command_line_errors.cc
   cli/dispersion_command.cc
   cli/dispersion_report.cc
   cli/flight_json.cc
@@ -65,7 +67,7 @@ add_library(boomerang_cli_commands STATIC
 )
 target_include_directories(boomerang_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(boomerang_cli_commands
-  PUBLIC boomerang boomerang_plot nlohmann_json::nlohmann_json
+  PUBLIC boomerang boomerang_plot nlohmann_json::nlohmann_json CLI11::CLI11
   PRIVATE boomerang_warnings)
 
 add_executable(boomerang_cli cli/main.cc)

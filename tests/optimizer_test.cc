@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "boomerang/local_polish.h"
 #include "boomerang/simulation.h"
@@ -195,6 +197,41 @@ TEST(Optimizer, AProgressCallbackCanStopTheSearch) {
   const OptimizationSummary s = Optimize(problem, options);
   EXPECT_EQ(s.termination_type, TerminationType::kForcedStop) << s.message;
   EXPECT_LT(s.global_evaluations, 40);
+}
+
+// max_time_s passing after the polish has reached the tolerance does not turn a returning throw
+// into a failure (the answer is judged by a flight without the deadline), and the summary says
+// that the limit ended the search. The progress callback holds the polish past the deadline at
+// its first iteration, which starts on an exact answer.
+TEST(Optimizer, ATimeLimitAfterTheToleranceIsReachedStillGivesTheAnswer) {
+  Problem problem = testing::LoadShippedProblem("paper_calm.toml");
+  const OptimizationSummary exact = Optimize(problem, problem.optimizer);
+  ASSERT_EQ(exact.termination_type, TerminationType::kConverged) << exact.FullReport();
+  EXPECT_FALSE(exact.time_limit_reached);
+  EXPECT_EQ(exact.TimeLimitNote(), "");
+
+  problem.throw_parameters = exact.best_throw;
+  OptimizerOptions options = problem.optimizer;
+  options.global_algorithm = GlobalAlgorithm::kNone;
+  options.max_time_s = 2.0;
+  bool held = false;
+  options.progress = [&](const OptimizationProgress& p) {
+    if (p.stage == "local" && !held && p.best_miss <= options.tolerance) {
+      held = true;
+      if (p.elapsed_s < options.max_time_s) {
+        std::this_thread::sleep_for(
+            std::chrono::duration<double>(options.max_time_s - p.elapsed_s + 0.05));
+      }
+    }
+    return true;
+  };
+  const OptimizationSummary s = Optimize(problem, options);
+  ASSERT_TRUE(held) << "the polish never reported a miss within the tolerance";
+  EXPECT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
+  EXPECT_LE(s.miss_distance, options.tolerance);
+  EXPECT_TRUE(s.time_limit_reached);
+  EXPECT_NE(s.TimeLimitNote().find("max_time_s"), std::string::npos);
+  EXPECT_NE(s.FullReport().find("max_time_s"), std::string::npos) << s.FullReport();
 }
 
 // The objective is finite for absurd throws too (no spin, no speed, 100 m/s, spin backwards).

@@ -202,14 +202,15 @@ TEST(PlotCli, AFailingGnuplotLeavesAnExistingPictureAsItWas) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
-TEST(PlotCli, AnUnwritableDestinationIsStatus2AndNamesThePath) {
-  BOOMERANG_SKIP_WITHOUT_GNUPLOT();
+// A destination that cannot be written is found before any flight (like a wrong extension).
+TEST(PlotCli, AnUnwritableDestinationIsStatus2BeforeAnyWorkAndNamesThePath) {
   const fs::path missing = FreshDirectory("unwritable") / "no_such_dir" / "flight.svg";
   const CommandResult r =
       RunCli("simulate " + ProblemPath("paper_standard.toml") + " --plot " + missing.string());
   EXPECT_EQ(r.exit_status, 2);
-  EXPECT_NE(r.err.find(missing.string()), std::string::npos) << r.err;
-  EXPECT_NE(r.out.find("went out"), std::string::npos);
+  EXPECT_NE(r.err.find("--plot " + missing.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
   EXPECT_FALSE(fs::exists(missing.parent_path()));
 }
 

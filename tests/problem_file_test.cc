@@ -1013,6 +1013,14 @@ TEST(ProblemFilePlanform, ArmMistakesNameTheArmAndTheKey) {
       {"a.toml:6", "boomerang.arms[1].length = 30 is out of range", "[0.001, 10] (m)"}));
   EXPECT_TRUE(ContainsAll(ErrorOf(head + "arms = 3\n"), {"must be an array of tables"}));
   EXPECT_TRUE(ContainsAll(ErrorOf(head), {"needs at least one [[boomerang.arms]]"}));
+  // A chord as long as its arm: named at the chord's line, with both values.
+  EXPECT_TRUE(ContainsAll(
+      ErrorOf(head + "[[boomerang.arms]]\nlength = 0.3\nroot_chord = 0.5\n"),
+      {"a.toml:7", "boomerang.arms[1].root_chord = 0.5 m must be smaller", "length = 0.3 m"}));
+  EXPECT_TRUE(ContainsAll(
+      ErrorOf(head + "[[boomerang.arms]]\nlength = 0.3\nroot_chord = 0.05\n" +
+              "[[boomerang.arms]]\nlength = 0.2\nroot_chord = 0.05\ntip_chord = 0.25\n"),
+      {"a.toml:11", "boomerang.arms[2].tip_chord = 0.25 m must be smaller"}));
   EXPECT_TRUE(ContainsAll(ErrorOf("", {"boomerang.arms=[]"}), {"write the arms in the file"}));
 }
 
@@ -1071,6 +1079,17 @@ TEST(ProblemFilePlanform, KeysWithoutEffectAreRefused) {
                           {"boomerang.mass conflicts with boomerang.areal_density"}));
   EXPECT_TRUE(ContainsAll(ErrorOf("[boomerang]\ninertia_products = [0, 0, 0]\n"),
                           {"inertia_products needs boomerang.inertia_diagonal"}));
+  // Moments that no rigid body has are blamed on where they were written, file or --set.
+  const std::string v_shape = blade + "[boomerang]\nshape = \"v_shape\"\n";
+  EXPECT_TRUE(ContainsAll(ErrorOf(v_shape + "inertia_diagonal = [1e-3, 1e-3, 3e-3]\n"),
+                          {"a.toml:5: boomerang.inertia_diagonal", "not that of a rigid body"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf(v_shape, {"boomerang.inertia_diagonal=[1,1,3]"}),
+                          {"--set boomerang.inertia_diagonal=[1,1,3]: boomerang.inertia_diagonal",
+                           "each at most the sum of the other two"}));
+  // tip_chord must be shorter than the arm, like arm_width.
+  EXPECT_TRUE(ContainsAll(
+      ErrorOf(v_shape + "arm_length = 0.22\ntip_chord = 0.3\n"),
+      {"a.toml:6", "boomerang.tip_chord = 0.3 m must be less than boomerang.arm_length = 0.22 m"}));
   EXPECT_TRUE(ContainsAll(ErrorOf(blade + "polar_stall_deg = 50\npolar_stall_blend_deg = 45\n"),
                           {"a.toml:3", "95 deg must stay below 90 deg"}));
 }

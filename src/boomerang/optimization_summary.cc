@@ -62,7 +62,15 @@ std::string OptimizationSummary::FullReport() const {
   s += fmt::format("  local stage        {} evaluations, {}\n", local_evaluations,
                    local_termination);
   s += fmt::format("  wall time          {:.3f} s\n", wall_time_s);
+  if (time_limit_reached) s += "  note               " + TimeLimitNote() + "\n";
   return s;
+}
+
+std::string OptimizationSummary::TimeLimitNote() const {
+  if (!time_limit_reached) return "";
+  return "the time limit (optimize.max_time_s) ended the search before its own stopping rules "
+         "did, so a faster or less busy machine may find another throw; raise max_time_s for an "
+         "answer that depends only on the problem and the seed";
 }
 
 }  // namespace boomerang

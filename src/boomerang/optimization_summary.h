@@ -66,11 +66,16 @@ struct OptimizationSummary {
   std::string local_termination;   // Ceres' reason for the chosen candidate.
   std::vector<MissHistoryEntry> history;
   double wall_time_s = 0.0;
+  // max_time_s ended the global or the local stage before its own stopping rule did: the answer
+  // then depends on the machine's speed and load, not only on the problem and the seed.
+  bool time_limit_reached = false;
   // With objective.robust: the robust throw beside the nominal one above (best_throw, flight and
   // miss_distance stay the nominal answer, which decides termination_type).
   std::optional<RobustOptimum> robust;
 
   bool IsSolutionUsable() const { return termination_type == TerminationType::kConverged; }
+  // "" or, when time_limit_reached, one sentence saying what it means for the answer.
+  std::string TimeLimitNote() const;
   std::string BriefReport() const;  // One line.
   std::string FullReport() const;   // The throw, the flight and the search, several lines.
 };

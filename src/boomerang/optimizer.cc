@@ -7,8 +7,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "boomerang/dispersion.h"
@@ -43,7 +45,12 @@ class ProgressReporter {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stopped_) return false;
     if (callback_) {
-      OptimizationProgress p{stage, evaluations, best_miss, SecondsSince(start_)};
+      // The local stage polishes several candidates at once and each reports its own miss: the
+      // observer is promised the best so far over all of them.
+      auto [it, inserted] =
+          best_by_stage_.try_emplace(std::string(stage), std::numeric_limits<double>::infinity());
+      it->second = std::min(it->second, best_miss);
+      OptimizationProgress p{stage, evaluations, it->second, SecondsSince(start_)};
       if (!callback_(p)) stopped_ = true;
     }
     return !stopped_;
@@ -58,6 +65,7 @@ class ProgressReporter {
   Clock::time_point start_;
   std::mutex mutex_;
   bool stopped_ = false;
+  std::map<std::string, double, std::less<>> best_by_stage_;
 };
 
 struct Candidate {
@@ -65,6 +73,7 @@ struct Candidate {
   ObjectiveEvaluation evaluation;  // with the problem's own [simulation] settings
   internal::LocalPolishResult polish;
   bool meets_everything = false;
+  bool out_of_time = false;  // max_time_s had passed when its polish ended (or was skipped)
 };
 
 bool Better(const Candidate& a, const Candidate& b) {
@@ -235,6 +244,9 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   }
   ThrowObjective global_objective(global_problem, global_simulation);
   ThrowObjective final_objective(problem, problem.simulation);
+  // Judges each start's candidate without the deadline: a throw found just before max_time_s
+  // ran out must not be refused because its check flight started just after it.
+  const ThrowObjective judge_objective(problem, problem.simulation);
   // max_time_s reaches into every flight, so that one long flight cannot overrun it.
   const Clock::time_point deadline =
       start_time + std::chrono::duration_cast<Clock::duration>(
@@ -325,7 +337,8 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
                                           options.max_local_iterations, time_left(), on_iteration);
       c.free_values = c.polish.best;
     }
-    c.evaluation = final_objective.Evaluate(c.free_values.data());
+    c.out_of_time = time_left() <= 0.0;
+    c.evaluation = judge_objective.Evaluate(c.free_values.data());
     c.meets_everything = !c.evaluation.failed && c.evaluation.miss_distance <= options.tolerance &&
                          DescribeConstraintViolations(problem.optimization, c.evaluation,
                                                       kConstraintSlack * options.tolerance)
@@ -353,6 +366,15 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   summary.miss_distance = summary.flight.return_point.miss_distance;
   summary.constraint_violations = DescribeConstraintViolations(
       problem.optimization, best.evaluation, kConstraintSlack * options.tolerance);
+
+  // The time limit cut a stage short if a global start ran out of time, or if no time was
+  // left when a polish ended (Ceres stopped on max_solver_time or was skipped).
+  for (const Candidate& c : candidates) {
+    summary.time_limit_reached = summary.time_limit_reached || c.out_of_time;
+  }
+  for (const auto& g : global) {
+    summary.time_limit_reached = summary.time_limit_reached || g.termination == "maxtime_reached";
+  }
 
   bool forced = reporter.stopped();
   for (const auto& g : global) forced = forced || g.forced_stop;

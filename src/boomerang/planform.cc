@@ -237,19 +237,25 @@ bool Planform::IsValid(const BoomerangShape& s, std::string* error) {
     }
   }
   if (s.mass && !Positive(*s.mass)) return fail("mass must be positive and finite");
-  if (s.inertia) {
-    const Eigen::Matrix3d& i = *s.inertia;
-    if (!i.allFinite() || (i - i.transpose()).norm() > 1e-12 * i.norm()) {
-      return fail("the inertia must be finite and symmetric");
-    }
-    const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i).eigenvalues();
-    // A rigid body's principal moments are positive and each is at most the sum of the others.
-    if (!(p(0) > 0.0) || p(2) > (p(0) + p(1)) * (1.0 + 1e-9)) {
-      return fail(fmt::format(
-          "the inertia is not that of a rigid body: principal moments {:.6g}, {:.6g}, {:.6g} "
-          "kg m^2 must be positive and each at most the sum of the other two",
-          p(0), p(1), p(2)));
-    }
+  if (s.inertia && !IsRigidBodyInertia(*s.inertia, error)) return false;
+  return true;
+}
+
+bool Planform::IsRigidBodyInertia(const Eigen::Matrix3d& i, std::string* error) {
+  auto fail = [&](const std::string& why) {
+    if (error != nullptr) *error = why;
+    return false;
+  };
+  if (!i.allFinite() || (i - i.transpose()).norm() > 1e-12 * i.norm()) {
+    return fail("the inertia must be finite and symmetric");
+  }
+  const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i).eigenvalues();
+  // A rigid body's principal moments are positive and each is at most the sum of the others.
+  if (!(p(0) > 0.0) || p(2) > (p(0) + p(1)) * (1.0 + 1e-9)) {
+    return fail(fmt::format(
+        "the inertia is not that of a rigid body: principal moments {:.6g}, {:.6g}, {:.6g} "
+        "kg m^2 must be positive and each at most the sum of the other two",
+        p(0), p(1), p(2)));
   }
   return true;
 }

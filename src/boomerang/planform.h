@@ -55,6 +55,9 @@ class Planform {
   // arm, a fold angle out of [45, 170] degrees, no arms, a mass or an inertia that is not
   // physical).
   static bool IsValid(const BoomerangShape& shape, std::string* error);
+  // Whether a measured inertia about G can be a rigid body's: finite, symmetric, principal
+  // moments positive and each at most the sum of the other two (the triangle inequality).
+  static bool IsRigidBodyInertia(const Eigen::Matrix3d& inertia, std::string* error);
 
   double mass() const { return mass_; }  // [kg]
   double area() const { return area_; }  // [m^2]

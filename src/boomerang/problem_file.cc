@@ -20,6 +20,7 @@
 #include "boomerang/airfoil_polar.h"
 #include "boomerang/optimizer_options.h"
 #include "boomerang/planform.h"
+#include "boomerang/spelling_suggestion.h"
 #include "boomerang/units.h"
 
 namespace boomerang {
@@ -598,6 +599,7 @@ struct Ordering {
 const std::vector<Ordering>& Orderings() {
   static const std::vector<Ordering> orderings = {
       {"boomerang.arm_width", "boomerang.arm_length"},
+      {"boomerang.tip_chord", "boomerang.arm_length"},
       {"boomerang.thickness", "boomerang.arm_width"},
   };
   return orderings;
@@ -670,44 +672,6 @@ std::string Join(const std::vector<std::string_view>& items, std::string_view qu
   return items.empty() ? std::string("(none)") : out;
 }
 
-// Optimal string alignment distance: a swapped pair of letters is one typo, not two.
-std::size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i) {
-    d[i][0] = i;
-  }
-  for (std::size_t j = 0; j <= b.size(); ++j) {
-    d[0][j] = j;
-  }
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[a.size()][b.size()];
-}
-
-constexpr std::size_t kMaxSuggestionDistance = 2;
-
-// The closest candidate within the typo distance, the first listed on ties.
-std::optional<std::string_view> Closest(std::string_view word,
-                                        const std::vector<std::string_view>& candidates) {
-  std::optional<std::string_view> best;
-  std::size_t best_distance = kMaxSuggestionDistance + 1;
-  for (std::string_view candidate : candidates) {
-    const std::size_t distance = EditDistance(word, candidate);
-    if (distance < best_distance) {
-      best = candidate;
-      best_distance = distance;
-    }
-  }
-  return best;
-}
-
 std::string UnknownSectionMessage(std::string_view path) {
   const std::vector<std::string_view> sections = SectionNames();
   std::string message =
@@ -730,7 +694,7 @@ std::string UnknownKeyMessage(std::string_view section, std::string_view name) {
     return message + fmt::format("; did you mean '{}'?", *suggestion);
   }
   // The right key in the wrong section is a common slip, e.g. gravity under [throw].
-  std::size_t best_distance = kMaxSuggestionDistance + 1;
+  std::size_t best_distance = kMaxTypoDistance + 1;
   std::string best;
   for (const KeySpec& spec : Schema()) {
     if (spec.section == section) {
@@ -1029,6 +993,16 @@ class Reader {
           "{}: boomerang.inertia_products needs boomerang.inertia_diagonal: a "
           "measured inertia is given whole",
           LabelOf("boomerang.inertia_products"));
+    }
+    if (std::string why; shape.inertia && !Planform::IsRigidBodyInertia(*shape.inertia, &why)) {
+      // Blame where the moments were written (the file's line or the --set).
+      return fmt::format("{}: boomerang.inertia_diagonal{}: {}",
+                         LabelOf("boomerang.inertia_diagonal"),
+                         GivenFor("boomerang.inertia_products") != nullptr
+                             ? fmt::format(" with boomerang.inertia_products ({})",
+                                           LabelOf("boomerang.inertia_products"))
+                             : std::string(),
+                         why);
     }
     const AirfoilPolarSpec& polar = aero.polar;
     if (!IsPaperModel(*problem) && polar.kind == PolarKind::kHess &&
@@ -1358,6 +1332,18 @@ class Reader {
       }
     }
     if (!ok) return std::nullopt;
+    // A chord as long as the arm is a plate, not an arm: the strip model needs length >> chord.
+    for (const auto& [name, chord] :
+         {std::pair<std::string_view, double>{"root_chord", arm.root_chord},
+          std::pair<std::string_view, double>{"tip_chord", arm.tip_chord}}) {
+      if (chord < arm.length) continue;
+      const toml::node* node = table.get(name);
+      if (node == nullptr) node = table.get("root_chord");  // tip_chord defaults to root_chord
+      Report(where.rank == 0 && node != nullptr ? FileLocation(node->source()) : where,
+             fmt::format("{}.{} = {} m must be smaller than the arm's length = {} m", label, name,
+                         chord, arm.length));
+      return std::nullopt;
+    }
     return arm;
   }
 
@@ -1394,6 +1380,11 @@ class Reader {
       const KeySpec& larger_spec = Schema()[*FindSpec(ordering.larger)];
       const Given* smaller = GivenFor(ordering.smaller);
       const Given* larger = GivenFor(ordering.larger);
+      // An optional key (no default) that was not given has nothing to compare.
+      if ((smaller == nullptr && !smaller_spec.default_value) ||
+          (larger == nullptr && !larger_spec.default_value)) {
+        continue;
+      }
       const double smaller_value =
           smaller ? smaller->value.number : smaller_spec.default_value->number;
       const double larger_value = larger ? larger->value.number : larger_spec.default_value->number;

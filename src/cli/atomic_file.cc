@@ -1,5 +1,6 @@
 #include "cli/atomic_file.h"
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -92,6 +93,29 @@ bool WriteFileAtomically(const std::filesystem::path& path,
     *error = "cannot write " + path.string() + ": " + ec.message();
     std::error_code ignored;
     fs::remove(temporary, ignored);
+    return false;
+  }
+  return true;
+}
+
+bool CheckOutputPath(std::string_view option, const std::filesystem::path& path,
+                     std::string* error) {
+  if (path.empty()) return true;
+  std::error_code ec;
+  const std::filesystem::path directory =
+      path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (std::filesystem::is_directory(path, ec)) {
+    *error = fmt::format("{} {}: is a directory; give a file name", option, path.string());
+    return false;
+  }
+  if (!std::filesystem::is_directory(directory, ec)) {
+    *error = fmt::format("{} {}: the directory {} does not exist", option, path.string(),
+                         directory.string());
+    return false;
+  }
+  if (::access(directory.c_str(), W_OK | X_OK) != 0) {
+    *error = fmt::format("{} {}: cannot write into {}: {}", option, path.string(),
+                         directory.string(), std::strerror(errno));
     return false;
   }
   return true;

@@ -8,6 +8,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 namespace boomerang::cli {
 
@@ -15,6 +16,12 @@ namespace boomerang::cli {
 // naming the path when the file cannot be created, written or renamed; nothing is left behind.
 bool WriteFileAtomically(const std::filesystem::path& path,
                          const std::function<void(std::ostream&)>& write, std::string* error);
+
+// Checked before any work, so that a mistyped output path does not cost a whole search: the
+// target's directory exists and can be written to, and the target is not itself a directory.
+// `option` ("--csv") names the option in the message. An empty path passes (no output asked).
+bool CheckOutputPath(std::string_view option, const std::filesystem::path& path,
+                     std::string* error);
 
 }  // namespace boomerang::cli
 

@@ -24,8 +24,10 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
     return 2;
   }
   plot::PictureFormat format;
-  if (!arguments.plot_path.empty() &&
-      !PictureFormatForOption("--plot", arguments.plot_path, &format, &error)) {
+  if ((!arguments.plot_path.empty() &&
+       !PictureFormatForOption("--plot", arguments.plot_path, &format, &error)) ||
+      !CheckOutputPath("--plot", arguments.plot_path, &error) ||
+      !CheckOutputPath("--csv", arguments.csv_path, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
@@ -45,7 +47,6 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
                  "one, e.g. dispersion.spin_sd_rev_per_s = 0.5 (docs/dispersion.md)\n";
     return 2;
   }
-  int status = 0;
   if (arguments.from_optimum) {
     if (!IsValidForOptimization(problem, &error) || !problem.optimizer.IsValid(&error)) {
       std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
@@ -55,11 +56,23 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
     optimizer.record_trajectory = false;
     const OptimizationSummary summary = Optimize(problem, optimizer);
     std::cerr << "boomerang: optimum: " << summary.BriefReport() << "\n";
-    if (!summary.IsSolutionUsable()) status = 1;
+    // Scattering around a throw that does not come back says nothing about catching it.
+    if (!summary.IsSolutionUsable()) {
+      std::cerr << "boomerang: " << arguments.problem_file << ": no dispersion: " << summary.message
+                << "\n";
+      return 1;
+    }
     // With objective.robust the robust throw is the one to scatter.
     problem.throw_parameters = summary.robust ? summary.robust->robust_throw : summary.best_throw;
   }
   const DispersionResult result = RunDispersion(problem, problem.dispersion, options);
+  if (arguments.json) {
+    std::cout << DispersionJson(result).dump(2) << "\n";
+  } else {
+    std::cout << DispersionText(problem, result);
+  }
+  std::cout.flush();
+  // Written after the numbers are out, so that a failure to write still leaves them printed.
   if (!arguments.csv_path.empty()) {
     const auto write = [&](std::ostream& out) { WriteDispersionCsv(result, out); };
     if (!WriteFileAtomically(arguments.csv_path, write, &error)) {
@@ -67,12 +80,7 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
       return 2;
     }
   }
-  if (arguments.json) {
-    std::cout << DispersionJson(result).dump(2) << "\n";
-  } else {
-    std::cout << DispersionText(problem, result);
-  }
-  // Drawn after the numbers are out, so that a missing gnuplot still leaves them printed.
+  // The picture last: a missing gnuplot still leaves the numbers printed and the CSV written.
   if (!arguments.plot_path.empty()) {
     plot::DispersionFigure figure;
     figure.title = fmt::format("{}: {} throws", problem.name, result.samples.size());
@@ -85,7 +93,7 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
       return 2;
     }
   }
-  return status;
+  return 0;
 }
 
 }  // namespace boomerang::cli

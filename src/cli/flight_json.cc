@@ -88,6 +88,7 @@ nlohmann::ordered_json OptimizationJson(const OptimizationSummary& s) {
   }
   j["history"] = history;
   j["wall_time_s"] = s.wall_time_s;
+  j["time_limit_reached"] = s.time_limit_reached;
   return j;
 }
 

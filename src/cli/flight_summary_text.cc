@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <string>
+
 #include "boomerang/planform.h"
 #include "boomerang/units.h"
 
@@ -11,20 +13,27 @@ std::string FlightSummaryText(const Problem& problem, const FlightResult& flight
   const Planform planform(problem.boomerang);
   const ThrowParameters& t = problem.throw_parameters;
   std::string s;
+  // How it was thrown: the attitude is given either by the layover (and pitch) or in full.
+  std::string attitude;
+  if (t.attitude_zxz) {
+    attitude = fmt::format(
+        "attitude ZXZ ({:.1f}, {:.1f}, {:.1f}) deg", RadiansToDegrees((*t.attitude_zxz)(0)),
+        RadiansToDegrees((*t.attitude_zxz)(1)), RadiansToDegrees((*t.attitude_zxz)(2)));
+  } else {
+    attitude = fmt::format("layover {:.1f} deg", RadiansToDegrees(t.layover));
+    if (t.pitch != 0.0) attitude += fmt::format(", pitch {:.1f} deg", RadiansToDegrees(t.pitch));
+  }
   s += fmt::format(
       "{}: {}{} boomerang of {:.0f} g, thrown at {:.1f} m/s, {:.1f} deg above the "
-      "horizon, azimuth {:.1f} deg, spinning at {:.1f} rev/s, from {:.2f} m.\n",
+      "horizon, azimuth {:.1f} deg, {}, spinning at {:.1f} rev/s, from {:.2f} m.\n",
       problem.name.empty() ? "flight" : problem.name,
       problem.boomerang.handedness == Handedness::kLeft ? "left-handed " : "",
       PlanformWords(problem.boomerang.planform), planform.mass() * 1e3, t.speed,
-      RadiansToDegrees(t.elevation), RadiansToDegrees(t.azimuth),
+      RadiansToDegrees(t.elevation), RadiansToDegrees(t.azimuth), attitude,
       RadPerSecondToRevPerSecond(t.spin_rate), t.release_height);
-  s += fmt::format("It went out {:.1f} m, climbed to {:.1f} m and {}.\n", flight.outbound_range,
-                   flight.max_height, flight.message);
-  if (flight.max_range > flight.outbound_range + 0.05) {
-    s += fmt::format("After coming back it flew on, as far as {:.1f} m from the thrower.\n",
-                     flight.max_range);
-  }
+  // The flight in the order it happened: out, back (or not), away again, the end.
+  s += fmt::format("It went out {:.1f} m and climbed to {:.1f} m.\n", flight.outbound_range,
+                   flight.max_height);
   const ReturnPoint& rp = flight.return_point;
   switch (rp.kind) {
     case ReturnKind::kClosestApproach:
@@ -32,6 +41,10 @@ std::string FlightSummaryText(const Problem& problem, const FlightResult& flight
           "On the way back it passed {:.2f} m from the catch point at {:.2f} s, "
           "moving at {:.1f} m/s.\n",
           rp.miss_distance, rp.time, rp.ground_speed);
+      if (flight.max_range > flight.outbound_range + 0.05) {
+        s += fmt::format("Then it flew away again, as far as {:.1f} m from the thrower.\n",
+                         flight.max_range);
+      }
       break;
     case ReturnKind::kLandedFirst:
       s += fmt::format("It did not come back past the catch point: it landed {:.2f} m from it.\n",
@@ -44,6 +57,12 @@ std::string FlightSummaryText(const Problem& problem, const FlightResult& flight
           rp.miss_distance);
       break;
   }
+  // The messages of an ordinary end read as a verb phrase ("landed after 1.68 s"); the others
+  // are reasons the integration could not go on.
+  const bool ordinary_end = flight.end_reason == FlightEndReason::kLanded ||
+                            flight.end_reason == FlightEndReason::kReachedMaxTime ||
+                            flight.end_reason == FlightEndReason::kStoppedAtReturn;
+  s += (ordinary_end ? "It " : "The simulation stopped: ") + flight.message + ".\n";
   if (flight.landing_point) {
     s += fmt::format("Landing point: X {:.2f} m, Y {:.2f} m.\n", (*flight.landing_point)(0),
                      (*flight.landing_point)(1));

@@ -211,7 +211,9 @@ std::string OptimizationReportHtml(const ReportedProblem& problem,
         fmt::format("{} simulations, {}", summary.global_evaluations, summary.global_termination)},
        {"local stage",
         fmt::format("{} evaluations, {}", summary.local_evaluations, summary.local_termination)},
-       {"wall time [s]", Number(summary.wall_time_s, 3)}});
+       {"wall time [s]", Number(summary.wall_time_s, 3)},
+       {"time limit",
+        summary.time_limit_reached ? summary.TimeLimitNote() : std::string("not reached")}});
   std::vector<std::vector<std::string>> history;
   for (const MissHistoryEntry& h : summary.history) {
     history.push_back({h.stage, std::to_string(h.evaluation), Number(h.best_miss, 4)});

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/command_line_errors.h"
 #include "cli/dispersion_command.h"
 #include "cli/optimize_command.h"
 #include "cli/simulate_command.h"
@@ -27,7 +28,7 @@ void AddSharedOptions(CLI::App* command, Arguments& arguments, const char* csv_h
   command
       ->add_option("--plot-interval", arguments.plot_interval_s,
                    "Seconds between the samples drawn by --plot/--report (default 0.02; 0: all)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(boomerang::cli::NumberIn(0.0, 1e6, "s"));
   command
       ->add_option("--set", arguments.overrides,
                    std::string("Override a key of the file, e.g. --set ") + set_example)
@@ -58,8 +59,10 @@ int main(int argc, char** argv) {
   AddSharedOptions(optimize_command, optimize,
                    "Write the best throw's trajectory as CSV to this path",
                    "optimize.tolerance=0.001");
-  optimize_command->add_option("--seed", optimize.seed,
-                               "Seed of the stochastic global algorithms (optimize.seed)");
+  optimize_command
+      ->add_option("--seed", optimize.seed,
+                   "Seed of the stochastic global algorithms (optimize.seed)")
+      ->check(boomerang::cli::WholeNumberIn(0, 9'007'199'254'740'992));
   optimize_command->add_flag("--quiet", optimize.quiet, "No progress on stderr");
   boomerang::cli::DispersionArguments dispersion;
   CLI::App* dispersion_command = app.add_subcommand(
@@ -82,8 +85,16 @@ int main(int argc, char** argv) {
   dispersion_command
       ->add_option("--threads", dispersion.threads,
                    "Threads for the samples (default: every core); results do not depend on it")
-      ->check(CLI::Range(1, 256));
+      ->check(boomerang::cli::WholeNumberIn(1, 256));
 
+  // CLI11 reads an unknown first word as a missing command; name it and the nearest command.
+  if (argc >= 2) {
+    if (const auto message = boomerang::cli::UnknownCommandMessage(
+            argv[1], {"simulate", "optimize", "dispersion"})) {
+      std::cerr << "boomerang: " << *message << "\nRun with --help for usage.\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -92,6 +103,17 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ExtrasError& e) {
+    // Arguments no option took: say which, with the nearest option of the command.
+    std::string message;
+    for (const CLI::App* command : {simulate_command, optimize_command, dispersion_command}) {
+      if (command->parsed() && !command->remaining().empty()) {
+        message = command->get_name() + ": " + boomerang::cli::UnplacedArgumentsMessage(*command);
+      }
+    }
+    std::cerr << "boomerang " << (message.empty() ? std::string(e.what()) : message) << "\n"
+              << "Run with --help for usage.\n";
+    return 2;
   } catch (const CLI::ParseError& e) {
     std::cerr << "boomerang: " << e.what() << "\n"
               << "Run with --help for usage.\n";

@@ -24,7 +24,8 @@ int RunOptimize(const OptimizeArguments& arguments) {
   Problem problem;
   std::string error;
   if (!CheckPictureOptions(arguments.plot_path, arguments.report_path, arguments.plot_interval_s,
-                           &error)) {
+                           &error) ||
+      !CheckOutputPath("--csv", arguments.csv_path, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
@@ -68,13 +69,6 @@ int RunOptimize(const OptimizeArguments& arguments) {
   const OptimizationSummary summary = Optimize(problem, options);
   if (printed) std::cerr << "\n";
 
-  if (!arguments.csv_path.empty()) {
-    const auto write = [&](std::ostream& out) { WriteTrajectoryCsv(summary.flight, out); };
-    if (!WriteFileAtomically(arguments.csv_path, write, &error)) {
-      std::cerr << "boomerang: " << error << "\n";
-      return 2;
-    }
-  }
   if (arguments.json) {
     nlohmann::ordered_json j = OptimizationJson(summary);
     if (summary.robust) j["robust"] = RobustJson(*summary.robust);
@@ -83,6 +77,14 @@ int RunOptimize(const OptimizeArguments& arguments) {
     std::cout << ThrowAdviceText(summary) << RobustComparisonText(summary);
   }
   std::cout.flush();
+  // Written after the answer is out, so that a failure to write still leaves it printed.
+  if (!arguments.csv_path.empty()) {
+    const auto write = [&](std::ostream& out) { WriteTrajectoryCsv(summary.flight, out); };
+    if (!WriteFileAtomically(arguments.csv_path, write, &error)) {
+      std::cerr << "boomerang: " << error << "\n";
+      return 2;
+    }
+  }
   const int status = summary.IsSolutionUsable() ? 0 : 1;
   if (arguments.plot_path.empty() && arguments.report_path.empty()) return status;
 

@@ -42,7 +42,9 @@ bool CheckPictureOptions(const std::filesystem::path& plot_path,
   if (!plot_path.empty() && !PictureFormatForOption("--plot", plot_path, &format, error)) {
     return false;
   }
-  return report_path.empty() || IsReportPath(report_path, error);
+  if (!report_path.empty() && !IsReportPath(report_path, error)) return false;
+  return CheckOutputPath("--plot", plot_path, error) &&
+         CheckOutputPath("--report", report_path, error);
 }
 
 bool WriteRenderedPicture(const std::filesystem::path& path, const plot::RenderedPicture& picture,

@@ -16,7 +16,8 @@ namespace boomerang::cli {
 int RunSimulate(const SimulateArguments& arguments) {
   std::string error;
   if (!CheckPictureOptions(arguments.plot_path, arguments.report_path, arguments.plot_interval_s,
-                           &error)) {
+                           &error) ||
+      !CheckOutputPath("--csv", arguments.csv_path, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
@@ -41,13 +42,6 @@ int RunSimulate(const SimulateArguments& arguments) {
   std::vector<FlightResult> flights;
   for (const ReportedProblem& p : problems) flights.push_back(Simulate(p.problem));
 
-  if (!arguments.csv_path.empty()) {
-    const auto write = [&](std::ostream& out) { WriteTrajectoryCsv(flights.front(), out); };
-    if (!WriteFileAtomically(arguments.csv_path, write, &error)) {
-      std::cerr << "boomerang: " << error << "\n";
-      return 2;
-    }
-  }
   if (arguments.json) {
     if (problems.size() == 1) {
       std::cout << FlightSummaryJson(problems[0].problem, flights[0]).dump(2) << "\n";
@@ -68,6 +62,14 @@ int RunSimulate(const SimulateArguments& arguments) {
     }
   }
   std::cout.flush();
+  // Written after the numbers are out, so that a failure to write still leaves them printed.
+  if (!arguments.csv_path.empty()) {
+    const auto write = [&](std::ostream& out) { WriteTrajectoryCsv(flights.front(), out); };
+    if (!WriteFileAtomically(arguments.csv_path, write, &error)) {
+      std::cerr << "boomerang: " << error << "\n";
+      return 2;
+    }
+  }
 
   if (arguments.plot_path.empty() && arguments.report_path.empty()) return 0;
   plot::FlightFigure figure;

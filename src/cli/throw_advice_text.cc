@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <string>
+#include <string_view>
 
 #include "boomerang/units.h"
 
@@ -16,10 +18,12 @@ double DegreesLeftOfTheWind(double azimuth, double wind_from) {
 
 namespace {
 
-std::string Side(double degrees_left) {
-  if (std::abs(degrees_left) < 0.05) return "straight";
-  return fmt::format("{:.1f} deg to the {}", std::abs(degrees_left),
-                     degrees_left > 0 ? "left" : "right");
+// "14.9 deg to the left of the wind", or `ahead` ("into the wind", "along the X axis") when the
+// angle rounds to 0.0 in the one decimal shown.
+std::string Side(double degrees_left, std::string_view reference, std::string_view ahead) {
+  if (std::abs(degrees_left) < 0.05) return std::string(ahead);
+  return fmt::format("{:.1f} deg to the {} of {}", std::abs(degrees_left),
+                     degrees_left > 0 ? "left" : "right", reference);
 }
 
 }  // namespace
@@ -34,15 +38,16 @@ std::string ThrowAdviceText(const OptimizationSummary& s) {
   if (p.environment.wind_speed > 0.0) {
     const double left = DegreesLeftOfTheWind(t.azimuth, p.environment.wind_from);
     text += fmt::format(
-        "  direction  {} of the wind ({:.1f} m/s from azimuth {:.1f} deg); "
+        "  direction  {} ({:.1f} m/s from azimuth {:.1f} deg); "
         "azimuth {:.1f} deg\n",
-        left == 0.0 ? std::string("into") : Side(left), p.environment.wind_speed,
+        Side(left, "the wind", "into the wind"), p.environment.wind_speed,
         RadiansToDegrees(p.environment.wind_from), RadiansToDegrees(t.azimuth));
   } else {
     text += fmt::format(
-        "  direction  {} of the X axis (calm air: any direction works the same; "
+        "  direction  {} (calm air: any direction works the same; "
         "azimuth {:.1f} deg)\n",
-        Side(RadiansToDegrees(t.azimuth)), RadiansToDegrees(t.azimuth));
+        Side(RadiansToDegrees(t.azimuth), "the X axis", "along the X axis"),
+        RadiansToDegrees(t.azimuth));
   }
   if (t.attitude_zxz) {
     text +=
@@ -80,6 +85,7 @@ std::string ThrowAdviceText(const OptimizationSummary& s) {
   text += fmt::format("Search: {} in {:.2f} s ({} global + {} local evaluations).\n",
                       ToString(s.termination_type), s.wall_time_s, s.global_evaluations,
                       s.local_evaluations);
+  if (s.time_limit_reached) text += fmt::format("Note: {}.\n", s.TimeLimitNote());
   return text;
 }
 

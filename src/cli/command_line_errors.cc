@@ -1,0 +1,89 @@
+#include "cli/command_line_errors.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
+#include "boomerang/spelling_suggestion.h"
+
+namespace boomerang::cli {
+
+std::optional<std::string> UnknownCommandMessage(std::string_view word,
+                                                 const std::vector<std::string_view>& commands) {
+  if (word.empty() || word.front() == '-') return std::nullopt;
+  if (std::find(commands.begin(), commands.end(), word) != commands.end()) return std::nullopt;
+  std::string message =
+      fmt::format("unknown command '{}'; the commands are {}", word, fmt::join(commands, ", "));
+  if (const auto nearest = Closest(word, commands)) {
+    message += fmt::format("; did you mean '{}'?", *nearest);
+  }
+  return message;
+}
+
+std::string UnplacedArgumentsMessage(const CLI::App& command) {
+  std::vector<std::string> names;  // Every long option of the command, with its dashes.
+  for (const CLI::Option* option : command.get_options()) {
+    for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+  }
+  const std::vector<std::string_view> candidates(names.begin(), names.end());
+  std::string message;
+  for (const std::string& argument : command.remaining()) {
+    if (!message.empty()) message += "; ";
+    if (argument.size() > 1 && argument.front() == '-') {
+      const std::string option = argument.substr(0, argument.find('='));
+      message += fmt::format("unknown option '{}'", option);
+      if (const auto nearest = Closest(option, candidates)) {
+        message += fmt::format("; did you mean '{}'?", *nearest);
+      }
+    } else {
+      message += fmt::format("unexpected argument '{}'", argument);
+    }
+  }
+  return message;
+}
+
+namespace {
+
+// The number a whole option value spells, or nullopt ("", "1.5x", "nan", "inf").
+std::optional<double> ParseFiniteNumber(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+}  // namespace
+
+CLI::Validator NumberIn(double lo, double hi, std::string_view unit) {
+  const std::string range = fmt::format("[{}, {}]{}{}", lo, hi, unit.empty() ? "" : " ", unit);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const std::optional<double> value = ParseFiniteNumber(text);
+        if (value && *value >= lo && *value <= hi) return "";
+        return fmt::format("must be a number in {}, not '{}'", range, text);
+      },
+      "NUMBER in " + range);
+}
+
+CLI::Validator WholeNumberIn(long long lo, long long hi) {
+  const std::string range = fmt::format("[{}, {}]", lo, hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const std::optional<double> value = ParseFiniteNumber(text);
+        if (value && *value == std::floor(*value) && *value >= static_cast<double>(lo) &&
+            *value <= static_cast<double>(hi) && text.find_first_of(".eE") == std::string::npos) {
+          return "";
+        }
+        return fmt::format("must be a whole number in {}, not '{}'", range, text);
+      },
+      "INTEGER in " + range);
+}
+
+}  // namespace boomerang::cli
