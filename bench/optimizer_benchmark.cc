@@ -1,27 +1,34 @@
-// One whole optimization of the README's default problem (problems/paper_calm.toml), with its
-// evaluation counts. Run: build/bench/optimizer_benchmark  (figures in docs/performance.md).
+// One whole optimization of the README's default problem (problems/paper_calm.toml) and of the
+// blade-element sport boomerang (problems/azuma_v_shape.toml), with their evaluation counts, and
+// the local stage's unit of work: one residual-and-Jacobian evaluation (a flight on ceres::Jet).
+// Run: build/bench/optimizer_benchmark  (figures in docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <vector>
 
+#include "boomerang/local_polish.h"
 #include "boomerang/optimizer.h"
 #include "boomerang/problem_file.h"
+#include "boomerang/throw_objective.h"
 
 namespace boomerang {
 namespace {
 
-Problem CalmProblem() {
+// Argument 0: paper_calm.toml (paper model, five free parameters); 1: azuma_v_shape.toml (blade
+// elements, three free parameters).
+Problem ShippedProblem(long which) {
   Problem p;
   std::string error;
-  if (!LoadProblemFile(std::string(BOOMERANG_SOURCE_DIR) + "/problems/paper_calm.toml", {}, &p,
-                       &error)) {
+  const std::string file = which == 0 ? "paper_calm.toml" : "azuma_v_shape.toml";
+  if (!LoadProblemFile(std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + file, {}, &p, &error)) {
     throw std::runtime_error(error);
   }
   return p;
 }
 
 void BM_OptimizeCalmProblem(benchmark::State& state) {
-  const Problem problem = CalmProblem();
+  const Problem problem = ShippedProblem(0);
   OptimizerOptions options = problem.optimizer;
   options.num_threads = static_cast<int>(state.range(0));
   OptimizationSummary summary;
@@ -39,6 +46,35 @@ BENCHMARK(BM_OptimizeCalmProblem)
     ->ArgName("threads")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The blade-element sport boomerang: a whole optimization on both cores (about half a minute).
+void BM_OptimizeAzumaProblem(benchmark::State& state) {
+  const Problem problem = ShippedProblem(1);
+  OptimizationSummary summary;
+  for (auto _ : state) {
+    summary = Optimize(problem, problem.optimizer);
+    benchmark::DoNotOptimize(summary.miss_distance);
+  }
+  state.counters["global_evaluations"] = static_cast<double>(summary.global_evaluations);
+  state.counters["local_evaluations"] = static_cast<double>(summary.local_evaluations);
+  state.counters["converged"] = summary.IsSolutionUsable() ? 1.0 : 0.0;
+}
+BENCHMARK(BM_OptimizeAzumaProblem)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+// One residual-and-Jacobian evaluation at the file's [throw], as the local stage does it.
+void BM_ResidualJacobian(benchmark::State& state) {
+  const Problem problem = ShippedProblem(state.range(0));
+  const ThrowObjective objective(problem, problem.simulation);
+  const std::vector<double> free_values =
+      objective.FreeValues(ToThrowVector(problem.throw_parameters));
+  std::vector<double> residuals, jacobian;
+  for (auto _ : state) {
+    internal::EvaluateResidualJacobian(objective, free_values, &residuals, &jacobian);
+    benchmark::DoNotOptimize(jacobian.data());
+  }
+  state.counters["free_parameters"] = objective.num_free();
+}
+BENCHMARK(BM_ResidualJacobian)->Arg(0)->Arg(1)->ArgName("azuma")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace boomerang

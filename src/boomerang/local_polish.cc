@@ -1,6 +1,7 @@
 #include "boomerang/local_polish.h"
 
 #include <ceres/ceres.h>
+#include <ceres/dynamic_autodiff_cost_function.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,44 +13,50 @@ namespace boomerang {
 namespace internal {
 namespace {
 
-// The whole throw vector is the parameter block; fixed parameters are held by a SubsetManifold,
-// so they never move and the Jet size is the same (8) for every problem.
+// The free parameters are the parameter block; the fixed ones enter the flight as constants.
+// Ceres' dynamic autodiff then carries one derivative per free parameter, not one per throw
+// parameter: a Jacobian with three free parameters is one flight on Jet<double, 4> instead of
+// Jet<double, 8> (docs/performance.md). One functor serves the nominal residuals (sample < 0)
+// and each common random sample of the robust objective, a residual block of its own so that
+// Ceres evaluates the samples' flights on several threads.
 struct ThrowResidual {
-  explicit ThrowResidual(const ThrowObjective* throw_objective) : objective(throw_objective) {}
+  const ThrowObjective* objective;
+  ThrowVector<double> fixed_values;  // The whole throw; the free entries are overwritten.
+  int sample;
 
   template <typename T>
-  bool operator()(const T* const throw_values, T* residuals) const {
+  bool operator()(T const* const* parameters, T* residuals) const {
     ThrowVector<T> full;
-    for (int i = 0; i < kThrowParameterCount; ++i) full[i] = throw_values[i];
-    objective->Residuals<T>(full, residuals);
+    for (int i = 0; i < kThrowParameterCount; ++i) full[i] = T(fixed_values[i]);
+    const std::vector<ThrowParameter>& free = objective->free_parameters();
+    for (size_t k = 0; k < free.size(); ++k) full[static_cast<int>(free[k])] = parameters[0][k];
+    if (sample < 0) {
+      objective->Residuals<T>(full, residuals);
+    } else {
+      objective->RobustSampleResiduals<T>(full, sample, residuals);
+    }
     return true;  // a failed flight carries its finite penalty: LM rejects that step
   }
-
-  const ThrowObjective* objective;
 };
 
-using ThrowCost = ceres::AutoDiffCostFunction<ThrowResidual, ceres::DYNAMIC, kThrowParameterCount>;
+// Derivatives kStride at a time: 4 covers the usual problems (up to four free parameters) in
+// one pass, 8 covers every problem in one pass (two passes of 4 would fly the values twice).
+template <int kStride>
+std::unique_ptr<ceres::CostFunction> MakeCost(const ThrowResidual& residual, int num_residuals) {
+  auto cost = std::make_unique<ceres::DynamicAutoDiffCostFunction<ThrowResidual, kStride>>(
+      new ThrowResidual(residual));
+  cost->AddParameterBlock(residual.objective->num_free());
+  cost->SetNumResiduals(num_residuals);
+  return cost;
+}
 
-// One common random sample of the robust objective: a residual block of its own, so that Ceres
-// evaluates the samples' flights on several threads.
-struct RobustSampleResidual {
-  RobustSampleResidual(const ThrowObjective* throw_objective, int sample_index)
-      : objective(throw_objective), sample(sample_index) {}
-
-  template <typename T>
-  bool operator()(const T* const throw_values, T* residuals) const {
-    ThrowVector<T> full;
-    for (int i = 0; i < kThrowParameterCount; ++i) full[i] = throw_values[i];
-    objective->RobustSampleResiduals<T>(full, sample, residuals);
-    return true;
-  }
-
-  const ThrowObjective* objective;
-  int sample;
-};
-
-using RobustSampleCost =
-    ceres::AutoDiffCostFunction<RobustSampleResidual, ceres::DYNAMIC, kThrowParameterCount>;
+std::unique_ptr<ceres::CostFunction> MakeThrowCost(const ThrowObjective& objective,
+                                                   const std::vector<double>& free_values,
+                                                   int sample) {
+  const ThrowResidual residual{&objective, objective.FullThrow(free_values.data()), sample};
+  const int m = sample < 0 ? objective.num_residuals() : objective.residuals_per_sample();
+  return objective.num_free() <= 4 ? MakeCost<4>(residual, m) : MakeCost<8>(residual, m);
+}
 
 class ProgressCallback : public ceres::IterationCallback {
  public:
@@ -74,37 +81,26 @@ class ProgressCallback : public ceres::IterationCallback {
 LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vector<double>& start,
                                  int max_iterations, double max_time_s,
                                  const std::function<bool(double)>& on_iteration, int num_threads) {
-  ThrowVector<double> full = objective.FullThrow(start.data());
-  const std::vector<ThrowParameter>& free = objective.free_parameters();
-  for (size_t k = 0; k < free.size(); ++k) {
-    double& v = full[static_cast<int>(free[k])];
-    v = std::clamp(v, objective.lower_bounds()[k], objective.upper_bounds()[k]);
+  std::vector<double> free_values = start;
+  for (size_t k = 0; k < free_values.size(); ++k) {
+    free_values[k] =
+        std::clamp(free_values[k], objective.lower_bounds()[k], objective.upper_bounds()[k]);
   }
 
   ceres::Problem problem;
   if (objective.num_robust_samples() > 0) {
     for (int k = 0; k < objective.num_robust_samples(); ++k) {
-      problem.AddResidualBlock(new RobustSampleCost(new RobustSampleResidual(&objective, k),
-                                                    objective.residuals_per_sample()),
-                               nullptr, full.data());
+      problem.AddResidualBlock(MakeThrowCost(objective, free_values, k).release(), nullptr,
+                               free_values.data());
     }
   } else {
-    auto* cost = new ThrowCost(new ThrowResidual(&objective), objective.num_residuals());
-    problem.AddResidualBlock(cost, nullptr, full.data());
+    problem.AddResidualBlock(MakeThrowCost(objective, free_values, -1).release(), nullptr,
+                             free_values.data());
   }
-  std::vector<int> fixed;
-  for (int i = 0; i < kThrowParameterCount; ++i) {
-    if (std::find(free.begin(), free.end(), static_cast<ThrowParameter>(i)) == free.end()) {
-      fixed.push_back(i);
-    }
-  }
-  if (!fixed.empty()) {
-    problem.SetManifold(full.data(), new ceres::SubsetManifold(kThrowParameterCount, fixed));
-  }
-  for (size_t k = 0; k < free.size(); ++k) {
-    const int i = static_cast<int>(free[k]);
-    problem.SetParameterLowerBound(full.data(), i, objective.lower_bounds()[k]);
-    problem.SetParameterUpperBound(full.data(), i, objective.upper_bounds()[k]);
+  for (size_t k = 0; k < free_values.size(); ++k) {
+    const int i = static_cast<int>(k);
+    problem.SetParameterLowerBound(free_values.data(), i, objective.lower_bounds()[k]);
+    problem.SetParameterUpperBound(free_values.data(), i, objective.upper_bounds()[k]);
   }
 
   ceres::Solver::Options options;
@@ -129,7 +125,7 @@ LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vec
   ceres::Solve(options, &problem, &summary);
 
   LocalPolishResult result;
-  result.best = objective.FreeValues(full);
+  result.best = free_values;
   result.cost = summary.final_cost;
   result.evaluations = summary.num_residual_evaluations + summary.num_jacobian_evaluations;
   result.termination = summary.message;
@@ -143,20 +139,12 @@ void EvaluateResidualJacobian(const ThrowObjective& objective,
                               std::vector<double>* residuals, std::vector<double>* jacobian) {
   const int m = objective.num_residuals();
   const int n = objective.num_free();
-  ThrowVector<double> full = objective.FullThrow(free_values.data());
-  ThrowCost cost(new ThrowResidual(&objective), m);
-  std::vector<double> full_jacobian(static_cast<size_t>(m) * kThrowParameterCount);
+  const std::unique_ptr<ceres::CostFunction> cost = MakeThrowCost(objective, free_values, -1);
   residuals->assign(m, 0.0);
-  const double* parameters[] = {full.data()};
-  double* jacobians[] = {full_jacobian.data()};
-  cost.Evaluate(parameters, residuals->data(), jacobians);
-  jacobian->assign(static_cast<size_t>(m) * n, 0.0);
-  for (int r = 0; r < m; ++r) {
-    for (int k = 0; k < n; ++k) {
-      (*jacobian)[r * n + k] = full_jacobian[r * kThrowParameterCount +
-                                             static_cast<int>(objective.free_parameters()[k])];
-    }
-  }
+  jacobian->assign(static_cast<size_t>(m) * n, 0.0);  // row-major, as Ceres writes it
+  const double* parameters[] = {free_values.data()};
+  double* jacobians[] = {jacobian->data()};
+  cost->Evaluate(parameters, residuals->data(), jacobians);
 }
 
 }  // namespace internal
