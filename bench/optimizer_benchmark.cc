@@ -15,12 +15,9 @@
 namespace boomerang {
 namespace {
 
-// Argument 0: paper_calm.toml (paper model, five free parameters); 1: azuma_v_shape.toml (blade
-// elements, three free parameters).
-Problem ShippedProblem(long which) {
+Problem ShippedProblem(const std::string& file) {
   Problem p;
   std::string error;
-  const std::string file = which == 0 ? "paper_calm.toml" : "azuma_v_shape.toml";
   if (!LoadProblemFile(std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + file, {}, &p, &error)) {
     throw std::runtime_error(error);
   }
@@ -28,7 +25,7 @@ Problem ShippedProblem(long which) {
 }
 
 void BM_OptimizeCalmProblem(benchmark::State& state) {
-  const Problem problem = ShippedProblem(0);
+  const Problem problem = ShippedProblem("paper_calm.toml");
   OptimizerOptions options = problem.optimizer;
   options.num_threads = static_cast<int>(state.range(0));
   OptimizationSummary summary;
@@ -49,7 +46,7 @@ BENCHMARK(BM_OptimizeCalmProblem)
 
 // The blade-element sport boomerang: a whole optimization on both cores (about half a minute).
 void BM_OptimizeAzumaProblem(benchmark::State& state) {
-  const Problem problem = ShippedProblem(1);
+  const Problem problem = ShippedProblem("azuma_v_shape.toml");
   OptimizationSummary summary;
   for (auto _ : state) {
     summary = Optimize(problem, problem.optimizer);
@@ -61,9 +58,11 @@ void BM_OptimizeAzumaProblem(benchmark::State& state) {
 }
 BENCHMARK(BM_OptimizeAzumaProblem)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
-// One residual-and-Jacobian evaluation at the file's [throw], as the local stage does it.
-void BM_ResidualJacobian(benchmark::State& state) {
-  const Problem problem = ShippedProblem(state.range(0));
+// One residual-and-Jacobian evaluation at the file's [throw], as the local stage does it:
+// paper_calm.toml (the paper model, five free parameters) and azuma_v_shape.toml (blade
+// elements, three free parameters).
+void BM_ResidualJacobian(benchmark::State& state, const std::string& file) {
+  const Problem problem = ShippedProblem(file);
   const ThrowObjective objective(problem, problem.simulation);
   const std::vector<double> free_values =
       objective.FreeValues(ToThrowVector(problem.throw_parameters));
@@ -74,7 +73,10 @@ void BM_ResidualJacobian(benchmark::State& state) {
   }
   state.counters["free_parameters"] = objective.num_free();
 }
-BENCHMARK(BM_ResidualJacobian)->Arg(0)->Arg(1)->ArgName("azuma")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ResidualJacobian, paper_calm, std::string("paper_calm.toml"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ResidualJacobian, azuma_v_shape, std::string("azuma_v_shape.toml"))
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace boomerang

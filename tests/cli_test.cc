@@ -123,6 +123,11 @@ TEST(Cli, MistypedCommandsAndOptionsGetTheNearestValidOne) {
   EXPECT_EQ(command.exit_status, 2);
   EXPECT_NE(command.err.find("unknown command 'simulat'"), std::string::npos) << command.err;
   EXPECT_NE(command.err.find("did you mean 'simulate'?"), std::string::npos) << command.err;
+  const CommandResult first = RunCli("--plot x.svg simulate" + file);
+  EXPECT_EQ(first.exit_status, 2);
+  EXPECT_NE(first.err.find("unknown option '--plot' before the command"), std::string::npos)
+      << first.err;
+  EXPECT_EQ(RunCli("--version").exit_status, 0);
   const CommandResult option = RunCli("simulate" + file + " --plto x.svg");
   EXPECT_EQ(option.exit_status, 2);
   EXPECT_NE(option.err.find("unknown option '--plto'; did you mean '--plot'?"), std::string::npos)
@@ -180,6 +185,13 @@ TEST(Cli, SimulateTellsTheFlightInTheOrderItHappened) {
   EXPECT_LT(out, back);
   EXPECT_LT(back, end);
 
+  // Cut short by simulation.max_time: still flying, said as a sentence.
+  const CommandResult cut =
+      RunCli("simulate " + ProblemPath("paper_standard.toml") + " --set simulation.max_time=1");
+  ASSERT_EQ(cut.exit_status, 0) << cut.err;
+  EXPECT_NE(cut.out.find("It was still flying at the time limit of 1.00 s."), std::string::npos)
+      << cut.out;
+
   const Problem calm = testing::LoadShippedProblem("paper_calm.toml");
   const CommandResult c = RunCli("simulate " + ProblemPath("paper_calm.toml"));
   ASSERT_EQ(c.exit_status, 0) << c.err;
@@ -189,6 +201,160 @@ TEST(Cli, SimulateTellsTheFlightInTheOrderItHappened) {
       << c.out;
 }
 
+TEST(Cli, AFailedRunLeavesNoFileAndKeepsAnExistingOne) {
+  const fs::path csv = TempPath("kept.csv");
+  std::ofstream(csv) << "previous content\n";
+  // Bad input: the run stops before anything is written.
+  EXPECT_EQ(RunCli("simulate " + ProblemPath("paper_standard.toml") +
+                   " --set throw.speed=nan --csv " + csv.string())
+                .exit_status,
+            2);
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "previous content");
+  // An unwritable destination: status 2, a message naming it, nothing left behind.
+  const fs::path missing_dir = TempPath("no_such_dir") / "flight.csv";
+  const CommandResult r =
+      RunCli("simulate " + ProblemPath("paper_standard.toml") + " --csv " + missing_dir.string());
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find(missing_dir.string()), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(missing_dir.parent_path()));
+}
+
+TEST(Cli, OptimizeJsonReportsAConvergedThrowAndExitsZero) {
+  const CommandResult r = RunCli("optimize " + ProblemPath("paper_calm.toml") + " --json --quiet");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << "--quiet prints no progress: " << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key :
+       {"throw", "miss_distance", "flight", "termination", "evaluations", "wall_time_s"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* key : {"release_height", "speed", "elevation_deg", "azimuth_deg", "layover_deg",
+                          "spin_rev_per_s", "spin_phase_deg", "pitch_deg"}) {
+    EXPECT_TRUE(j["throw"].contains(key)) << key;
+  }
+  EXPECT_EQ(j["termination"]["type"], "converged");
+  EXPECT_LE(j["miss_distance"].get<double>(), 0.01);
+  EXPECT_EQ(j["flight"]["return"]["miss_distance"], j["miss_distance"]);
+  EXPECT_GT(j["evaluations"]["global"].get<long>(), 0);
+}
+
+// The answer's throw, written back into the file with --set, flies back to the hand.
+TEST(Cli, TheOptimizedThrowFliesBackWhenSimulated) {
+  const CommandResult r = RunCli("optimize " + ProblemPath("paper_calm.toml") + " --json --quiet");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const nlohmann::json t = nlohmann::json::parse(r.out)["throw"];
+  std::string sets;
+  for (const auto& [key, value] : t.items()) {
+    sets += fmt::format(" --set throw.{}={:.17g}", key, value.get<double>());
+  }
+  const CommandResult sim = RunCli("simulate " + ProblemPath("paper_calm.toml") + " --json" + sets);
+  ASSERT_EQ(sim.exit_status, 0) << sim.err;
+  // Degrees and rev/s printed to 17 digits round-trip to within an ulp of the radians, so the
+  // flight is the optimized one to within the integrator's tolerance.
+  EXPECT_LE(nlohmann::json::parse(sim.out)["return"]["miss_distance"].get<double>(), 0.01);
+}
+
+TEST(Cli, OptimizeWithoutAnAnswerExitsOneAndSaysWhy) {
+  const CommandResult r = RunCli("optimize " + ProblemPath("vacuum_no_return.toml") + " --quiet");
+  EXPECT_EQ(r.exit_status, 1) << r.err;
+  EXPECT_NE(r.out.find("no returning throw found"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Why:"), std::string::npos) << r.out;
+}
+
+TEST(Cli, OptimizeRejectsAnUnknownAlgorithmWithTheValidNames) {
+  const CommandResult r = RunCli("optimize " + ProblemPath("paper_calm.toml") +
+                                 " --set optimize.global_algorithm=GN_DIRECT_X");
+  EXPECT_EQ(r.exit_status, 2);
+  for (const char* name : {"GN_DIRECT_L", "GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "G_MLSL_LDS"}) {
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+  }
+}
+
+// The same problem and seed give byte-identical JSON across runs and thread counts; the one
+// field that measures the machine, wall_time_s, is taken out before comparing.
+TEST(Cli, JsonIsByteIdenticalAcrossRunsAndThreadCounts) {
+  const std::string base = "optimize " + ProblemPath("paper_calm.toml") +
+                           " --json --quiet --set optimize.max_evaluations=300 --seed 3"
+                           " --set optimize.global_algorithm=GN_CRS2_LM";
+  auto without_timing = [](const std::string& text) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+    j.erase("wall_time_s");
+    return j.dump(2);
+  };
+  const CommandResult a = RunCli(base);
+  const CommandResult b = RunCli(base);
+  const CommandResult c = RunCli(base + " --set optimize.num_threads=1");
+  ASSERT_LE(a.exit_status, 1) << a.err;
+  EXPECT_EQ(without_timing(a.out), without_timing(b.out));
+  EXPECT_EQ(without_timing(a.out), without_timing(c.out));
+  const std::string sim = "simulate " + ProblemPath("paper_standard.toml") + " --json";
+  EXPECT_EQ(RunCli(sim).out, RunCli(sim).out);
+}
+
+TEST(Cli, DispersionJsonIsTheSameOnOneAndTwoThreads) {
+  const std::string command = "dispersion " + ProblemPath("paper_calm_dispersion.toml") +
+                              " --json --set dispersion.samples=40 --threads ";
+  const CommandResult one = RunCli(command + "1");
+  const CommandResult two = RunCli(command + "2");
+  ASSERT_EQ(one.exit_status, 0) << one.err;
+  ASSERT_EQ(two.exit_status, 0) << two.err;
+  nlohmann::json a = nlohmann::json::parse(one.out);
+  nlohmann::json b = nlohmann::json::parse(two.out);
+  for (const char* key : {"throw", "nominal_return", "samples", "mean_return_point", "covariance",
+                          "ellipses", "catch_probability", "sensitivity"}) {
+    EXPECT_TRUE(a.contains(key)) << key;
+  }
+  EXPECT_EQ(a["samples"]["total"].get<int>(), 40);
+  EXPECT_EQ(a["ellipses"].size(), 3u);
+  EXPECT_EQ(b["threads"].get<int>(), 2);
+  for (nlohmann::json* j : {&a, &b}) {
+    j->erase("threads");
+    j->erase("wall_time_s");
+  }
+  EXPECT_EQ(a, b);
+}
+
+TEST(Cli, DispersionCsvHasOneRowPerSample) {
+  const fs::path csv = TempPath("dispersion.csv");
+  fs::remove(csv);
+  const CommandResult r = RunCli("dispersion " + ProblemPath("paper_calm_dispersion.toml") +
+                                 " --set dispersion.samples=25 --csv " + csv.string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("Caught within 2.00 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 sigma"), std::string::npos) << r.out;
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("sample,release_height_m,speed_m_per_s", 0), 0u) << line;
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 25);
+}
+
+TEST(Cli, DispersionBadSettingsExitTwoAndWriteNothing) {
+  const fs::path csv = TempPath("dispersion_bad.csv");
+  fs::remove(csv);
+  const std::string file = ProblemPath("paper_calm_dispersion.toml");
+  const CommandResult zero =
+      RunCli("dispersion " + file + " --set dispersion.samples=0 --csv " + csv.string());
+  EXPECT_EQ(zero.exit_status, 2);
+  EXPECT_NE(zero.err.find("dispersion.samples"), std::string::npos) << zero.err;
+  EXPECT_FALSE(fs::exists(csv));
+  const CommandResult negative =
+      RunCli("dispersion " + file + " --set dispersion.spin_sd_rev_per_s=-1");
+  EXPECT_EQ(negative.exit_status, 2);
+  EXPECT_NE(negative.err.find("[0, 50] (rev/s)"), std::string::npos) << negative.err;
+  EXPECT_EQ(RunCli("dispersion " + file + " --threads 0").exit_status, 2);
+  const CommandResult zxz = RunCli("dispersion " + ProblemPath("paper_standard.toml") +
+                                   " --set dispersion.pitch_sd_deg=1");
+  EXPECT_EQ(zxz.exit_status, 2);
+  EXPECT_NE(zxz.err.find("attitude_zxz"), std::string::npos) << zxz.err;
+}
+
+// A file without scatter is refused before any flight, with what to add.
 // --from-optimum without an optimum: the reason, status 1, and no scatter around a throw that
 // does not come back.
 TEST(Cli, DispersionFromAnOptimumThatDoesNotExistSaysWhyAndStops) {

@@ -213,7 +213,17 @@ TEST(Optimizer, ATimeLimitAfterTheToleranceIsReachedStillGivesTheAnswer) {
   problem.throw_parameters = exact.best_throw;
   OptimizerOptions options = problem.optimizer;
   options.global_algorithm = GlobalAlgorithm::kNone;
-  options.max_time_s = 2.0;
+  // The polish's first iteration (one Jacobian flight) must end well inside the limit, on any
+  // build: the limit is twenty such flights, timed here, and at least 2 s.
+  {
+    const ThrowObjective objective(problem, problem.simulation);
+    const std::vector<double> x = objective.FreeValues(ToThrowVector(exact.best_throw));
+    std::vector<double> residuals, jacobian;
+    const auto before = std::chrono::steady_clock::now();
+    internal::EvaluateResidualJacobian(objective, x, &residuals, &jacobian);
+    const std::chrono::duration<double> one = std::chrono::steady_clock::now() - before;
+    options.max_time_s = std::max(2.0, 20.0 * one.count());
+  }
   bool held = false;
   options.progress = [&](const OptimizationProgress& p) {
     if (p.stage == "local" && !held && p.best_miss <= options.tolerance) {
@@ -306,6 +316,20 @@ TEST(ThrowObjective, AutodiffJacobianMatchesCentralDifferencesAtAClosestApproach
   p.throw_parameters.layover = DegreesToRadians(88.0);
   p.throw_parameters.pitch = 0.0;
   p.throw_parameters.spin_phase = 0.0;
+  ExpectJacobianMatchesCentralDifferences(p, ReturnKind::kClosestApproach);
+}
+
+// Three free parameters: the local stage's Jet<double, 4> path (five take Jet<double, 8>).
+TEST(ThrowObjective, AutodiffJacobianWithFewFreeParametersMatchesCentralDifferences) {
+  Problem p = JacobianProblem();
+  p.optimization.bounds[static_cast<int>(ThrowParameter::kAzimuth)].reset();
+  p.optimization.bounds[static_cast<int>(ThrowParameter::kSpinRate)].reset();
+  p.throw_parameters.speed = 14.0;
+  p.throw_parameters.elevation = DegreesToRadians(14.0);
+  p.throw_parameters.layover = DegreesToRadians(88.0);
+  p.throw_parameters.pitch = 0.0;
+  p.throw_parameters.spin_phase = 0.0;
+  ASSERT_EQ(ThrowObjective(p, p.simulation).num_free(), 3);
   ExpectJacobianMatchesCentralDifferences(p, ReturnKind::kClosestApproach);
 }
 

@@ -1016,11 +1016,11 @@ TEST(ProblemFilePlanform, ArmMistakesNameTheArmAndTheKey) {
   // A chord as long as its arm: named at the chord's line, with both values.
   EXPECT_TRUE(ContainsAll(
       ErrorOf(head + "[[boomerang.arms]]\nlength = 0.3\nroot_chord = 0.5\n"),
-      {"a.toml:7", "boomerang.arms[1].root_chord = 0.5 m must be smaller", "length = 0.3 m"}));
+      {"a.toml:7", "boomerang.arms[1].root_chord = 0.5 m must be less than", "length = 0.3 m"}));
   EXPECT_TRUE(ContainsAll(
       ErrorOf(head + "[[boomerang.arms]]\nlength = 0.3\nroot_chord = 0.05\n" +
               "[[boomerang.arms]]\nlength = 0.2\nroot_chord = 0.05\ntip_chord = 0.25\n"),
-      {"a.toml:11", "boomerang.arms[2].tip_chord = 0.25 m must be smaller"}));
+      {"a.toml:11", "boomerang.arms[2].tip_chord = 0.25 m must be less than"}));
   EXPECT_TRUE(ContainsAll(ErrorOf("", {"boomerang.arms=[]"}), {"write the arms in the file"}));
 }
 

@@ -44,10 +44,11 @@ struct RobustOptimum {
   // On the [dispersion] samples (seed dispersion.seed, a stream apart from the K common ones).
   ProportionEstimate nominal_catch_probability;
   ProportionEstimate robust_catch_probability;
-  double nominal_rms_miss = 0.0;  // [m]
-  double robust_rms_miss = 0.0;   // [m]
-  long evaluations = 0;           // Residual plus Jacobian evaluations of the robust stage
-  std::string termination;        // Ceres' message
+  double nominal_rms_miss = 0.0;    // [m]
+  double robust_rms_miss = 0.0;     // [m]
+  long evaluations = 0;             // Residual plus Jacobian evaluations of the robust stage
+  std::string termination;          // Ceres' message
+  bool time_limit_reached = false;  // max_time_s had passed when the robust polish ended
 };
 
 struct OptimizationSummary {

@@ -47,8 +47,8 @@ class ProgressReporter {
     if (callback_) {
       // The local stage polishes several candidates at once and each reports its own miss: the
       // observer is promised the best so far over all of them.
-      auto [it, inserted] =
-          best_by_stage_.try_emplace(std::string(stage), std::numeric_limits<double>::infinity());
+      auto it = best_by_stage_.find(stage);
+      if (it == best_by_stage_.end()) it = best_by_stage_.emplace(stage, best_miss).first;
       it->second = std::min(it->second, best_miss);
       OptimizationProgress p{stage, evaluations, it->second, SecondsSince(start_)};
       if (!callback_(p)) stopped_ = true;
@@ -168,8 +168,11 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
       start_time + std::chrono::duration_cast<Clock::duration>(
                        std::chrono::duration<double>(std::min(options.max_time_s, 1e7)));
   objective.set_deadline(deadline);
+  // The two ends are judged without the deadline, like the nominal candidates: a robust throw
+  // found just before max_time_s must not lose to the start because its check came after it.
+  const ThrowObjective judge(problem, problem.simulation);
   const std::vector<double> start = objective.FreeValues(ToThrowVector(nominal.best_throw));
-  const ObjectiveEvaluation at_nominal = objective.Evaluate(start.data());
+  const ObjectiveEvaluation at_nominal = judge.Evaluate(start.data());
   long iterations = 0;
   const auto on_iteration = [&](double rms) {
     return reporter.Report("robust", ++iterations, rms);
@@ -177,8 +180,9 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   const double time_left = std::max(0.0, options.max_time_s - SecondsSince(start_time));
   const internal::LocalPolishResult polish = internal::RunLocalPolish(
       objective, start, options.max_local_iterations, time_left, on_iteration, options.num_threads);
+  const bool out_of_time = SecondsSince(start_time) >= options.max_time_s;
   std::vector<double> best = polish.best;
-  ObjectiveEvaluation at_best = objective.Evaluate(best.data());
+  ObjectiveEvaluation at_best = judge.Evaluate(best.data());
   // Levenberg-Marquardt accepts only descending steps; keep the start should rounding disagree.
   if (!(at_best.cost <= at_nominal.cost)) {
     best = start;
@@ -198,6 +202,7 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   r.robust_mean_squared_miss = at_best.mean_squared_miss;
   r.evaluations = polish.evaluations + 2;
   r.termination = polish.termination;
+  r.time_limit_reached = out_of_time;
 
   DispersionOptions dispersion_options;
   dispersion_options.num_threads = options.num_threads;
@@ -228,6 +233,7 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
     ProgressReporter reporter(options, start_time);
     if (summary.termination_type != TerminationType::kForcedStop) {
       summary.robust = RunRobustStage(problem, options, summary, start_time, reporter);
+      summary.time_limit_reached = summary.time_limit_reached || summary.robust->time_limit_reached;
     }
     summary.problem.objective.robust = true;
     summary.wall_time_s = SecondsSince(start_time);

@@ -26,6 +26,10 @@
 namespace boomerang {
 namespace {
 
+using internal::Closest;
+using internal::EditDistance;
+using internal::kMaxTypoDistance;
+
 enum class Kind {
   kNumber,    // A float or an integer (never a boolean), finite, in range.
   kInteger,   // An integer only: a count, where 2.5 would be a mistake rather than a value.
@@ -1337,10 +1341,10 @@ class Reader {
          {std::pair<std::string_view, double>{"root_chord", arm.root_chord},
           std::pair<std::string_view, double>{"tip_chord", arm.tip_chord}}) {
       if (chord < arm.length) continue;
+      // Both chords are given here: a defaulted tip_chord equals root_chord, checked first.
       const toml::node* node = table.get(name);
-      if (node == nullptr) node = table.get("root_chord");  // tip_chord defaults to root_chord
       Report(where.rank == 0 && node != nullptr ? FileLocation(node->source()) : where,
-             fmt::format("{}.{} = {} m must be smaller than the arm's length = {} m", label, name,
+             fmt::format("{}.{} = {} m must be less than the arm's length = {} m", label, name,
                          chord, arm.length));
       return std::nullopt;
     }

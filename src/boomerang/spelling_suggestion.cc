@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace boomerang {
+namespace boomerang::internal {
 
 std::size_t EditDistance(std::string_view a, std::string_view b) {
   std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
@@ -35,4 +35,4 @@ std::optional<std::string_view> Closest(std::string_view word,
   return best;
 }
 
-}  // namespace boomerang
+}  // namespace boomerang::internal

@@ -1,5 +1,6 @@
 // "Did you mean ...?": the nearest of a list of valid words to a misspelt one, for the messages
-// about unknown keys, sections, choices, commands and options.
+// about unknown keys, sections, choices, commands and options. Internal: for the problem-file
+// reader and the command line, not part of the library's interface.
 #ifndef BOOMERANG_SPELLING_SUGGESTION_H_
 #define BOOMERANG_SPELLING_SUGGESTION_H_
 
@@ -8,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace boomerang {
+namespace boomerang::internal {
 
 // Optimal string alignment distance: insertions, deletions and substitutions count one each,
 // and so does a swapped pair of neighbouring letters (a common typo, two edits otherwise).
@@ -23,6 +24,6 @@ std::optional<std::string_view> Closest(std::string_view word,
                                         const std::vector<std::string_view>& candidates,
                                         std::size_t max_distance = kMaxTypoDistance);
 
-}  // namespace boomerang
+}  // namespace boomerang::internal
 
 #endif  // BOOMERANG_SPELLING_SUGGESTION_H_

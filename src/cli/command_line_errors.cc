@@ -11,9 +11,17 @@
 
 namespace boomerang::cli {
 
+using internal::Closest;
+
 std::optional<std::string> UnknownCommandMessage(std::string_view word,
                                                  const std::vector<std::string_view>& commands) {
-  if (word.empty() || word.front() == '-') return std::nullopt;
+  if (word == "-h" || word == "--help" || word == "--version") return std::nullopt;
+  if (!word.empty() && word.front() == '-') {
+    return fmt::format(
+        "unknown option '{}' before the command; the options follow it: boomerang "
+        "{} FILE [OPTIONS]",
+        word, fmt::join(commands, "|"));
+  }
   if (std::find(commands.begin(), commands.end(), word) != commands.end()) return std::nullopt;
   std::string message =
       fmt::format("unknown command '{}'; the commands are {}", word, fmt::join(commands, ", "));
@@ -30,9 +38,16 @@ std::string UnplacedArgumentsMessage(const CLI::App& command) {
   }
   const std::vector<std::string_view> candidates(names.begin(), names.end());
   std::string message;
+  bool after_unknown_option = false;  // "--plto x.svg": x.svg is the unknown option's value
   for (const std::string& argument : command.remaining()) {
+    const bool is_option = argument.size() > 1 && argument.front() == '-';
+    if (!is_option && after_unknown_option) {
+      after_unknown_option = false;
+      continue;
+    }
+    after_unknown_option = is_option && argument.find('=') == std::string::npos;
     if (!message.empty()) message += "; ";
-    if (argument.size() > 1 && argument.front() == '-') {
+    if (is_option) {
       const std::string option = argument.substr(0, argument.find('='));
       message += fmt::format("unknown option '{}'", option);
       if (const auto nearest = Closest(option, candidates)) {

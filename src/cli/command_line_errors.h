@@ -11,8 +11,9 @@
 
 namespace boomerang::cli {
 
-// "unknown command 'simulat'; the commands are ...; did you mean 'simulate'?", or nullopt when
-// `word` is a command (or an option, which CLI11 handles).
+// "unknown command 'simulat'; the commands are ...; did you mean 'simulate'?" for the first
+// word of the command line, or a message for an option given before the command; nullopt when
+// `word` is a command, --help, -h or --version.
 std::optional<std::string> UnknownCommandMessage(std::string_view word,
                                                  const std::vector<std::string_view>& commands);
 

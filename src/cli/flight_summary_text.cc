@@ -57,12 +57,15 @@ std::string FlightSummaryText(const Problem& problem, const FlightResult& flight
           rp.miss_distance);
       break;
   }
-  // The messages of an ordinary end read as a verb phrase ("landed after 1.68 s"); the others
-  // are reasons the integration could not go on.
-  const bool ordinary_end = flight.end_reason == FlightEndReason::kLanded ||
-                            flight.end_reason == FlightEndReason::kReachedMaxTime ||
-                            flight.end_reason == FlightEndReason::kStoppedAtReturn;
-  s += (ordinary_end ? "It " : "The simulation stopped: ") + flight.message + ".\n";
+  // The messages of a physical end read as a verb phrase ("landed after 1.68 s", "still flying
+  // at the time limit of 20.00 s"); the others are reasons the integration could not go on.
+  if (!flight.IsPhysical()) {
+    s += "The simulation stopped: " + flight.message + ".\n";
+  } else if (flight.end_reason == FlightEndReason::kReachedMaxTime) {
+    s += "It was " + flight.message + ".\n";
+  } else {
+    s += "It " + flight.message + ".\n";
+  }
   if (flight.landing_point) {
     s += fmt::format("Landing point: X {:.2f} m, Y {:.2f} m.\n", (*flight.landing_point)(0),
                      (*flight.landing_point)(1));

@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
         message = command->get_name() + ": " + boomerang::cli::UnplacedArgumentsMessage(*command);
       }
     }
-    std::cerr << "boomerang " << (message.empty() ? std::string(e.what()) : message) << "\n"
+    std::cerr << "boomerang" << (message.empty() ? ": " + std::string(e.what()) : " " + message)
+              << "\n"
               << "Run with --help for usage.\n";
     return 2;
   } catch (const CLI::ParseError& e) {
