@@ -73,13 +73,14 @@ class AirfoilPolar {
   // continuous slopes. Reversed flow (cos alpha <= 0) is the flat plate.
   template <typename T>
   SectionCoefficients<T> Hess(const T& c, const T& s) const {
-    const SectionCoefficients<T> plate = FlatPlate(c, s);
+    // Not const, so that returning them moves (a Jet's derivative array) instead of copying.
+    SectionCoefficients<T> plate = FlatPlate(c, s);
     if (ScalarPart(c) <= 0.0) return plate;
     const T abs_s = ScalarPart(s) >= 0.0 ? s : T(-s);
     const double t0 = (ScalarPart(abs_s) - sin_stall_) / (sin_stall_end_ - sin_stall_);
     if (t0 >= 1.0) return plate;
     const T lift_increment = T(spec_.lift_slope) * s;
-    const SectionCoefficients<T> attached = {
+    SectionCoefficients<T> attached = {
         T(spec_.lift_at_zero) + lift_increment,
         T(spec_.drag_minimum) + T(spec_.drag_factor) * lift_increment * lift_increment, T(0)};
     if (t0 <= 0.0) return attached;

@@ -125,7 +125,7 @@ Vector3<T> ZxzFromRotation(const Matrix3<T>& r) {
 template <typename T>
 Quaternion4<T> QuaternionRate(const Quaternion4<T>& q, const Vector3<T>& omega_body) {
   const Vector3<T> e = q.template head<3>();
-  const T eta = q(3);
+  const T& eta = q(3);
   Quaternion4<T> dq;
   dq.template head<3>() = T(0.5) * (eta * omega_body - omega_body.cross(e));
   dq(3) = T(-0.5) * omega_body.dot(e);

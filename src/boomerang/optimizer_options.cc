@@ -47,6 +47,7 @@ bool Parse(const std::array<std::pair<Enum, std::string_view>, N>& table, std::s
 template <typename Enum, size_t N>
 std::vector<std::string_view> Names(const std::array<std::pair<Enum, std::string_view>, N>& t) {
   std::vector<std::string_view> names;
+  names.reserve(N);
   for (const auto& entry : t) names.push_back(entry.second);
   return names;
 }

@@ -35,7 +35,8 @@ ClipLine MitreThroughOrigin(double line, double inside) {
   return {Eigen::Vector2d::Zero(), normal};
 }
 
-ArmSpec BuiltInArm(const BoomerangShape& s, Eigen::Vector2d root, double direction, double length) {
+ArmSpec BuiltInArm(const BoomerangShape& s, const Eigen::Vector2d& root, double direction,
+                   double length) {
   ArmSpec arm;
   arm.root = root;
   arm.direction = direction;

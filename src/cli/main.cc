@@ -35,9 +35,8 @@ void AddSharedOptions(CLI::App* command, Arguments& arguments, const char* csv_h
       ->take_all();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// Parses the command line and runs the command; returns the exit status.
+int RunCommandLine(int argc, char** argv) {
   CLI::App app{"boomerang: boomerang flight simulator and launch-condition optimizer"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "boomerang 0.1.0");
@@ -120,15 +119,24 @@ int main(int argc, char** argv) {
               << "Run with --help for usage.\n";
     return 2;
   }
+  if (simulate_command->parsed()) return boomerang::cli::RunSimulate(simulate);
+  if (optimize_command->parsed()) return boomerang::cli::RunOptimize(optimize);
+  if (dispersion_command->parsed()) return boomerang::cli::RunDispersionCommand(dispersion);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
   // The commands report every expected failure themselves; anything that still escapes (such as
-  // running out of memory) ends with a message and status 2 rather than an abort.
+  // running out of memory, here or while the parser is built) ends with a message and status 2
+  // rather than an abort.
   try {
-    if (simulate_command->parsed()) return boomerang::cli::RunSimulate(simulate);
-    if (optimize_command->parsed()) return boomerang::cli::RunOptimize(optimize);
-    if (dispersion_command->parsed()) return boomerang::cli::RunDispersionCommand(dispersion);
+    return RunCommandLine(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "boomerang: error: " << e.what() << "\n";
-    return 2;
+  } catch (...) {
+    std::cerr << "boomerang: error: unknown exception\n";
   }
   return 2;
 }

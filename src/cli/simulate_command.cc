@@ -40,6 +40,7 @@ int RunSimulate(const SimulateArguments& arguments) {
     problems.push_back(std::move(reported));
   }
   std::vector<FlightResult> flights;
+  flights.reserve(problems.size());
   for (const ReportedProblem& p : problems) flights.push_back(Simulate(p.problem));
 
   if (arguments.json) {
