@@ -244,6 +244,16 @@ TEST(Optimizer, ATimeLimitAfterTheToleranceIsReachedStillGivesTheAnswer) {
   EXPECT_NE(s.FullReport().find("max_time_s"), std::string::npos) << s.FullReport();
 }
 
+// A limit too short for any stage is said in the summary, whatever the search found.
+TEST(Optimizer, ABindingTimeLimitIsReported) {
+  const Problem problem = testing::LoadShippedProblem("paper_calm.toml");
+  OptimizerOptions options = problem.optimizer;
+  options.max_time_s = 1e-3;  // less than one global-stage flight
+  const OptimizationSummary s = Optimize(problem, options);
+  EXPECT_TRUE(s.time_limit_reached) << s.FullReport();
+  EXPECT_NE(s.FullReport().find("max_time_s"), std::string::npos);
+}
+
 // The objective is finite for absurd throws too (no spin, no speed, 100 m/s, spin backwards).
 TEST(ThrowObjective, IsFiniteForAbsurdThrows) {
   Problem p = ThreeParameterProblem();

@@ -118,6 +118,7 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
   // itself is the start's answer.
   if (max_evaluations < 1 || max_time_s <= 0.0) {
     result.termination = max_evaluations < 1 ? "maxeval_reached" : "maxtime_reached";
+    result.out_of_time = max_evaluations >= 1;
     result.best = start;
     if (max_evaluations >= 1) {
       const ObjectiveEvaluation e = objective.Evaluate(start.data());
@@ -153,7 +154,9 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
   opt.set_min_objective(ObjectiveFunction, &ctx);
   double value = 0.0;
   try {
-    result.termination = ResultName(opt.optimize(start, value));
+    const nlopt::result outcome = opt.optimize(start, value);
+    result.termination = ResultName(outcome);
+    result.out_of_time = outcome == nlopt::MAXTIME_REACHED;
   } catch (const nlopt::roundoff_limited&) {
     result.termination = "roundoff_limited";
   } catch (const nlopt::forced_stop&) {

@@ -18,6 +18,7 @@ struct GlobalSearchResult {
   long evaluations = 0;
   std::string termination;  // NLopt's result, in NLopt's words ("maxeval_reached", ...).
   bool forced_stop = false;
+  bool out_of_time = false;  // max_time_s ended it (or left it no time to start)
   std::vector<std::pair<long, double>> history;  // (evaluation, best miss) at each improvement
 };
 

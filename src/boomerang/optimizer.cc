@@ -378,9 +378,8 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   for (const Candidate& c : candidates) {
     summary.time_limit_reached = summary.time_limit_reached || c.out_of_time;
   }
-  for (const auto& g : global) {
-    summary.time_limit_reached = summary.time_limit_reached || g.termination == "maxtime_reached";
-  }
+  for (const auto& g : global)
+    summary.time_limit_reached = summary.time_limit_reached || g.out_of_time;
 
   bool forced = reporter.stopped();
   for (const auto& g : global) forced = forced || g.forced_stop;

@@ -48,6 +48,10 @@ struct OptimizationProgress {
   double elapsed_s = 0.0;  // Wall time since Optimize started [s].
 };
 
+// The largest seed a problem file or --seed may give: 2^53, below which every integer is exact
+// in a double (TOML readers and JSON hand numbers over as doubles).
+inline constexpr double kLargestSeed = 9'007'199'254'740'992.0;
+
 struct OptimizerOptions {
   GlobalAlgorithm global_algorithm = GlobalAlgorithm::kDirectL;
   MlslLocalAlgorithm mlsl_local_algorithm = MlslLocalAlgorithm::kBobyqa;

@@ -23,11 +23,8 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
-  plot::PictureFormat format;
-  if ((!arguments.plot_path.empty() &&
-       !PictureFormatForOption("--plot", arguments.plot_path, &format, &error)) ||
-      !CheckOutputPath("--plot", arguments.plot_path, &error) ||
-      !CheckOutputPath("--csv", arguments.csv_path, &error)) {
+  // dispersion has no --report and no --plot-interval (it draws points, not curves).
+  if (!CheckOutputOptions(arguments.csv_path, arguments.plot_path, {}, 0.0, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "boomerang/optimizer_options.h"
 #include "cli/command_line_errors.h"
 #include "cli/dispersion_command.h"
 #include "cli/optimize_command.h"
@@ -61,7 +62,7 @@ int RunCommandLine(int argc, char** argv) {
   optimize_command
       ->add_option("--seed", optimize.seed,
                    "Seed of the stochastic global algorithms (optimize.seed)")
-      ->check(boomerang::cli::WholeNumberIn(0, 9'007'199'254'740'992));
+      ->check(boomerang::cli::WholeNumberIn(0, static_cast<long long>(boomerang::kLargestSeed)));
   optimize_command->add_flag("--quiet", optimize.quiet, "No progress on stderr");
   boomerang::cli::DispersionArguments dispersion;
   CLI::App* dispersion_command = app.add_subcommand(
@@ -88,8 +89,9 @@ int RunCommandLine(int argc, char** argv) {
 
   // CLI11 reads an unknown first word as a missing command; name it and the nearest command.
   if (argc >= 2) {
-    if (const auto message = boomerang::cli::UnknownCommandMessage(
-            argv[1], {"simulate", "optimize", "dispersion"})) {
+    std::vector<std::string_view> commands;
+    for (const CLI::App* command : app.get_subcommands({})) commands.push_back(command->get_name());
+    if (const auto message = boomerang::cli::UnknownCommandMessage(argv[1], commands)) {
       std::cerr << "boomerang: " << *message << "\nRun with --help for usage.\n";
       return 2;
     }

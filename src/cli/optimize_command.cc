@@ -23,9 +23,8 @@ int RunOptimize(const OptimizeArguments& arguments) {
   if (arguments.seed) overrides.push_back(fmt::format("optimize.seed={}", *arguments.seed));
   Problem problem;
   std::string error;
-  if (!CheckPictureOptions(arguments.plot_path, arguments.report_path, arguments.plot_interval_s,
-                           &error) ||
-      !CheckOutputPath("--csv", arguments.csv_path, &error)) {
+  if (!CheckOutputOptions(arguments.csv_path, arguments.plot_path, arguments.report_path,
+                          arguments.plot_interval_s, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }

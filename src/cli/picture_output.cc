@@ -31,9 +31,10 @@ bool IsReportPath(const std::filesystem::path& path, std::string* error) {
   return false;
 }
 
-bool CheckPictureOptions(const std::filesystem::path& plot_path,
-                         const std::filesystem::path& report_path, double plot_interval_s,
-                         std::string* error) {
+bool CheckOutputOptions(const std::filesystem::path& csv_path,
+                        const std::filesystem::path& plot_path,
+                        const std::filesystem::path& report_path, double plot_interval_s,
+                        std::string* error) {
   if (!std::isfinite(plot_interval_s) || plot_interval_s < 0.0) {
     *error = fmt::format("--plot-interval {}: must be a number of seconds >= 0", plot_interval_s);
     return false;
@@ -43,7 +44,7 @@ bool CheckPictureOptions(const std::filesystem::path& plot_path,
     return false;
   }
   if (!report_path.empty() && !IsReportPath(report_path, error)) return false;
-  return CheckOutputPath("--plot", plot_path, error) &&
+  return CheckOutputPath("--csv", csv_path, error) && CheckOutputPath("--plot", plot_path, error) &&
          CheckOutputPath("--report", report_path, error);
 }
 

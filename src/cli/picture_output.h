@@ -21,12 +21,14 @@ namespace boomerang::cli {
 bool PictureFormatForOption(std::string_view option, const std::filesystem::path& path,
                             plot::PictureFormat* format, std::string* error);
 
-// --plot PATH (.svg or .png) and --report PATH (.html) as given (empty: not asked for), and
-// --plot-interval (finite, >= 0 s); false with a message for a wrong extension or interval.
-// Checked before any work, so a typo costs nothing.
-bool CheckPictureOptions(const std::filesystem::path& plot_path,
-                         const std::filesystem::path& report_path, double plot_interval_s,
-                         std::string* error);
+// --csv PATH, --plot PATH (.svg or .png) and --report PATH (.html) as given (empty: not asked
+// for), and --plot-interval (finite, >= 0 s); false with a message for a wrong extension or
+// interval, or a path that cannot be written (CheckOutputPath). Checked before any work, so a
+// typo costs nothing.
+bool CheckOutputOptions(const std::filesystem::path& csv_path,
+                        const std::filesystem::path& plot_path,
+                        const std::filesystem::path& report_path, double plot_interval_s,
+                        std::string* error);
 
 // True when --report's PATH ends in .html or .htm; otherwise false with a message.
 bool IsReportPath(const std::filesystem::path& path, std::string* error);

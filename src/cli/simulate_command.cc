@@ -15,9 +15,8 @@ namespace boomerang::cli {
 
 int RunSimulate(const SimulateArguments& arguments) {
   std::string error;
-  if (!CheckPictureOptions(arguments.plot_path, arguments.report_path, arguments.plot_interval_s,
-                           &error) ||
-      !CheckOutputPath("--csv", arguments.csv_path, &error)) {
+  if (!CheckOutputOptions(arguments.csv_path, arguments.plot_path, arguments.report_path,
+                          arguments.plot_interval_s, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
