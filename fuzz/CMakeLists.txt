@@ -10,21 +10,10 @@ find_package(fmt 9 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 
 set(src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
-add_library(boomerang_fuzz_core STATIC
-  ${src}/boomerang/airfoil_polar.cc
-  ${src}/boomerang/averaged_load_table.cc
-  ${src}/boomerang/blade_element_aerodynamics.cc
-  ${src}/boomerang/boomerang_dynamics.cc
-  ${src}/boomerang/flight_result.cc
-  ${src}/boomerang/gauss_legendre.cc
-  ${src}/boomerang/optimizer_options.cc
-  ${src}/boomerang/planform.cc
-  ${src}/boomerang/problem.cc
-  ${src}/boomerang/problem_file.cc
-  ${src}/boomerang/simulation.cc
-  ${src}/boomerang/throw_state.cc
-  ${src}/boomerang/two_wing_geometry.cc
-)
+# The same list the library is built from (src/boomerang/sources.cmake), Ceres-free part only.
+include(${src}/boomerang/sources.cmake)
+list(TRANSFORM boomerang_simulation_sources PREPEND ${src}/boomerang/)
+add_library(boomerang_fuzz_core STATIC ${boomerang_simulation_sources})
 target_include_directories(boomerang_fuzz_core PUBLIC ${src})
 target_link_libraries(boomerang_fuzz_core PUBLIC Eigen3::Eigen fmt::fmt tomlplusplus::tomlplusplus)
 # Coverage instrumentation and sanitizers for the library; the fuzzer driver for the targets.

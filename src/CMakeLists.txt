@@ -1,31 +1,9 @@
 # The library: physics, integrators, simulation, problem files. Public headers live beside their
 # sources in boomerang/ and are included as "boomerang/<name>.h".
-add_library(boomerang
-  boomerang/airfoil_polar.cc
-  boomerang/averaged_load_table.cc
-  boomerang/blade_element_aerodynamics.cc
-  boomerang/boomerang_dynamics.cc
-  boomerang/dispersion.cc
-  boomerang/dispersion_sampler.cc
-  boomerang/dispersion_csv.cc
-  boomerang/dispersion_spec.cc
-  boomerang/flight_result.cc
-  boomerang/gauss_legendre.cc
-  boomerang/global_search.cc
-  boomerang/local_polish.cc
-  boomerang/optimization_summary.cc
-  boomerang/optimizer.cc
-  boomerang/optimizer_options.cc
-  boomerang/planform.cc
-  boomerang/problem.cc
-  boomerang/problem_file.cc
-  boomerang/simulation.cc
-  boomerang/spelling_suggestion.cc
-  boomerang/throw_objective.cc
-  boomerang/throw_state.cc
-  boomerang/trajectory_csv.cc
-  boomerang/two_wing_geometry.cc
-)
+include(boomerang/sources.cmake)
+list(TRANSFORM boomerang_simulation_sources PREPEND boomerang/)
+list(TRANSFORM boomerang_search_sources PREPEND boomerang/)
+add_library(boomerang ${boomerang_simulation_sources} ${boomerang_search_sources})
 add_library(boomerang::boomerang ALIAS boomerang)
 target_include_directories(boomerang PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
