@@ -17,13 +17,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path FreshDirectory(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("atomic_file_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// An empty directory of the test's own (the process id keeps parallel runs apart), removed at
+// the end of the test so that repeated runs leave nothing behind.
+class FreshDirectory {
+ public:
+  explicit FreshDirectory(const std::string& name)
+      : path_(fs::path(::testing::TempDir()) /
+              ("atomic_file_test_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  FreshDirectory(const FreshDirectory&) = delete;
+  FreshDirectory& operator=(const FreshDirectory&) = delete;
+  ~FreshDirectory() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
 
 std::string Contents(const fs::path& path) {
   std::ifstream in(path);
@@ -42,7 +56,8 @@ int FilesIn(const fs::path& dir) {
 }
 
 TEST(AtomicFile, WritesTheWholeContent) {
-  const fs::path dir = FreshDirectory("whole");
+  const FreshDirectory fresh("whole");
+  const fs::path& dir = fresh.path();
   std::string error;
   ASSERT_TRUE(WriteFileAtomically(
       dir / "a.csv", [](std::ostream& o) { o << "x,y\n1,2\n"; }, &error))
@@ -52,7 +67,8 @@ TEST(AtomicFile, WritesTheWholeContent) {
 }
 
 TEST(AtomicFile, AWriterThatFailsMidwayLeavesTheOldFileAndNoTemporary) {
-  const fs::path dir = FreshDirectory("fails");
+  const FreshDirectory fresh("fails");
+  const fs::path& dir = fresh.path();
   std::ofstream(dir / "a.csv") << "old\n";
   std::string error;
   EXPECT_FALSE(WriteFileAtomically(
@@ -69,7 +85,8 @@ TEST(AtomicFile, AWriterThatFailsMidwayLeavesTheOldFileAndNoTemporary) {
 
 // The process is killed (SIGTERM) half way through writing: in a child, so the test survives.
 TEST(AtomicFile, AKillDuringTheWriteLeavesTheOldFileAndNoTemporary) {
-  const fs::path dir = FreshDirectory("killed");
+  const FreshDirectory fresh("killed");
+  const fs::path& dir = fresh.path();
   std::ofstream(dir / "a.csv") << "old\n";
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
