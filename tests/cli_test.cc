@@ -294,6 +294,29 @@ TEST(Cli, JsonIsByteIdenticalAcrossRunsAndThreadCounts) {
   EXPECT_EQ(RunCli(sim).out, RunCli(sim).out);
 }
 
+// The robust comparison's documented JSON (docs/dispersion.md), with the catch measure's extra
+// fields; small settings, since only the report's form is under test here.
+TEST(Cli, RobustJsonHasTheDocumentedFields) {
+  const CommandResult r =
+      RunCli("optimize " + ProblemPath("paper_calm_dispersion.toml") +
+             " --json --quiet --set objective.robust=true"
+             " --set objective.robust_measure=catch_probability --set objective.robust_samples=2"
+             " --set optimize.max_local_iterations=3 --set dispersion.samples=50");
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const nlohmann::json robust = nlohmann::json::parse(r.out).at("robust");
+  EXPECT_EQ(robust.at("measure"), "catch_probability");
+  EXPECT_EQ(robust.at("common_samples"), 2);
+  for (const char* key : {"throw", "miss_distance", "mean_squared_miss", "catch_probability",
+                          "smoothed_catch_probability", "rms_miss", "evaluations", "termination"}) {
+    EXPECT_TRUE(robust.contains(key)) << key;
+  }
+  for (const char* key : {"mean_squared_miss", "smoothed_catch_probability", "rms_miss"}) {
+    EXPECT_TRUE(robust[key].contains("nominal") && robust[key].contains("robust")) << key;
+  }
+  EXPECT_GE(robust["smoothed_catch_probability"]["robust"].get<double>(),
+            robust["smoothed_catch_probability"]["nominal"].get<double>());
+}
+
 TEST(Cli, DispersionJsonIsTheSameOnOneAndTwoThreads) {
   const std::string command = "dispersion " + ProblemPath("paper_calm_dispersion.toml") +
                               " --json --set dispersion.samples=40 --threads ";

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "boomerang/dispersion_sampler.h"
+#include "boomerang/local_polish.h"
 #include "boomerang/optimizer.h"
 #include "boomerang/simulation.h"
 #include "boomerang/throw_objective.h"
@@ -314,6 +316,115 @@ TEST(RobustObjective, RobustThrowIsCaughtAtLeastAsOftenAsTheNominalThrow) {
       std::sqrt((only_robust + only_nominal) / n - difference * difference) / std::sqrt(n);
   EXPECT_GE(difference, -3.0 * se)
       << "nominal " << a.catch_probability.estimate << ", robust " << b.catch_probability.estimate;
+}
+
+// paper_calm's returning throw (rounded) with a practised thrower's scatter, under which it is
+// caught about 40 % of the time: samples on both sides of the catch circle.
+Problem ReturningThrowWithScatter(int robust_samples) {
+  Problem p = testing::LoadShippedProblem("paper_calm_dispersion.toml");
+  p.objective.robust = true;
+  p.objective.robust_samples = robust_samples;
+  p.objective.robust_measure = RobustMeasure::kCatchProbability;
+  return p;
+}
+
+// The catch measure's residual for sample k is R sqrt(2 (1 - s_k) / K), s_k the logistic of
+// (R^2 - |miss_k|^2) / (2 R w), w = R / 5, so that the cost is R^2 times the fraction not caught
+// (smoothed); its misses are those of the squared-miss objective on the same common samples.
+TEST(RobustObjective, CatchMeasureIsTheSmoothedFractionCaught) {
+  constexpr int kSamples = 5;
+  const Problem catch_problem = ReturningThrowWithScatter(kSamples);
+  Problem squared_miss_problem = catch_problem;
+  squared_miss_problem.objective.robust_measure = RobustMeasure::kMeanSquaredMiss;
+  const ThrowObjective catch_objective(catch_problem, catch_problem.simulation);
+  const ThrowObjective squared_miss(squared_miss_problem, catch_problem.simulation);
+  ASSERT_TRUE(catch_objective.catch_measure());
+  EXPECT_EQ(catch_objective.residuals_per_sample(), squared_miss.residuals_per_sample() - 2);
+  EXPECT_EQ(catch_objective.num_residuals(), kSamples * catch_objective.residuals_per_sample());
+  const std::vector<double> x =
+      catch_objective.FreeValues(ToThrowVector(catch_problem.throw_parameters));
+  const ObjectiveEvaluation e = catch_objective.Evaluate(x.data());
+  const ObjectiveEvaluation reference = squared_miss.Evaluate(x.data());
+  EXPECT_NEAR(e.mean_squared_miss, reference.mean_squared_miss,
+              1e-12 * reference.mean_squared_miss);
+
+  const double R = catch_problem.dispersion.catch_radius;
+  const double w = R / 5.0;
+  const int per_sample = catch_objective.residuals_per_sample();
+  double fraction = 0.0;
+  int near_the_circle = 0;
+  for (int k = 0; k < kSamples; ++k) {
+    const double* block = reference.residuals.data() + k * squared_miss.residuals_per_sample();
+    // The squared-miss block is the miss vector over sqrt(K).
+    const double miss_squared =
+        kSamples * (block[0] * block[0] + block[1] * block[1] + block[2] * block[2]);
+    const double s = 1.0 / (1.0 + std::exp(-(R * R - miss_squared) / (2.0 * R * w)));
+    fraction += s / kSamples;
+    EXPECT_NEAR(e.residuals[k * per_sample], R * std::sqrt(2.0 * (1.0 - s) / kSamples), 1e-12 * R)
+        << "sample " << k;
+    if (s > 0.05 && s < 0.95) ++near_the_circle;
+  }
+  ASSERT_GT(near_the_circle, 0) << "no sample near the circle: the smoothing would go untested";
+  EXPECT_NEAR(e.smoothed_catch_probability, fraction, 1e-12);
+  // Every constraint holds at paper_calm's answer, so the cost is the catch term alone.
+  EXPECT_NEAR(e.cost, R * R * (1.0 - fraction), 1e-12 * R * R);
+}
+
+// The catch measure's derivatives (through the logistic and the root) against central
+// differences, with the bound of the nominal Jacobian test (optimizer_test.cc): flights at
+// tolerance 1e-12 carry noise below 2e-10 / h, truncation h^2 |f'''| / 6, h = 1e-4.
+TEST(RobustObjective, CatchMeasureJacobianMatchesCentralDifferences) {
+  Problem p = ReturningThrowWithScatter(3);
+  p.simulation.tolerance = 1e-12;
+  const ThrowObjective objective(p, p.simulation);
+  const std::vector<double> x = objective.FreeValues(ToThrowVector(p.throw_parameters));
+  std::vector<double> residuals, jacobian;
+  internal::EvaluateResidualJacobian(objective, x, &residuals, &jacobian);
+  const int m = objective.num_residuals(), n = objective.num_free();
+  const double h = 1e-4;
+  double largest = 0.0;
+  for (int k = 0; k < n; ++k) {
+    std::vector<double> plus = x, minus = x;
+    plus[k] += h;
+    minus[k] -= h;
+    const ObjectiveEvaluation ep = objective.Evaluate(plus.data());
+    const ObjectiveEvaluation em = objective.Evaluate(minus.data());
+    for (int i = 0; i < m; ++i) {
+      const double numeric = (ep.residuals[i] - em.residuals[i]) / (2 * h);
+      const double exact = jacobian[i * n + k];
+      largest = std::max(largest, std::abs(exact));
+      EXPECT_NEAR(exact, numeric, 1e-5 * (1.0 + std::abs(numeric)))
+          << "residual " << i << " parameter " << ThrowParameterKey(objective.free_parameters()[k]);
+    }
+  }
+  EXPECT_GT(largest, 1e-3) << "the catch residuals should depend on the throw";
+}
+
+// The catch stage starts from the squared-miss answer and keeps the nominal throw if that scores
+// better, so the robust throw's smoothed fraction caught on the fit samples is at least the
+// nominal throw's; the reported fractions are the catch objective's own evaluations.
+TEST(RobustObjective, CatchMeasureThrowScoresAtLeastTheNominalThrow) {
+  Problem problem = ScatteredCalmProblem(4);
+  problem.objective.robust_measure = RobustMeasure::kCatchProbability;
+  OptimizerOptions options = problem.optimizer;
+  options.max_local_iterations = 4;
+  options.record_trajectory = false;
+  const OptimizationSummary summary = Optimize(problem, options);
+  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.message;
+  ASSERT_TRUE(summary.robust.has_value());
+  const RobustOptimum& r = *summary.robust;
+  EXPECT_EQ(r.measure, RobustMeasure::kCatchProbability);
+  EXPECT_GE(r.robust_smoothed_catch_probability, r.nominal_smoothed_catch_probability);
+
+  const ThrowObjective judge(problem, problem.simulation);
+  const std::vector<double> nominal = judge.FreeValues(ToThrowVector(summary.best_throw));
+  const std::vector<double> robust = judge.FreeValues(ToThrowVector(r.robust_throw));
+  EXPECT_NEAR(judge.Evaluate(nominal.data()).smoothed_catch_probability,
+              r.nominal_smoothed_catch_probability, 1e-12);
+  const ObjectiveEvaluation at_robust = judge.Evaluate(robust.data());
+  EXPECT_NEAR(at_robust.smoothed_catch_probability, r.robust_smoothed_catch_probability, 1e-12);
+  EXPECT_NEAR(at_robust.mean_squared_miss, r.robust_mean_squared_miss,
+              1e-12 * r.robust_mean_squared_miss);
 }
 
 TEST(RobustObjective, NeedsScatter) {

@@ -115,6 +115,21 @@ TEST(PlotCli, OptimizeWritesAPngAndAReadableSelfContainedReport) {
   EXPECT_EQ(rest.find("http"), std::string::npos);
 }
 
+// With objective.robust the page carries the nominal-against-robust comparison the command
+// prints (small settings: only the page's content is under test).
+TEST(PlotCli, RobustReportHasTheComparisonInWords) {
+  BOOMERANG_SKIP_WITHOUT_GNUPLOT();
+  const fs::path html = FreshDirectory("robust") / "robust.html";
+  const CommandResult r =
+      RunCli("optimize " + ProblemPath("paper_calm_dispersion.toml") +
+             " --quiet --set objective.robust=true --set objective.robust_samples=2"
+             " --set optimize.max_local_iterations=3 --set dispersion.samples=50 --report " +
+             html.string());
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  ASSERT_NE(r.out.find("Robust throw"), std::string::npos) << r.out;
+  EXPECT_NE(FileBytes(html.string()).find(cli::HtmlEscaped(r.out)), std::string::npos);
+}
+
 TEST(PlotCli, SimulateReportHasEveryFlightsWordsAndNumbers) {
   BOOMERANG_SKIP_WITHOUT_GNUPLOT();
   const fs::path html = FreshDirectory("report") / "figure9.html";

@@ -818,6 +818,7 @@ TEST(ProblemFile, DispersionKeysAreReadAndConverted) {
 [objective]
 robust = true
 robust_samples = 24
+robust_measure = "catch_probability"
 
 [dispersion]
 release_height_sd_m = 0.05
@@ -853,6 +854,7 @@ catch_radius_m = 1.5
   EXPECT_EQ(d.catch_radius, 1.5);
   EXPECT_TRUE(parsed.problem.objective.robust);
   EXPECT_EQ(parsed.problem.objective.robust_samples, 24);
+  EXPECT_EQ(parsed.problem.objective.robust_measure, RobustMeasure::kCatchProbability);
 }
 
 TEST(ProblemFile, DispersionDefaultsAreTheLibrarys) {
@@ -866,6 +868,7 @@ TEST(ProblemFile, DispersionDefaultsAreTheLibrarys) {
   EXPECT_EQ(d.catch_radius, defaults.catch_radius);
   EXPECT_EQ(parsed.problem.objective.robust, Objective{}.robust);
   EXPECT_EQ(parsed.problem.objective.robust_samples, Objective{}.robust_samples);
+  EXPECT_EQ(parsed.problem.objective.robust_measure, RobustMeasure::kMeanSquaredMiss);
 }
 
 TEST(ProblemFile, NegativeStandardDeviationIsRefused) {
@@ -902,6 +905,12 @@ TEST(ProblemFile, RobustMustBeABoolean) {
   const Parsed parsed = Parse("", {"objective.robust=true"});
   ASSERT_TRUE(parsed.ok) << parsed.error;
   EXPECT_TRUE(parsed.problem.objective.robust);
+}
+
+TEST(ProblemFile, RobustMeasureIsOneOfTwoNames) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[objective]\nrobust_measure = \"catch\"\n"),
+                          {"problems/a.toml:2", "objective.robust_measure", "mean_squared_miss",
+                           "catch_probability"}));
 }
 
 TEST(ProblemFile, LayoverScatterConflictsWithTheZxzAttitude) {

@@ -31,9 +31,11 @@ struct MissHistoryEntry {
 };
 
 // The robust stage (objective.robust): the nominal answer polished on the expected squared miss
-// over the common random samples, and both throws judged on the same, larger sample set of the
-// [dispersion] section.
+// over the common random samples (then, with robust_measure = catch_probability, on the smoothed
+// fraction caught), and both throws judged on the same, larger sample set of the [dispersion]
+// section.
 struct RobustOptimum {
+  RobustMeasure measure = RobustMeasure::kMeanSquaredMiss;
   ThrowParameters robust_throw;  // SI units and radians
   FlightResult flight;           // robust_throw flown exactly (problem's [simulation] settings)
   double miss_distance = 0.0;    // that flight's miss [m]
@@ -41,6 +43,10 @@ struct RobustOptimum {
   // Mean squared miss over the K common samples [m^2]: the robust stage's objective.
   double nominal_mean_squared_miss = 0.0;
   double robust_mean_squared_miss = 0.0;
+  // robust_measure = catch_probability: the smoothed fraction caught on the K common samples (the
+  // catch stage's objective, throw_objective.h); 0 otherwise.
+  double nominal_smoothed_catch_probability = 0.0;
+  double robust_smoothed_catch_probability = 0.0;
   // On the [dispersion] samples (seed dispersion.seed, a stream apart from the K common ones).
   ProportionEstimate nominal_catch_probability;
   ProportionEstimate robust_catch_probability;

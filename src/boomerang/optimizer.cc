@@ -156,53 +156,98 @@ bool IsValidForOptimization(const Problem& problem, std::string* error) {
 
 namespace {
 
-// The robust stage: Levenberg-Marquardt on the expected squared miss over the common random
-// samples, from the nominal answer. It starts in the nominal return's basin on purpose: the
-// forgiving throw of interest is the one near a throw that comes back, and a global search on
-// the K-times dearer objective would cost K times the nominal search.
-RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& options,
-                             const OptimizationSummary& nominal, Clock::time_point start_time,
-                             ProgressReporter& reporter) {
+// One robust polish: Levenberg-Marquardt on `problem`'s robust objective from `start`, reported
+// as `stage`. Both ends are judged without the deadline, like the nominal candidates: a throw
+// found just before max_time_s must not lose to the start because its check came after it.
+struct RobustPolish {
+  std::vector<double> best;
+  ObjectiveEvaluation at_best;
+  long evaluations = 0;
+  std::string termination;
+  bool out_of_time = false;
+};
+
+RobustPolish PolishRobustly(const Problem& problem, const std::vector<double>& start,
+                            const OptimizerOptions& options, Clock::time_point start_time,
+                            ProgressReporter& reporter, std::string_view stage) {
   ThrowObjective objective(problem, problem.simulation);
-  const Clock::time_point deadline =
-      start_time + std::chrono::duration_cast<Clock::duration>(
-                       std::chrono::duration<double>(std::min(options.max_time_s, 1e7)));
-  objective.set_deadline(deadline);
-  // The two ends are judged without the deadline, like the nominal candidates: a robust throw
-  // found just before max_time_s must not lose to the start because its check came after it.
+  objective.set_deadline(start_time +
+                         std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(std::min(options.max_time_s, 1e7))));
   const ThrowObjective judge(problem, problem.simulation);
-  const std::vector<double> start = objective.FreeValues(ToThrowVector(nominal.best_throw));
-  const ObjectiveEvaluation at_nominal = judge.Evaluate(start.data());
+  const ObjectiveEvaluation at_start = judge.Evaluate(start.data());
   long iterations = 0;
-  const auto on_iteration = [&](double rms) {
-    return reporter.Report("robust", ++iterations, rms);
-  };
+  const auto on_iteration = [&](double rms) { return reporter.Report(stage, ++iterations, rms); };
   const double time_left = std::max(0.0, options.max_time_s - SecondsSince(start_time));
   const internal::LocalPolishResult polish = internal::RunLocalPolish(
       objective, start, options.max_local_iterations, time_left, on_iteration, options.num_threads);
-  const bool out_of_time = SecondsSince(start_time) >= options.max_time_s;
-  std::vector<double> best = polish.best;
-  ObjectiveEvaluation at_best = judge.Evaluate(best.data());
+  RobustPolish result;
+  result.out_of_time = SecondsSince(start_time) >= options.max_time_s;
+  result.best = polish.best;
+  result.at_best = judge.Evaluate(result.best.data());
+  result.evaluations = polish.evaluations + 2;
+  result.termination = polish.termination;
   // Levenberg-Marquardt accepts only descending steps; keep the start should rounding disagree.
-  if (!(at_best.cost <= at_nominal.cost)) {
-    best = start;
-    at_best = at_nominal;
+  if (!(result.at_best.cost <= at_start.cost)) {
+    result.best = start;
+    result.at_best = at_start;
   }
+  return result;
+}
 
+// The robust stage, from the nominal answer: Levenberg-Marquardt on the expected squared miss
+// over the common random samples, then, with robust_measure = catch_probability, on the smoothed
+// fraction caught from there (its gradient vanishes for samples far outside the catch circle, so
+// it needs a start that already brings most of them near: the squared-miss answer). It starts in
+// the nominal return's basin on purpose: the forgiving throw of interest is the one near a throw
+// that comes back, and a global search on the K-times dearer objective would cost K times the
+// nominal search.
+RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& options,
+                             const OptimizationSummary& nominal, Clock::time_point start_time,
+                             ProgressReporter& reporter) {
+  Problem squared_miss_problem = problem;
+  squared_miss_problem.objective.robust_measure = RobustMeasure::kMeanSquaredMiss;
+  const ThrowObjective squared_miss_judge(squared_miss_problem, problem.simulation);
+  const std::vector<double> start =
+      squared_miss_judge.FreeValues(ToThrowVector(nominal.best_throw));
+  RobustPolish polish =
+      PolishRobustly(squared_miss_problem, start, options, start_time, reporter, "robust");
   RobustOptimum r;
+  r.measure = problem.objective.robust_measure;
+  if (r.measure == RobustMeasure::kCatchProbability && !reporter.stopped()) {
+    const RobustPolish catch_polish =
+        PolishRobustly(problem, polish.best, options, start_time, reporter, "catch");
+    const ThrowObjective catch_judge(problem, problem.simulation);
+    const ObjectiveEvaluation at_nominal = catch_judge.Evaluate(start.data());
+    r.nominal_smoothed_catch_probability = at_nominal.smoothed_catch_probability;
+    polish.evaluations += catch_polish.evaluations + 1;
+    polish.termination = catch_polish.termination;
+    polish.out_of_time = catch_polish.out_of_time;
+    polish.best = catch_polish.best;
+    polish.at_best = catch_polish.at_best;
+    // The nominal throw may score better on the smoothed catch than the squared-miss answer the
+    // polish started from; the robust throw is never worse than it on the stage's own measure.
+    if (!(catch_polish.at_best.cost <= at_nominal.cost)) {
+      polish.best = start;
+      polish.at_best = at_nominal;
+    }
+    r.robust_smoothed_catch_probability = polish.at_best.smoothed_catch_probability;
+  }
+  const std::vector<double>& best = polish.best;
+
   Problem robust_problem = nominal.problem;
-  SetFromThrowVector(objective.FullThrow(best.data()), &robust_problem.throw_parameters);
+  SetFromThrowVector(squared_miss_judge.FullThrow(best.data()), &robust_problem.throw_parameters);
   r.robust_throw = robust_problem.throw_parameters;
   FlightRunOptions run;
   run.record_samples = options.record_trajectory;
   r.flight = Simulate(robust_problem, run);
   r.miss_distance = r.flight.return_point.miss_distance;
-  r.common_samples = objective.num_robust_samples();
-  r.nominal_mean_squared_miss = at_nominal.mean_squared_miss;
-  r.robust_mean_squared_miss = at_best.mean_squared_miss;
-  r.evaluations = polish.evaluations + 2;
+  r.common_samples = squared_miss_judge.num_robust_samples();
+  r.nominal_mean_squared_miss = squared_miss_judge.Evaluate(start.data()).mean_squared_miss;
+  r.robust_mean_squared_miss = polish.at_best.mean_squared_miss;
+  r.evaluations = polish.evaluations;
   r.termination = polish.termination;
-  r.time_limit_reached = out_of_time;
+  r.time_limit_reached = polish.out_of_time;
 
   DispersionOptions dispersion_options;
   dispersion_options.num_threads = options.num_threads;

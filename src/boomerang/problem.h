@@ -203,17 +203,24 @@ struct SimulationOptions {
   long max_steps = 2'000'000;     // Work budget: a run that needs more ends with a reason.
 };
 
+// What the robust stage optimises over the common random samples (docs/dispersion.md).
+enum class RobustMeasure {
+  kMeanSquaredMiss,   // minimise the mean of |miss|^2
+  kCatchProbability,  // maximise the fraction caught within dispersion.catch_radius, smoothed
+};
+
 struct Objective {
   // Where the thrower wants to catch it [m]; by default the release point (0, 0, h0).
   std::optional<Eigen::Vector3d> catch_point;
   // Weight [s] of the ground speed at the return point in the optimizer's residuals: > 0 asks for
   // a gentle return, traded against the miss at (weight x speed) metres per metre of miss.
   double catch_speed_weight = 0.0;
-  // Robust optimization (docs/dispersion.md): minimise the expected squared miss over
-  // robust_samples common random samples of the problem's [dispersion] scatter instead of the
-  // miss of the exact throw.
+  // Robust optimization (docs/dispersion.md): optimise the throw for robust_samples common random
+  // samples of the problem's [dispersion] scatter instead of for the exact throw, by
+  // robust_measure.
   bool robust = false;
   int robust_samples = 16;
+  RobustMeasure robust_measure = RobustMeasure::kMeanSquaredMiss;
 };
 
 // The catch point for a throw released at release_height: the objective's, or by default the

@@ -398,6 +398,13 @@ std::vector<KeySpec> MakeSchema() {
       // stage): keep it moderate.
       Integer("objective", "robust_samples", Closed(1, 256), 16,
               [](P& p, const V& v) { p.objective.robust_samples = static_cast<int>(v.integer); }),
+      Choice("objective", "robust_measure", {"mean_squared_miss", "catch_probability"},
+             "mean_squared_miss",
+             [](P& p, const V& v) {
+               p.objective.robust_measure = v.text == "catch_probability"
+                                                ? RobustMeasure::kCatchProbability
+                                                : RobustMeasure::kMeanSquaredMiss;
+             }),
 
       // [optimize]: constraints (into Problem::optimization) and solver settings (into
       // Problem::optimizer, the OptimizerOptions the CLI passes to Optimize).

@@ -62,11 +62,16 @@ ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& 
     upper_.push_back(b->upper);
   }
   const OptimizationSpec& spec = problem.optimization;
-  residuals_per_sample_ = 3 + (problem.objective.catch_speed_weight > 0.0 ? 1 : 0) + 1 +
-                          (spec.max_height ? 1 : 0) + (spec.min_flight_time ? 1 : 0) +
-                          (spec.max_catch_speed ? 1 : 0);
+  nominal_residuals_per_sample_ = 3 + (problem.objective.catch_speed_weight > 0.0 ? 1 : 0) + 1 +
+                                  (spec.max_height ? 1 : 0) + (spec.min_flight_time ? 1 : 0) +
+                                  (spec.max_catch_speed ? 1 : 0);
+  residuals_per_sample_ = nominal_residuals_per_sample_;
   num_residuals_ = residuals_per_sample_;
   if (problem.objective.robust) {
+    catch_radius_ = problem.dispersion.catch_radius;
+    if (problem.objective.robust_measure == RobustMeasure::kCatchProbability) {
+      residuals_per_sample_ = nominal_residuals_per_sample_ - 2;
+    }
     const std::uint64_t seed = RobustSampleSeed(problem.dispersion.seed);
     for (int k = 0; k < problem.objective.robust_samples; ++k) {
       const ScatterDraw draw = DrawScatter(problem.dispersion, seed, k);
@@ -94,18 +99,35 @@ ObjectiveEvaluation ThrowObjective::Evaluate(const double* free_values) const {
   ObjectiveEvaluation e;
   e.residuals.assign(num_residuals_, 0.0);
   FlightResult r;
-  const bool ok = Residuals<double>(FullThrow(free_values), e.residuals.data(), &r);
+  const ThrowVector<double> full_throw = FullThrow(free_values);
+  bool ok = true;
+  if (sample_errors_.empty()) {
+    ok = SampleResiduals<double>(
+        full_throw, dynamics_,
+        CatchPointFor<double>(problem_.objective,
+                              full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]),
+        e.residuals.data(), &r);
+    e.mean_squared_miss = e.residuals[0] * e.residuals[0] + e.residuals[1] * e.residuals[1] +
+                          e.residuals[2] * e.residuals[2];
+  } else {
+    // Sample by sample, for the misses themselves (the catch measure's residuals hide them).
+    const int K = num_robust_samples();
+    double caught = 0.0;
+    for (int k = 0; k < K; ++k) {
+      Vector3<double> miss;
+      double* block = e.residuals.data() + static_cast<std::size_t>(k) * residuals_per_sample_;
+      ok = RobustSampleResiduals<double>(full_throw, k, block, k == 0 ? &r : nullptr, &miss) && ok;
+      e.mean_squared_miss += miss.squaredNorm() / K;
+      // block[0]^2 = 2 R^2 (1 - s) / K.
+      if (catch_measure())
+        caught += 1.0 / K - block[0] * block[0] / (2.0 * catch_radius_ * catch_radius_);
+    }
+    e.smoothed_catch_probability = caught;
+  }
   e.failed = !ok;
   double sum = 0.0;
   for (double residual : e.residuals) sum += residual * residual;
   e.cost = 0.5 * sum;
-  // The miss residuals of each sample block; in robust mode they carry 1/sqrt(K), so the sum is
-  // the mean over the samples.
-  for (int b = 0; b < num_residuals_; b += residuals_per_sample_) {
-    e.mean_squared_miss += e.residuals[b] * e.residuals[b] +
-                           e.residuals[b + 1] * e.residuals[b + 1] +
-                           e.residuals[b + 2] * e.residuals[b + 2];
-  }
   e.miss_distance = std::sqrt(e.mean_squared_miss);
   e.end_reason = r.end_reason;
   e.return_kind = r.return_point.kind;

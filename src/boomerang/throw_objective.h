@@ -11,7 +11,11 @@
 //           (scaled by 10 m/s), the catch speed above max_catch_speed (scaled by 1 s).
 // Robust mode (objective.robust, docs/dispersion.md): this block once for each of K common random
 // samples of the [dispersion] scatter (a fixed set, seeded), scaled by 1/sqrt(K), so that the
-// cost is the sample mean of the nominal cost and stays smooth and deterministic.
+// cost is the sample mean of the nominal cost and stays smooth and deterministic. With
+// robust_measure = catch_probability the three miss components of each block become one
+// residual R sqrt(2 (1 - s)), where R is the catch radius and s = logistic((R^2 - |miss|^2) /
+// (2 R w)) is the indicator of |miss| < R smoothed over w = kCatchSmoothingFraction R; the cost
+// is then R^2 (1 - the smoothed fraction caught), smooth in the miss everywhere (no norm).
 // A flight that cannot be integrated (non-finite state, collapsed step, step budget) gets the
 // finite penalty kFailurePenalty in each miss component, so every evaluation is finite.
 #ifndef BOOMERANG_THROW_OBJECTIVE_H_
@@ -32,6 +36,11 @@ namespace boomerang {
 inline constexpr double kFailurePenalty = 1e3;            // [m] per miss component
 inline constexpr double kFlightTimeResidualScale = 10.0;  // [m/s]
 inline constexpr double kCatchSpeedResidualScale = 1.0;   // [s]
+// The width of the smoothed catch indicator as a fraction of the catch radius: a fifth makes
+// the indicator go from 0.9 to 0.1 as the miss goes from 0.56 R to 1.44 R, and gives a perfect
+// catch 0.92. Narrower is closer to the step but leaves a sample far from the circle without a
+// gradient; wider blurs "caught" into "close".
+inline constexpr double kCatchSmoothingFraction = 0.2;
 
 // One evaluation in double, with what a person needs to know about it.
 struct ObjectiveEvaluation {
@@ -39,6 +48,9 @@ struct ObjectiveEvaluation {
   double cost = 0.0;               // 1/2 sum of squared residuals (Ceres' convention)
   double miss_distance = 0.0;      // |P(t*) - C| [m]; robust: sqrt(mean_squared_miss)
   double mean_squared_miss = 0.0;  // |P(t*) - C|^2 [m^2]; robust: its mean over the samples
+  // Robust mode with robust_measure = catch_probability: the mean over the samples of the smoothed
+  // catch indicator s (see the top of this file); 0 otherwise.
+  double smoothed_catch_probability = 0.0;
   // The flight's figures (robust: those of sample 0).
   FlightEndReason end_reason = FlightEndReason::kReachedMaxTime;
   ReturnKind return_kind = ReturnKind::kEndedFirst;
@@ -93,16 +105,40 @@ class ThrowObjective {
 
   // Robust mode: the residuals_per_sample() residuals of common sample k alone (already scaled
   // by 1/sqrt(K)), so that the local stage can evaluate the samples in parallel.
+  // `miss` (may be null) receives the sample's miss vector P(t*) - C (the failure penalty if the
+  // flight failed), unscaled.
   template <typename T>
   bool RobustSampleResiduals(const ThrowVector<T>& full_throw, int k, T* residuals,
-                             FlightResult* flight = nullptr) const {
+                             FlightResult* flight = nullptr, Vector3<T>* miss = nullptr) const {
     const Vector3<T> catch_point = CatchPointFor<T>(
         problem_.objective, full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
     const double scale = 1.0 / std::sqrt(static_cast<double>(sample_errors_.size()));
     ThrowVector<T> sample_throw = full_throw;
     for (int i = 0; i < kThrowParameterCount; ++i) sample_throw[i] += T(sample_errors_[k][i]);
+    // The nominal layout first; the catch measure then folds its three miss components into one.
+    T nominal[kMaxResidualsPerSample];
     const bool flew =
-        SampleResiduals<T>(sample_throw, sample_dynamics_[k], catch_point, residuals, flight);
+        SampleResiduals<T>(sample_throw, sample_dynamics_[k], catch_point, nominal, flight);
+    const Vector3<T> sample_miss(nominal[0], nominal[1], nominal[2]);
+    if (miss != nullptr) *miss = sample_miss;
+    int first = 0;
+    if (catch_measure()) {
+      const double R = catch_radius_;
+      const double w = kCatchSmoothingFraction * R;
+      using std::exp;
+      using std::sqrt;
+      // 1 - s = 1 / (1 + exp(z)) lies in (0, 1), so the root is smooth; a far miss (or a failed
+      // flight's penalty) underflows exp(z) to 0 and gives the largest value, R sqrt(2).
+      const T z = (T(R * R) - sample_miss.squaredNorm()) / T(2.0 * R * w);
+      residuals[0] = T(R) * sqrt(T(2.0) / (T(1.0) + exp(z)));
+      first = 1;
+    } else {
+      for (int i = 0; i < 3; ++i) residuals[i] = nominal[i];
+      first = 3;
+    }
+    for (int i = 3; i < nominal_residuals_per_sample_; ++i) {
+      residuals[first + i - 3] = nominal[i];
+    }
     for (int i = 0; i < residuals_per_sample_; ++i) residuals[i] *= T(scale);
     return flew;
   }
@@ -110,6 +146,11 @@ class ThrowObjective {
   // Robust mode ([objective] robust): the number of common random samples, else 0.
   int num_robust_samples() const { return static_cast<int>(sample_errors_.size()); }
   int residuals_per_sample() const { return residuals_per_sample_; }
+  // Robust mode with robust_measure = catch_probability.
+  bool catch_measure() const {
+    return !sample_errors_.empty() &&
+           problem_.objective.robust_measure == RobustMeasure::kCatchProbability;
+  }
 
   // Flights stop (and count as failed) once this wall-clock time passes.
   void set_deadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
@@ -128,7 +169,7 @@ class ThrowObjective {
     FlightIntegrator<T> integrator(dynamics, catch_point, simulation_, run_options);
     const FlightRun<T> run = integrator.Run(x0);
     if (flight != nullptr) *flight = run.result;
-    for (int i = 0; i < residuals_per_sample_; ++i) residuals[i] = T(0);
+    for (int i = 0; i < nominal_residuals_per_sample_; ++i) residuals[i] = T(0);
     if (!run.result.IsPhysical()) {
       for (int i = 0; i < 3; ++i) residuals[i] = T(kFailurePenalty);
       return false;
@@ -162,8 +203,13 @@ class ThrowObjective {
   BoomerangDynamics dynamics_;
   std::vector<ThrowParameter> free_;
   std::vector<double> lower_, upper_;
-  int residuals_per_sample_ = 0;
+  // The most residuals of one flight: three miss components, the catch speed, four constraints.
+  static constexpr int kMaxResidualsPerSample = 8;
+  static_assert(kMaxResidualsPerSample == 3 + 1 + 4);
+  int nominal_residuals_per_sample_ = 0;  // the layout at the top of this file
+  int residuals_per_sample_ = 0;          // robust catch measure: two fewer
   int num_residuals_ = 0;
+  double catch_radius_ = 0.0;  // [m] dispersion.catch_radius, for the catch measure
   // Robust mode: each common sample's throw error and its air (wind and gust).
   std::vector<ThrowVector<double>> sample_errors_;
   std::vector<BoomerangDynamics> sample_dynamics_;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cli/dispersion_report.h"
 #include "cli/flight_json.h"
 #include "cli/flight_summary_text.h"
 #include "cli/throw_advice_text.h"
@@ -192,7 +193,9 @@ std::string SimulationReportHtml(const std::vector<ReportedProblem>& problems,
 std::string OptimizationReportHtml(const ReportedProblem& problem,
                                    const OptimizationSummary& summary, std::string_view svg) {
   std::string s = Head("boomerang optimize: " + problem.problem.name);
-  s += "<h2>The answer</h2>\n<pre>" + HtmlEscaped(ThrowAdviceText(summary)) + "</pre>\n";
+  // The words the command prints, the robust comparison included.
+  s += "<h2>The answer</h2>\n<pre>" +
+       HtmlEscaped(ThrowAdviceText(summary) + RobustComparisonText(summary)) + "</pre>\n";
   s += "<h2>The picture</h2>\n";
   s += Figure(svg,
               "The best throw's flight from above, in 3-D, from the side, against time, and the "

@@ -56,10 +56,12 @@ int RunOptimize(const OptimizeArguments& arguments) {
         last_print = now;
         printed = terminal;
         const bool local = p.stage != "global";
-        std::cerr << fmt::format("{}{:<6} stage: {:>6} {}, best miss {:>10.4g} m, {:6.2f} s{}",
+        // The catch stage's value is R sqrt(2 (1 - smoothed fraction caught)), not a miss.
+        const char* value = p.stage == "catch" ? "best value" : "best miss ";
+        std::cerr << fmt::format("{}{:<6} stage: {:>6} {}, {} {:>10.4g} m, {:6.2f} s{}",
                                  terminal ? "\r" : "", p.stage, p.evaluations,
-                                 local ? "iterations " : "evaluations", p.best_miss, p.elapsed_s,
-                                 terminal ? "" : "\n")
+                                 local ? "iterations " : "evaluations", value, p.best_miss,
+                                 p.elapsed_s, terminal ? "" : "\n")
                   << std::flush;
       }
       return true;
