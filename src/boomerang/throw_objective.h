@@ -37,9 +37,9 @@ inline constexpr double kFailurePenalty = 1e3;            // [m] per miss compon
 inline constexpr double kFlightTimeResidualScale = 10.0;  // [m/s]
 inline constexpr double kCatchSpeedResidualScale = 1.0;   // [s]
 // The width of the smoothed catch indicator as a fraction of the catch radius: a fifth makes
-// the indicator go from 0.9 to 0.1 as the miss goes from 0.56 R to 1.44 R, and gives a perfect
-// catch 0.92. Narrower is closer to the step but leaves a sample far from the circle without a
-// gradient; wider blurs "caught" into "close".
+// the indicator go from 0.9 to 0.1 as the miss goes from 0.35 R to 1.37 R (0.5 at R), and gives a
+// perfect catch 0.92. Narrower is closer to the step but leaves a sample far from the circle
+// without a gradient; wider blurs "caught" into "close".
 inline constexpr double kCatchSmoothingFraction = 0.2;
 
 // One evaluation in double, with what a person needs to know about it.
