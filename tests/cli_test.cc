@@ -313,8 +313,6 @@ TEST(Cli, RobustJsonHasTheDocumentedFields) {
   for (const char* key : {"mean_squared_miss", "smoothed_catch_probability", "rms_miss"}) {
     EXPECT_TRUE(robust[key].contains("nominal") && robust[key].contains("robust")) << key;
   }
-  EXPECT_GE(robust["smoothed_catch_probability"]["robust"].get<double>(),
-            robust["smoothed_catch_probability"]["nominal"].get<double>());
 }
 
 TEST(Cli, DispersionJsonIsTheSameOnOneAndTwoThreads) {

@@ -366,6 +366,7 @@ TEST(RobustObjective, CatchMeasureIsTheSmoothedFractionCaught) {
   }
   ASSERT_GT(near_the_circle, 0) << "no sample near the circle: the smoothing would go untested";
   EXPECT_NEAR(e.smoothed_catch_probability, fraction, 1e-12);
+  EXPECT_NEAR(reference.smoothed_catch_probability, fraction, 1e-12) << "whichever the measure";
   // Every constraint holds at paper_calm's answer, so the cost is the catch term alone.
   EXPECT_NEAR(e.cost, R * R * (1.0 - fraction), 1e-12 * R * R);
 }
@@ -374,15 +375,20 @@ TEST(RobustObjective, CatchMeasureIsTheSmoothedFractionCaught) {
 // differences, with the bound of the nominal Jacobian test (optimizer_test.cc): flights at
 // tolerance 1e-12 carry noise below 2e-10 / h, truncation h^2 |f'''| / 6, h = 1e-4.
 TEST(RobustObjective, CatchMeasureJacobianMatchesCentralDifferences) {
-  Problem p = ReturningThrowWithScatter(3);
+  Problem p = ReturningThrowWithScatter(5);
   p.simulation.tolerance = 1e-12;
   const ThrowObjective objective(p, p.simulation);
   const std::vector<double> x = objective.FreeValues(ToThrowVector(p.throw_parameters));
+  // Only a sample near the circle has a catch residual whose derivative is not negligible.
+  const ObjectiveEvaluation at_x = objective.Evaluate(x.data());
+  ASSERT_GT(at_x.smoothed_catch_probability, 0.1);
+  ASSERT_LT(at_x.smoothed_catch_probability, 0.9);
   std::vector<double> residuals, jacobian;
   internal::EvaluateResidualJacobian(objective, x, &residuals, &jacobian);
   const int m = objective.num_residuals(), n = objective.num_free();
+  const int per_sample = objective.residuals_per_sample();
   const double h = 1e-4;
-  double largest = 0.0;
+  double largest = 0.0;  // over the catch residuals, the first of each sample's block
   for (int k = 0; k < n; ++k) {
     std::vector<double> plus = x, minus = x;
     plus[k] += h;
@@ -392,7 +398,7 @@ TEST(RobustObjective, CatchMeasureJacobianMatchesCentralDifferences) {
     for (int i = 0; i < m; ++i) {
       const double numeric = (ep.residuals[i] - em.residuals[i]) / (2 * h);
       const double exact = jacobian[i * n + k];
-      largest = std::max(largest, std::abs(exact));
+      if (i % per_sample == 0) largest = std::max(largest, std::abs(exact));
       EXPECT_NEAR(exact, numeric, 1e-5 * (1.0 + std::abs(numeric)))
           << "residual " << i << " parameter " << ThrowParameterKey(objective.free_parameters()[k]);
     }
@@ -400,31 +406,53 @@ TEST(RobustObjective, CatchMeasureJacobianMatchesCentralDifferences) {
   EXPECT_GT(largest, 1e-3) << "the catch residuals should depend on the throw";
 }
 
-// The catch stage starts from the squared-miss answer and keeps the nominal throw if that scores
-// better, so the robust throw's smoothed fraction caught on the fit samples is at least the
-// nominal throw's; the reported fractions are the catch objective's own evaluations.
-TEST(RobustObjective, CatchMeasureThrowScoresAtLeastTheNominalThrow) {
+// The catch stage starts from the squared-miss answer, Levenberg-Marquardt accepts only steps that
+// lower its cost, and the nominal throw is kept if it costs less: so on the catch objective the
+// robust throw costs at most what the squared-miss answer and the nominal throw cost. The
+// reported fractions are the catch objective's own evaluations.
+TEST(RobustObjective, CatchMeasureThrowCostsAtMostTheSquaredMissAndNominalThrows) {
   Problem problem = ScatteredCalmProblem(4);
-  problem.objective.robust_measure = RobustMeasure::kCatchProbability;
   OptimizerOptions options = problem.optimizer;
   options.max_local_iterations = 4;
   options.record_trajectory = false;
+  const OptimizationSummary squared = Optimize(problem, options);
+  problem.objective.robust_measure = RobustMeasure::kCatchProbability;
   const OptimizationSummary summary = Optimize(problem, options);
-  ASSERT_TRUE(summary.IsSolutionUsable()) << summary.message;
-  ASSERT_TRUE(summary.robust.has_value());
+  ASSERT_TRUE(squared.robust.has_value() && summary.robust.has_value()) << summary.message;
   const RobustOptimum& r = *summary.robust;
+  EXPECT_EQ(squared.robust->measure, RobustMeasure::kMeanSquaredMiss);
   EXPECT_EQ(r.measure, RobustMeasure::kCatchProbability);
-  EXPECT_GE(r.robust_smoothed_catch_probability, r.nominal_smoothed_catch_probability);
 
   const ThrowObjective judge(problem, problem.simulation);
-  const std::vector<double> nominal = judge.FreeValues(ToThrowVector(summary.best_throw));
-  const std::vector<double> robust = judge.FreeValues(ToThrowVector(r.robust_throw));
-  EXPECT_NEAR(judge.Evaluate(nominal.data()).smoothed_catch_probability,
-              r.nominal_smoothed_catch_probability, 1e-12);
-  const ObjectiveEvaluation at_robust = judge.Evaluate(robust.data());
+  const auto judged = [&](const ThrowParameters& t) {
+    const std::vector<double> x = judge.FreeValues(ToThrowVector(t));
+    return judge.Evaluate(x.data());
+  };
+  const ObjectiveEvaluation at_nominal = judged(summary.best_throw);
+  const ObjectiveEvaluation at_squared = judged(squared.robust->robust_throw);
+  const ObjectiveEvaluation at_robust = judged(r.robust_throw);
+  EXPECT_LE(at_robust.cost, at_squared.cost);
+  EXPECT_LE(at_robust.cost, at_nominal.cost);
+  EXPECT_NEAR(at_nominal.smoothed_catch_probability, r.nominal_smoothed_catch_probability, 1e-12);
   EXPECT_NEAR(at_robust.smoothed_catch_probability, r.robust_smoothed_catch_probability, 1e-12);
   EXPECT_NEAR(at_robust.mean_squared_miss, r.robust_mean_squared_miss,
               1e-12 * r.robust_mean_squared_miss);
+}
+
+// A flight that cannot be integrated keeps the failure penalty under the catch measure: capped
+// like a far miss it would cost less than a flight that misses and breaks a constraint.
+TEST(RobustObjective, CatchMeasureKeepsTheFailurePenalty) {
+  Problem p = ReturningThrowWithScatter(3);
+  p.simulation.max_steps = 5;  // no flight gets back within five steps
+  const ThrowObjective objective(p, p.simulation);
+  const std::vector<double> x = objective.FreeValues(ToThrowVector(p.throw_parameters));
+  const ObjectiveEvaluation e = objective.Evaluate(x.data());
+  EXPECT_TRUE(e.failed);
+  EXPECT_EQ(e.smoothed_catch_probability, 0.0);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_DOUBLE_EQ(e.residuals[k * objective.residuals_per_sample()],
+                     kFailurePenalty / std::sqrt(3.0));
+  }
 }
 
 TEST(RobustObjective, NeedsScatter) {

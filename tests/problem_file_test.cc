@@ -908,9 +908,9 @@ TEST(ProblemFile, RobustMustBeABoolean) {
 }
 
 TEST(ProblemFile, RobustMeasureIsOneOfTwoNames) {
-  EXPECT_TRUE(ContainsAll(ErrorOf("[objective]\nrobust_measure = \"catch\"\n"),
-                          {"problems/a.toml:2", "objective.robust_measure", "mean_squared_miss",
-                           "catch_probability"}));
+  EXPECT_TRUE(ContainsAll(
+      ErrorOf("[objective]\nrobust_measure = \"catch\"\n"),
+      {"problems/a.toml:2", "objective.robust_measure", "mean_squared_miss", "catch_probability"}));
 }
 
 TEST(ProblemFile, LayoverScatterConflictsWithTheZxzAttitude) {

@@ -40,11 +40,11 @@ struct RobustOptimum {
   FlightResult flight;           // robust_throw flown exactly (problem's [simulation] settings)
   double miss_distance = 0.0;    // that flight's miss [m]
   int common_samples = 0;        // K, the samples the robust throw was fitted to
-  // Mean squared miss over the K common samples [m^2]: the robust stage's objective.
+  // Over the K common samples, whichever the measure: the mean squared miss [m^2] (the objective
+  // of robust_measure = mean_squared_miss) and the smoothed fraction caught (throw_objective.h;
+  // the objective of robust_measure = catch_probability, with the constraint terms).
   double nominal_mean_squared_miss = 0.0;
   double robust_mean_squared_miss = 0.0;
-  // robust_measure = catch_probability: the smoothed fraction caught on the K common samples (the
-  // catch stage's objective, throw_objective.h); 0 otherwise.
   double nominal_smoothed_catch_probability = 0.0;
   double robust_smoothed_catch_probability = 0.0;
   // On the [dispersion] samples (seed dispersion.seed, a stream apart from the K common ones).

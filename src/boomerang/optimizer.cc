@@ -157,25 +157,26 @@ bool IsValidForOptimization(const Problem& problem, std::string* error) {
 namespace {
 
 // One robust polish: Levenberg-Marquardt on `problem`'s robust objective from `start`, reported
-// as `stage`. Both ends are judged without the deadline, like the nominal candidates: a throw
-// found just before max_time_s must not lose to the start because its check came after it.
+// as `stage`.
 struct RobustPolish {
   std::vector<double> best;
   ObjectiveEvaluation at_best;
-  long evaluations = 0;
+  long evaluations = 0;  // of the objective, each K flights
   std::string termination;
   bool out_of_time = false;
 };
 
+// `at_start` is `start` judged on `problem`'s objective. Both ends are judged without the
+// deadline, like the nominal candidates: a throw found just before max_time_s must not lose to
+// the start because its check came after it.
 RobustPolish PolishRobustly(const Problem& problem, const std::vector<double>& start,
-                            const OptimizerOptions& options, Clock::time_point start_time,
-                            ProgressReporter& reporter, std::string_view stage) {
+                            const ObjectiveEvaluation& at_start, const OptimizerOptions& options,
+                            Clock::time_point start_time, ProgressReporter& reporter,
+                            std::string_view stage) {
   ThrowObjective objective(problem, problem.simulation);
   objective.set_deadline(start_time +
                          std::chrono::duration_cast<Clock::duration>(
                              std::chrono::duration<double>(std::min(options.max_time_s, 1e7))));
-  const ThrowObjective judge(problem, problem.simulation);
-  const ObjectiveEvaluation at_start = judge.Evaluate(start.data());
   long iterations = 0;
   const auto on_iteration = [&](double rms) { return reporter.Report(stage, ++iterations, rms); };
   const double time_left = std::max(0.0, options.max_time_s - SecondsSince(start_time));
@@ -184,8 +185,9 @@ RobustPolish PolishRobustly(const Problem& problem, const std::vector<double>& s
   RobustPolish result;
   result.out_of_time = SecondsSince(start_time) >= options.max_time_s;
   result.best = polish.best;
+  const ThrowObjective judge(problem, problem.simulation);
   result.at_best = judge.Evaluate(result.best.data());
-  result.evaluations = polish.evaluations + 2;
+  result.evaluations = polish.evaluations + 1;
   result.termination = polish.termination;
   // Levenberg-Marquardt accepts only descending steps; keep the start should rounding disagree.
   if (!(result.at_best.cost <= at_start.cost)) {
@@ -201,7 +203,8 @@ RobustPolish PolishRobustly(const Problem& problem, const std::vector<double>& s
 // it needs a start that already brings most of them near: the squared-miss answer). It starts in
 // the nominal return's basin on purpose: the forgiving throw of interest is the one near a throw
 // that comes back, and a global search on the K-times dearer objective would cost K times the
-// nominal search.
+// nominal search. The misses, hence the mean squared miss and the smoothed fraction caught, do
+// not depend on the measure: any judge's evaluation of a throw gives both.
 RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& options,
                              const OptimizationSummary& nominal, Clock::time_point start_time,
                              ProgressReporter& reporter) {
@@ -210,28 +213,30 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   const ThrowObjective squared_miss_judge(squared_miss_problem, problem.simulation);
   const std::vector<double> start =
       squared_miss_judge.FreeValues(ToThrowVector(nominal.best_throw));
-  RobustPolish polish =
-      PolishRobustly(squared_miss_problem, start, options, start_time, reporter, "robust");
+  const ObjectiveEvaluation nominal_squared_miss = squared_miss_judge.Evaluate(start.data());
+  RobustPolish polish = PolishRobustly(squared_miss_problem, start, nominal_squared_miss, options,
+                                       start_time, reporter, "robust");
+  polish.evaluations += 1;
   RobustOptimum r;
   r.measure = problem.objective.robust_measure;
-  if (r.measure == RobustMeasure::kCatchProbability && !reporter.stopped()) {
-    const RobustPolish catch_polish =
-        PolishRobustly(problem, polish.best, options, start_time, reporter, "catch");
+  if (r.measure == RobustMeasure::kCatchProbability && !reporter.stopped() && !polish.out_of_time) {
     const ThrowObjective catch_judge(problem, problem.simulation);
-    const ObjectiveEvaluation at_nominal = catch_judge.Evaluate(start.data());
-    r.nominal_smoothed_catch_probability = at_nominal.smoothed_catch_probability;
-    polish.evaluations += catch_polish.evaluations + 1;
-    polish.termination = catch_polish.termination;
+    const ObjectiveEvaluation nominal_catch = catch_judge.Evaluate(start.data());
+    const RobustPolish catch_polish =
+        PolishRobustly(problem, polish.best, catch_judge.Evaluate(polish.best.data()), options,
+                       start_time, reporter, "catch");
+    polish.evaluations += catch_polish.evaluations + 2;
+    polish.termination =
+        "squared miss: " + polish.termination + "; catch probability: " + catch_polish.termination;
     polish.out_of_time = catch_polish.out_of_time;
     polish.best = catch_polish.best;
     polish.at_best = catch_polish.at_best;
-    // The nominal throw may score better on the smoothed catch than the squared-miss answer the
-    // polish started from; the robust throw is never worse than it on the stage's own measure.
-    if (!(catch_polish.at_best.cost <= at_nominal.cost)) {
+    // The nominal throw may cost less on the catch objective than the squared-miss answer the
+    // polish started from: the robust throw never costs more than the nominal one.
+    if (!(catch_polish.at_best.cost <= nominal_catch.cost)) {
       polish.best = start;
-      polish.at_best = at_nominal;
+      polish.at_best = nominal_catch;
     }
-    r.robust_smoothed_catch_probability = polish.at_best.smoothed_catch_probability;
   }
   const std::vector<double>& best = polish.best;
 
@@ -243,8 +248,10 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   r.flight = Simulate(robust_problem, run);
   r.miss_distance = r.flight.return_point.miss_distance;
   r.common_samples = squared_miss_judge.num_robust_samples();
-  r.nominal_mean_squared_miss = squared_miss_judge.Evaluate(start.data()).mean_squared_miss;
+  r.nominal_mean_squared_miss = nominal_squared_miss.mean_squared_miss;
   r.robust_mean_squared_miss = polish.at_best.mean_squared_miss;
+  r.nominal_smoothed_catch_probability = nominal_squared_miss.smoothed_catch_probability;
+  r.robust_smoothed_catch_probability = polish.at_best.smoothed_catch_probability;
   r.evaluations = polish.evaluations;
   r.termination = polish.termination;
   r.time_limit_reached = polish.out_of_time;

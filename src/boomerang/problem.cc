@@ -22,4 +22,8 @@ Eigen::Vector3d Problem::CatchPoint() const {
   return CatchPointFor(objective, throw_parameters.release_height);
 }
 
+std::string_view ToString(RobustMeasure measure) {
+  return measure == RobustMeasure::kCatchProbability ? "catch_probability" : "mean_squared_miss";
+}
+
 }  // namespace boomerang

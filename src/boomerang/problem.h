@@ -10,6 +10,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "boomerang/dispersion_spec.h"
@@ -208,6 +209,9 @@ enum class RobustMeasure {
   kMeanSquaredMiss,   // minimise the mean of |miss|^2
   kCatchProbability,  // maximise the fraction caught within dispersion.catch_radius, smoothed
 };
+
+// The problem file's name of a measure: "mean_squared_miss" or "catch_probability".
+std::string_view ToString(RobustMeasure measure);
 
 struct Objective {
   // Where the thrower wants to catch it [m]; by default the release point (0, 0, h0).

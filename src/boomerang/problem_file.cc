@@ -401,7 +401,7 @@ std::vector<KeySpec> MakeSchema() {
       Choice("objective", "robust_measure", {"mean_squared_miss", "catch_probability"},
              "mean_squared_miss",
              [](P& p, const V& v) {
-               p.objective.robust_measure = v.text == "catch_probability"
+               p.objective.robust_measure = v.text == ToString(RobustMeasure::kCatchProbability)
                                                 ? RobustMeasure::kCatchProbability
                                                 : RobustMeasure::kMeanSquaredMiss;
              }),

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "boomerang/dispersion.h"
@@ -65,6 +66,9 @@ ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& 
   nominal_residuals_per_sample_ = 3 + (problem.objective.catch_speed_weight > 0.0 ? 1 : 0) + 1 +
                                   (spec.max_height ? 1 : 0) + (spec.min_flight_time ? 1 : 0) +
                                   (spec.max_catch_speed ? 1 : 0);
+  if (nominal_residuals_per_sample_ > kMaxResidualsPerSample) {
+    throw std::logic_error("ThrowObjective: more residuals per flight than kMaxResidualsPerSample");
+  }
   residuals_per_sample_ = nominal_residuals_per_sample_;
   num_residuals_ = residuals_per_sample_;
   if (problem.objective.robust) {
@@ -99,35 +103,20 @@ ObjectiveEvaluation ThrowObjective::Evaluate(const double* free_values) const {
   ObjectiveEvaluation e;
   e.residuals.assign(num_residuals_, 0.0);
   FlightResult r;
-  const ThrowVector<double> full_throw = FullThrow(free_values);
-  bool ok = true;
-  if (sample_errors_.empty()) {
-    ok = SampleResiduals<double>(
-        full_throw, dynamics_,
-        CatchPointFor<double>(problem_.objective,
-                              full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]),
-        e.residuals.data(), &r);
-    e.mean_squared_miss = e.residuals[0] * e.residuals[0] + e.residuals[1] * e.residuals[1] +
-                          e.residuals[2] * e.residuals[2];
-  } else {
-    // Sample by sample, for the misses themselves (the catch measure's residuals hide them).
-    const int K = num_robust_samples();
-    double caught = 0.0;
-    for (int k = 0; k < K; ++k) {
-      Vector3<double> miss;
-      double* block = e.residuals.data() + static_cast<std::size_t>(k) * residuals_per_sample_;
-      ok = RobustSampleResiduals<double>(full_throw, k, block, k == 0 ? &r : nullptr, &miss) && ok;
-      e.mean_squared_miss += miss.squaredNorm() / K;
-      // block[0]^2 = 2 R^2 (1 - s) / K.
-      if (catch_measure())
-        caught += 1.0 / K - block[0] * block[0] / (2.0 * catch_radius_ * catch_radius_);
-    }
-    e.smoothed_catch_probability = caught;
-  }
-  e.failed = !ok;
+  // The misses themselves: the catch measure's residuals hide them.
+  const int num_flights = std::max(1, num_robust_samples());
+  std::vector<Vector3<double>> misses(num_flights);
+  e.failed = !Residuals<double>(FullThrow(free_values), e.residuals.data(), &r, misses.data());
   double sum = 0.0;
   for (double residual : e.residuals) sum += residual * residual;
   e.cost = 0.5 * sum;
+  for (const Vector3<double>& miss : misses) {
+    e.mean_squared_miss += miss.squaredNorm() / num_flights;
+    if (!sample_errors_.empty()) {
+      e.smoothed_catch_probability +=
+          (1.0 - SmoothedMissIndicator(miss.squaredNorm(), catch_radius_)) / num_flights;
+    }
+  }
   e.miss_distance = std::sqrt(e.mean_squared_miss);
   e.end_reason = r.end_reason;
   e.return_kind = r.return_point.kind;

@@ -48,8 +48,8 @@ struct ObjectiveEvaluation {
   double cost = 0.0;               // 1/2 sum of squared residuals (Ceres' convention)
   double miss_distance = 0.0;      // |P(t*) - C| [m]; robust: sqrt(mean_squared_miss)
   double mean_squared_miss = 0.0;  // |P(t*) - C|^2 [m^2]; robust: its mean over the samples
-  // Robust mode with robust_measure = catch_probability: the mean over the samples of the smoothed
-  // catch indicator s (see the top of this file); 0 otherwise.
+  // Robust mode: the mean over the samples of the smoothed catch indicator s (see the top of this
+  // file; a failed flight counts 0), whichever the measure; 0 otherwise.
   double smoothed_catch_probability = 0.0;
   // The flight's figures (robust: those of sample 0).
   FlightEndReason end_reason = FlightEndReason::kReachedMaxTime;
@@ -57,6 +57,18 @@ struct ObjectiveEvaluation {
   bool failed = false;  // The flight could not be integrated: penalty applied.
   double outbound_range = 0.0, max_height = 0.0, return_time = 0.0, catch_speed = 0.0;
 };
+
+// 1 - s for the smoothed catch indicator s = logistic((R^2 - |miss|^2) / (2 R w)),
+// w = kCatchSmoothingFraction R: in (0, 1), smooth in the miss everywhere (|miss|^2, not its
+// norm); the exponent is at most R / (2 w), so it cannot overflow, and a far miss underflows it
+// to 1 with a zero derivative.
+template <typename T>
+T SmoothedMissIndicator(const T& miss_squared, double catch_radius) {
+  using std::exp;
+  const double w = kCatchSmoothingFraction * catch_radius;
+  const T z = (T(catch_radius * catch_radius) - miss_squared) / T(2.0 * catch_radius * w);
+  return T(1.0) / (T(1.0) + exp(z));
+}
 
 class ThrowObjective {
  public:
@@ -82,34 +94,39 @@ class ThrowObjective {
   // The residuals for a whole throw vector in any scalar type; false if a flight failed (its
   // penalty is then written).
   // `flight` (may be null) receives the flight's summary (in robust mode, robust sample 0's);
-  // the call keeps no state, so one objective may serve several threads.
+  // `misses` (may be null) receives each flight's miss vector P(t*) - C, unscaled (the failure
+  // penalty for a failed one): max(1, num_robust_samples()) of them.
+  // The call keeps no state, so one objective may serve several threads.
   template <typename T>
-  bool Residuals(const ThrowVector<T>& full_throw, T* residuals,
-                 FlightResult* flight = nullptr) const {
-    // The catch point follows the throw's own release height, not a sample's error in it.
-    const Vector3<T> catch_point = CatchPointFor<T>(
-        problem_.objective, full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
+  bool Residuals(const ThrowVector<T>& full_throw, T* residuals, FlightResult* flight = nullptr,
+                 Vector3<T>* misses = nullptr) const {
     if (sample_errors_.empty()) {
-      return SampleResiduals<T>(full_throw, dynamics_, catch_point, residuals, flight);
+      // The catch point follows the throw's own release height.
+      const Vector3<T> catch_point = CatchPointFor<T>(
+          problem_.objective, full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
+      const bool flew = SampleResiduals<T>(full_throw, dynamics_, catch_point, residuals, flight);
+      if (misses != nullptr) *misses = Vector3<T>(residuals[0], residuals[1], residuals[2]);
+      return flew;
     }
-    // Robust: the same residuals for each common random sample, scaled by 1/sqrt(K), so that
-    // the cost is the mean over the samples of the nominal cost.
+    // Robust: the residuals of each common random sample, scaled by 1/sqrt(K), so that the cost
+    // is the mean over the samples of one sample's cost.
     bool all_flew = true;
     for (int k = 0; k < num_robust_samples(); ++k) {
       T* block = residuals + static_cast<std::size_t>(k) * residuals_per_sample_;
-      all_flew =
-          RobustSampleResiduals<T>(full_throw, k, block, k == 0 ? flight : nullptr) && all_flew;
+      all_flew = RobustSampleResiduals<T>(full_throw, k, block, k == 0 ? flight : nullptr,
+                                          misses == nullptr ? nullptr : misses + k) &&
+                 all_flew;
     }
     return all_flew;
   }
 
   // Robust mode: the residuals_per_sample() residuals of common sample k alone (already scaled
-  // by 1/sqrt(K)), so that the local stage can evaluate the samples in parallel.
-  // `miss` (may be null) receives the sample's miss vector P(t*) - C (the failure penalty if the
-  // flight failed), unscaled.
+  // by 1/sqrt(K)), so that the local stage can evaluate the samples in parallel. `flight` and
+  // `miss` (may be null) as in Residuals.
   template <typename T>
   bool RobustSampleResiduals(const ThrowVector<T>& full_throw, int k, T* residuals,
                              FlightResult* flight = nullptr, Vector3<T>* miss = nullptr) const {
+    // The catch point follows the throw's own release height, not a sample's error in it.
     const Vector3<T> catch_point = CatchPointFor<T>(
         problem_.objective, full_throw[static_cast<int>(ThrowParameter::kReleaseHeight)]);
     const double scale = 1.0 / std::sqrt(static_cast<double>(sample_errors_.size()));
@@ -123,14 +140,13 @@ class ThrowObjective {
     if (miss != nullptr) *miss = sample_miss;
     int first = 0;
     if (catch_measure()) {
-      const double R = catch_radius_;
-      const double w = kCatchSmoothingFraction * R;
-      using std::exp;
       using std::sqrt;
-      // 1 - s = 1 / (1 + exp(z)) lies in (0, 1), so the root is smooth; a far miss (or a failed
-      // flight's penalty) underflows exp(z) to 0 and gives the largest value, R sqrt(2).
-      const T z = (T(R * R) - sample_miss.squaredNorm()) / T(2.0 * R * w);
-      residuals[0] = T(R) * sqrt(T(2.0) / (T(1.0) + exp(z)));
+      // A failed flight keeps the failure penalty: capped at R sqrt(2) like a far miss, it would
+      // cost less than a flight that misses and also breaks a constraint.
+      residuals[0] =
+          flew ? T(catch_radius_) *
+                     sqrt(T(2.0) * SmoothedMissIndicator(sample_miss.squaredNorm(), catch_radius_))
+               : T(kFailurePenalty);
       first = 1;
     } else {
       for (int i = 0; i < 3; ++i) residuals[i] = nominal[i];
@@ -156,6 +172,10 @@ class ThrowObjective {
   void set_deadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
 
  private:
+  // The most residuals of one flight: three miss components, the catch speed, four constraints
+  // (the constructor checks that the layout fits).
+  static constexpr int kMaxResidualsPerSample = 8;
+
   // One flight's residuals (the layout at the top of this file) for a given air.
   template <typename T>
   bool SampleResiduals(const ThrowVector<T>& full_throw, const BoomerangDynamics& dynamics,
@@ -203,9 +223,6 @@ class ThrowObjective {
   BoomerangDynamics dynamics_;
   std::vector<ThrowParameter> free_;
   std::vector<double> lower_, upper_;
-  // The most residuals of one flight: three miss components, the catch speed, four constraints.
-  static constexpr int kMaxResidualsPerSample = 8;
-  static_assert(kMaxResidualsPerSample == 3 + 1 + 4);
   int nominal_residuals_per_sample_ = 0;  // the layout at the top of this file
   int residuals_per_sample_ = 0;          // robust catch measure: two fewer
   int num_residuals_ = 0;

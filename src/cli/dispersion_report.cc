@@ -157,10 +157,9 @@ std::string RobustComparisonText(const OptimizationSummary& s) {
   const RobustOptimum& r = *s.robust;
   const ThrowParameters& n = s.best_throw;
   const ThrowParameters& b = r.robust_throw;
-  const bool catch_measure = r.measure == RobustMeasure::kCatchProbability;
   std::string text =
       fmt::format("Robust throw (objective.robust, robust_measure = {}) beside the nominal one:\n",
-                  catch_measure ? "catch_probability" : "mean_squared_miss");
+                  ToString(r.measure));
   text += fmt::format("  {:<40} {:>12} {:>12}\n", "", "nominal", "robust");
   const auto row = [&](std::string_view name, double a, double c, std::string_view format) {
     text += fmt::format("  {:<40} {:>12} {:>12}\n", name, fmt::format(fmt::runtime(format), a),
@@ -179,11 +178,9 @@ std::string RobustComparisonText(const OptimizationSummary& s) {
   row("miss thrown exactly [m]", s.miss_distance, r.miss_distance, "{:.3g}");
   row(fmt::format("mean squared miss, {} fit samples [m^2]", r.common_samples),
       r.nominal_mean_squared_miss, r.robust_mean_squared_miss, "{:.3g}");
-  if (catch_measure) {
-    row(fmt::format("smoothed caught, {} fit samples", r.common_samples),
-        100.0 * r.nominal_smoothed_catch_probability, 100.0 * r.robust_smoothed_catch_probability,
-        "{:.1f} %");
-  }
+  row(fmt::format("smoothed caught, {} fit samples", r.common_samples),
+      100.0 * r.nominal_smoothed_catch_probability, 100.0 * r.robust_smoothed_catch_probability,
+      "{:.1f} %");
   const ProportionEstimate& pn = r.nominal_catch_probability;
   const ProportionEstimate& pr = r.robust_catch_probability;
   row(fmt::format("RMS miss, {} scattered throws [m]", pn.trials), r.nominal_rms_miss,
@@ -202,15 +199,12 @@ nlohmann::ordered_json RobustJson(const RobustOptimum& r) {
   nlohmann::ordered_json j;
   j["throw"] = ThrowJson(r.robust_throw);
   j["miss_distance"] = r.miss_distance;
-  j["measure"] =
-      r.measure == RobustMeasure::kCatchProbability ? "catch_probability" : "mean_squared_miss";
+  j["measure"] = ToString(r.measure);
   j["common_samples"] = r.common_samples;
   j["mean_squared_miss"] = {{"nominal", r.nominal_mean_squared_miss},
                             {"robust", r.robust_mean_squared_miss}};
-  if (r.measure == RobustMeasure::kCatchProbability) {
-    j["smoothed_catch_probability"] = {{"nominal", r.nominal_smoothed_catch_probability},
-                                       {"robust", r.robust_smoothed_catch_probability}};
-  }
+  j["smoothed_catch_probability"] = {{"nominal", r.nominal_smoothed_catch_probability},
+                                     {"robust", r.robust_smoothed_catch_probability}};
   j["catch_probability"] = {{"nominal", ProportionJson(r.nominal_catch_probability)},
                             {"robust", ProportionJson(r.robust_catch_probability)}};
   j["rms_miss"] = {{"nominal", r.nominal_rms_miss}, {"robust", r.robust_rms_miss}};
