@@ -9,11 +9,11 @@
 #include <stdexcept>
 
 #include "boomerang/dispersion_sampler.h"
-#include "boomerang/local_polish.h"
 #include "boomerang/optimizer.h"
 #include "boomerang/simulation.h"
 #include "boomerang/throw_objective.h"
 #include "boomerang/units.h"
+#include "jacobian_check.h"
 #include "test_problems.h"
 
 namespace boomerang {
@@ -372,8 +372,7 @@ TEST(RobustObjective, CatchMeasureIsTheSmoothedFractionCaught) {
 }
 
 // The catch measure's derivatives (through the logistic and the root) against central
-// differences, with the bound of the nominal Jacobian test (optimizer_test.cc): flights at
-// tolerance 1e-12 carry noise below 2e-10 / h, truncation h^2 |f'''| / 6, h = 1e-4.
+// differences, with the bound of jacobian_check.h.
 TEST(RobustObjective, CatchMeasureJacobianMatchesCentralDifferences) {
   Problem p = ReturningThrowWithScatter(5);
   p.simulation.tolerance = 1e-12;
@@ -383,25 +382,11 @@ TEST(RobustObjective, CatchMeasureJacobianMatchesCentralDifferences) {
   const ObjectiveEvaluation at_x = objective.Evaluate(x.data());
   ASSERT_GT(at_x.smoothed_catch_probability, 0.1);
   ASSERT_LT(at_x.smoothed_catch_probability, 0.9);
-  std::vector<double> residuals, jacobian;
-  internal::EvaluateResidualJacobian(objective, x, &residuals, &jacobian);
-  const int m = objective.num_residuals(), n = objective.num_free();
-  const int per_sample = objective.residuals_per_sample();
-  const double h = 1e-4;
+  const std::vector<double> jacobian = testing::CheckedJacobian(objective, x);
+  const int n = objective.num_free();
   double largest = 0.0;  // over the catch residuals, the first of each sample's block
-  for (int k = 0; k < n; ++k) {
-    std::vector<double> plus = x, minus = x;
-    plus[k] += h;
-    minus[k] -= h;
-    const ObjectiveEvaluation ep = objective.Evaluate(plus.data());
-    const ObjectiveEvaluation em = objective.Evaluate(minus.data());
-    for (int i = 0; i < m; ++i) {
-      const double numeric = (ep.residuals[i] - em.residuals[i]) / (2 * h);
-      const double exact = jacobian[i * n + k];
-      if (i % per_sample == 0) largest = std::max(largest, std::abs(exact));
-      EXPECT_NEAR(exact, numeric, 1e-5 * (1.0 + std::abs(numeric)))
-          << "residual " << i << " parameter " << ThrowParameterKey(objective.free_parameters()[k]);
-    }
+  for (int i = 0; i < objective.num_residuals(); i += objective.residuals_per_sample()) {
+    for (int k = 0; k < n; ++k) largest = std::max(largest, std::abs(jacobian[i * n + k]));
   }
   EXPECT_GT(largest, 1e-3) << "the catch residuals should depend on the throw";
 }

@@ -12,6 +12,7 @@
 #include "boomerang/simulation.h"
 #include "boomerang/throw_objective.h"
 #include "boomerang/units.h"
+#include "jacobian_check.h"
 #include "test_problems.h"
 
 namespace boomerang {
@@ -271,42 +272,22 @@ TEST(ThrowObjective, IsFiniteForAbsurdThrows) {
   }
 }
 
-// The autodiff Jacobian against central differences. At simulation tolerance 1e-12 the flights'
-// global error is below about 1e-10 m, so central differences with step h carry noise below
-// 2e-10 / h plus truncation h^2 |f'''| / 6; with h = 1e-4 (m/s, rad) both stay below 1e-5 for
-// derivatives of order 10-100 m per unit, hence the bound 1e-5 (1 + |J|) per entry.
-// Checked at a throw that comes back past the hand (the return time t* is a root of
-// (P - C)·V, so its derivative enters through the implicit function theorem) and at one that
-// lands first (t* is the root of Z = 0).
+// The autodiff Jacobian against central differences (jacobian_check.h has the bound), checked at
+// a throw that comes back past the hand (the return time t* is a root of (P - C)·V, so its
+// derivative enters through the implicit function theorem) and at one that lands first (t* is
+// the root of Z = 0).
 void ExpectJacobianMatchesCentralDifferences(const Problem& p, ReturnKind expected_kind) {
   const ThrowObjective objective(p, p.simulation);
   const std::vector<double> x = objective.FreeValues(ToThrowVector(p.throw_parameters));
-  std::vector<double> residuals, jacobian;
-  internal::EvaluateResidualJacobian(objective, x, &residuals, &jacobian);
   const ObjectiveEvaluation at_x = objective.Evaluate(x.data());
   ASSERT_EQ(at_x.return_kind, expected_kind);
-  const int m = objective.num_residuals(), n = objective.num_free();
+  ASSERT_GT(std::abs(at_x.residuals[4]), 0.0) << "the max_height hinge should be active";
+  std::vector<double> residuals;
+  testing::CheckedJacobian(objective, x, expected_kind, &residuals);
   // The Jet run takes the double run's steps; only rounding differs (the SIMD summation order),
   // accumulated over a few thousand steps: below 1e-12 relative.
-  for (int i = 0; i < m; ++i) {
+  for (int i = 0; i < objective.num_residuals(); ++i) {
     EXPECT_NEAR(residuals[i], at_x.residuals[i], 1e-12 * (1.0 + std::abs(at_x.residuals[i])));
-  }
-  ASSERT_GT(std::abs(residuals[4]), 0.0) << "the max_height hinge should be active";
-  const double h = 1e-4;
-  for (int k = 0; k < n; ++k) {
-    std::vector<double> plus = x, minus = x;
-    plus[k] += h;
-    minus[k] -= h;
-    const ObjectiveEvaluation ep = objective.Evaluate(plus.data());
-    const ObjectiveEvaluation em = objective.Evaluate(minus.data());
-    ASSERT_EQ(ep.return_kind, expected_kind);
-    ASSERT_EQ(em.return_kind, expected_kind);
-    for (int i = 0; i < m; ++i) {
-      const double numeric = (ep.residuals[i] - em.residuals[i]) / (2 * h);
-      const double exact = jacobian[i * n + k];
-      EXPECT_NEAR(exact, numeric, 1e-5 * (1.0 + std::abs(numeric)))
-          << "residual " << i << " parameter " << ThrowParameterKey(objective.free_parameters()[k]);
-    }
   }
 }
 

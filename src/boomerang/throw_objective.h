@@ -226,7 +226,7 @@ class ThrowObjective {
   int nominal_residuals_per_sample_ = 0;  // the layout at the top of this file
   int residuals_per_sample_ = 0;          // robust catch measure: two fewer
   int num_residuals_ = 0;
-  double catch_radius_ = 0.0;  // [m] dispersion.catch_radius, for the catch measure
+  double catch_radius_ = 0.0;  // [m] robust mode: dispersion.catch_radius
   // Robust mode: each common sample's throw error and its air (wind and gust).
   std::vector<ThrowVector<double>> sample_errors_;
   std::vector<BoomerangDynamics> sample_dynamics_;
