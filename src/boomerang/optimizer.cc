@@ -156,7 +156,22 @@ bool IsValidForOptimization(const Problem& problem, std::string* error) {
 
 namespace {
 
-// One robust polish: Levenberg-Marquardt on `problem`'s robust objective from `start`, reported
+// The wall-clock time at which max_time_s runs out (capped so that a huge limit cannot overflow
+// the clock).
+Clock::time_point DeadlineOf(const OptimizerOptions& options, Clock::time_point start_time) {
+  return start_time + std::chrono::duration_cast<Clock::duration>(
+                          std::chrono::duration<double>(std::min(options.max_time_s, 1e7)));
+}
+
+// The search's copy of a judge: the same objective, whose flights stop at the deadline. The judge
+// itself has none, so that a throw found just before max_time_s is not refused because its check
+// flight started just after it.
+ThrowObjective WithDeadline(ThrowObjective judge, Clock::time_point deadline) {
+  judge.set_deadline(deadline);
+  return judge;
+}
+
+// One robust polish: Levenberg-Marquardt on `judge`'s robust objective from `start`, reported
 // as `stage`.
 struct RobustPolish {
   std::vector<double> best;
@@ -166,17 +181,13 @@ struct RobustPolish {
   bool out_of_time = false;
 };
 
-// `at_start` is `start` judged on `problem`'s objective. Both ends are judged without the
-// deadline, like the nominal candidates: a throw found just before max_time_s must not lose to
-// the start because its check came after it.
-RobustPolish PolishRobustly(const Problem& problem, const std::vector<double>& start,
+// `at_start` is judge.Evaluate(start). Both ends are judged without the deadline, like the
+// nominal candidates.
+RobustPolish PolishRobustly(const ThrowObjective& judge, const std::vector<double>& start,
                             const ObjectiveEvaluation& at_start, const OptimizerOptions& options,
                             Clock::time_point start_time, ProgressReporter& reporter,
                             std::string_view stage) {
-  ThrowObjective objective(problem, problem.simulation);
-  objective.set_deadline(start_time +
-                         std::chrono::duration_cast<Clock::duration>(
-                             std::chrono::duration<double>(std::min(options.max_time_s, 1e7))));
+  const ThrowObjective objective = WithDeadline(judge, DeadlineOf(options, start_time));
   long iterations = 0;
   const auto on_iteration = [&](double rms) { return reporter.Report(stage, ++iterations, rms); };
   const double time_left = std::max(0.0, options.max_time_s - SecondsSince(start_time));
@@ -185,7 +196,6 @@ RobustPolish PolishRobustly(const Problem& problem, const std::vector<double>& s
   RobustPolish result;
   result.out_of_time = SecondsSince(start_time) >= options.max_time_s;
   result.best = polish.best;
-  const ThrowObjective judge(problem, problem.simulation);
   result.at_best = judge.Evaluate(result.best.data());
   result.evaluations = polish.evaluations + 1;
   result.termination = polish.termination;
@@ -214,7 +224,7 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   const std::vector<double> start =
       squared_miss_judge.FreeValues(ToThrowVector(nominal.best_throw));
   const ObjectiveEvaluation nominal_squared_miss = squared_miss_judge.Evaluate(start.data());
-  RobustPolish polish = PolishRobustly(squared_miss_problem, start, nominal_squared_miss, options,
+  RobustPolish polish = PolishRobustly(squared_miss_judge, start, nominal_squared_miss, options,
                                        start_time, reporter, "robust");
   polish.evaluations += 1;
   RobustOptimum r;
@@ -223,7 +233,7 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
     const ThrowObjective catch_judge(problem, problem.simulation);
     const ObjectiveEvaluation nominal_catch = catch_judge.Evaluate(start.data());
     const RobustPolish catch_polish =
-        PolishRobustly(problem, polish.best, catch_judge.Evaluate(polish.best.data()), options,
+        PolishRobustly(catch_judge, polish.best, catch_judge.Evaluate(polish.best.data()), options,
                        start_time, reporter, "catch");
     polish.evaluations += catch_polish.evaluations + 2;
     polish.termination =
@@ -300,17 +310,13 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
       problem.aerodynamics.model == AerodynamicModel::kBladeElement) {
     global_problem.aerodynamics.model = AerodynamicModel::kAveraged;
   }
-  ThrowObjective global_objective(global_problem, global_simulation);
-  ThrowObjective final_objective(problem, problem.simulation);
-  // Judges each start's candidate without the deadline: a throw found just before max_time_s
-  // ran out must not be refused because its check flight started just after it.
+  // max_time_s reaches into every flight of the search, so that one long flight cannot overrun
+  // it; each start's candidate is judged without it (WithDeadline).
+  const Clock::time_point deadline = DeadlineOf(options, start_time);
+  const ThrowObjective global_objective =
+      WithDeadline(ThrowObjective(global_problem, global_simulation), deadline);
   const ThrowObjective judge_objective(problem, problem.simulation);
-  // max_time_s reaches into every flight, so that one long flight cannot overrun it.
-  const Clock::time_point deadline =
-      start_time + std::chrono::duration_cast<Clock::duration>(
-                       std::chrono::duration<double>(std::min(options.max_time_s, 1e7)));
-  global_objective.set_deadline(deadline);
-  final_objective.set_deadline(deadline);
+  const ThrowObjective final_objective = WithDeadline(judge_objective, deadline);
   std::vector<double> start = global_objective.FreeValues(ToThrowVector(problem.throw_parameters));
   for (size_t i = 0; i < start.size(); ++i) {
     start[i] = std::clamp(start[i], global_objective.lower_bounds()[i],

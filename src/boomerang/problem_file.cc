@@ -398,13 +398,15 @@ std::vector<KeySpec> MakeSchema() {
       // stage): keep it moderate.
       Integer("objective", "robust_samples", Closed(1, 256), 16,
               [](P& p, const V& v) { p.objective.robust_samples = static_cast<int>(v.integer); }),
-      Choice("objective", "robust_measure", {"mean_squared_miss", "catch_probability"},
-             "mean_squared_miss",
-             [](P& p, const V& v) {
-               p.objective.robust_measure = v.text == ToString(RobustMeasure::kCatchProbability)
-                                                ? RobustMeasure::kCatchProbability
-                                                : RobustMeasure::kMeanSquaredMiss;
-             }),
+      Choice(
+          "objective", "robust_measure",
+          {ToString(RobustMeasure::kMeanSquaredMiss), ToString(RobustMeasure::kCatchProbability)},
+          ToString(RobustMeasure::kMeanSquaredMiss),
+          [](P& p, const V& v) {
+            p.objective.robust_measure = v.text == ToString(RobustMeasure::kCatchProbability)
+                                             ? RobustMeasure::kCatchProbability
+                                             : RobustMeasure::kMeanSquaredMiss;
+          }),
 
       // [optimize]: constraints (into Problem::optimization) and solver settings (into
       // Problem::optimizer, the OptimizerOptions the CLI passes to Optimize).
