@@ -92,7 +92,12 @@ TEST(Dispersion, ZeroScatterGivesTheNominalFlightExactly) {
   DispersionSpec spec;
   spec.samples = 4;
   const DispersionResult r = RunDispersion(problem, spec);
-  const FlightResult nominal = Simulate(problem, ReturnOnly());
+  // The dispersion flies at its own tolerance, not the problem's: the same throw flown so.
+  Problem at_dispersion_tolerance = problem;
+  at_dispersion_tolerance.simulation.tolerance = spec.integrator_tolerance;
+  ASSERT_NE(spec.integrator_tolerance, problem.simulation.tolerance);
+  const FlightResult nominal = Simulate(at_dispersion_tolerance, ReturnOnly());
+  EXPECT_EQ(r.nominal_return.position, nominal.return_point.position);
   ASSERT_EQ(r.samples.size(), 4u);
   for (const DispersionSampleOutcome& s : r.samples) {
     EXPECT_EQ(s.return_point.position, nominal.return_point.position);
@@ -134,6 +139,33 @@ TEST(Dispersion, OneAndTwoThreadsGiveIdenticalResults) {
   spec.samples = 80;
   const DispersionResult c = RunDispersion(problem, spec, two);
   EXPECT_EQ(c.samples[59].return_point.position, a.samples[59].return_point.position);
+}
+
+// The dispersion's default tolerance is chosen for catch statistics, which need centimetres: on
+// the blade-element sport V, with the throwers' scatter, every sample's return point lies within
+// 1 cm of the same throw flown at the problem's 1e-8 (whose own error is below 0.1 mm,
+// docs/performance.md). A looser default, or one that the run ignored, would show here.
+TEST(Dispersion, TheDefaultToleranceKeepsEachReturnWithinACentimetre) {
+  const Problem problem = testing::LoadShippedProblem("sport_v.toml");
+  ASSERT_LE(problem.simulation.tolerance, 1e-8);
+  DispersionSpec spec;
+  spec.speed_sd = 1.0;
+  spec.elevation_sd = DegreesToRadians(2.0);
+  spec.layover_sd = DegreesToRadians(3.0);
+  spec.spin_rate_sd = RevPerSecondToRadPerSecond(0.5);
+  spec.gust_horizontal_sd = 0.5;
+  spec.samples = 12;
+  const DispersionResult r = RunDispersion(problem, spec);
+  ASSERT_EQ(r.flown_samples, spec.samples);
+  for (const DispersionSampleOutcome& s : r.samples) {
+    Problem exact = problem;
+    exact.throw_parameters = s.throw_parameters;
+    exact.environment = ScatteredProblem(problem, DrawScatter(spec, spec.seed, s.index)).environment;
+    const FlightResult reference = Simulate(exact, ReturnOnly());
+    ASSERT_EQ(reference.return_point.kind, s.return_point.kind) << s.index;
+    EXPECT_LT((reference.return_point.position - s.return_point.position).norm(), 0.01)
+        << s.index;
+  }
 }
 
 // A stop (Ctrl-C's flag here, raised by the progress callback after ten samples on one thread)
@@ -294,6 +326,13 @@ TEST(Dispersion, BadSettingsAreRefusedWithTheReason) {
   spec = DispersionSpec{};
   spec.catch_radius = 0.0;
   EXPECT_FALSE(IsValidForDispersion(problem, spec, &error));
+  for (const double tolerance : {0.0, kMinIntegratorTolerance / 2, 2 * kMaxIntegratorTolerance,
+                                 std::nan("")}) {
+    spec = DispersionSpec{};
+    spec.integrator_tolerance = tolerance;
+    EXPECT_FALSE(IsValidForDispersion(problem, spec, &error)) << tolerance;
+    EXPECT_NE(error.find("integrator_tolerance"), std::string::npos) << error;
+  }
   spec = DispersionSpec{};
   spec.layover_sd = 0.01;  // the paper's throw gives attitude_zxz
   EXPECT_FALSE(IsValidForDispersion(problem, spec, &error));

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <vector>
 
+#include "boomerang/dispersion_sampler.h"
 #include "boomerang/simulation.h"
+#include "boomerang/units.h"
 #include "simulated_clock.h"
 #include "test_problems.h"
 
@@ -122,6 +124,36 @@ TEST(FlightIntegrator, MaxWallTimeBoundsOneFlight) {
   EXPECT_EQ(r.steps, 2 * FlightRunOptions::kStopCheckInterval);
   p.simulation.max_wall_time.reset();
   EXPECT_TRUE(Simulate(p, run).IsPhysical());
+}
+
+// The blade-element loads pulse twice a turn, so where |P - C| turns at the far end it ripples
+// by micrometres, and whether a step resolves a ripple depends on the tolerance. A ripple's dip is
+// not the return (physics.md §9.5): with the rule, the return is the same event at any tolerance.
+// Scattered sport V throws (one of these 40 dipped 20 m from the hand when flown at 1e-8, and not
+// at 1e-4): their return times agree between the two tolerances to far better than the 0.05 s
+// allowed (a centimetre of position error at ~10 m/s is a millisecond), while a ripple taken for
+// the return moves it by seconds.
+TEST(FlightIntegrator, TheReturnIsTheSameEventAtALooseAndATightTolerance) {
+  const Problem sport_v = testing::LoadShippedProblem("sport_v.toml");
+  DispersionSpec scatter;
+  scatter.speed_sd = 1.0;
+  scatter.elevation_sd = DegreesToRadians(2.0);
+  scatter.layover_sd = DegreesToRadians(3.0);
+  scatter.spin_rate_sd = RevPerSecondToRadPerSecond(0.5);
+  scatter.gust_horizontal_sd = 0.5;
+  FlightRunOptions to_return;
+  to_return.record_samples = false;
+  to_return.stop_at_return = true;
+  for (int k = 0; k < 40; ++k) {
+    Problem tight = ScatteredProblem(sport_v, DrawScatter(scatter, /*seed=*/1, k));
+    tight.simulation.tolerance = 1e-8;
+    Problem loose = tight;
+    loose.simulation.tolerance = 1e-4;
+    const ReturnPoint a = Simulate(tight, to_return).return_point;
+    const ReturnPoint b = Simulate(loose, to_return).return_point;
+    EXPECT_EQ(a.kind, b.kind) << k;
+    EXPECT_NEAR(a.time, b.time, 0.05) << k;
+  }
 }
 
 }  // namespace

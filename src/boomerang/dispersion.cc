@@ -104,14 +104,19 @@ bool IsValidForDispersion(const Problem& problem, const DispersionSpec& spec, st
   return true;
 }
 
-DispersionResult RunDispersion(const Problem& problem, const DispersionSpec& spec,
+DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionSpec& spec,
                                const DispersionOptions& options) {
   const Clock& clock = options.clock != nullptr ? *options.clock : SteadyClock();
   const double start_s = clock.Seconds();
   std::string error;
-  if (!IsValidForDispersion(problem, spec, &error) || !options.IsValid(&error)) {
+  if (!IsValidForDispersion(nominal_problem, spec, &error) || !options.IsValid(&error)) {
     throw std::invalid_argument("RunDispersion: " + error);
   }
+  // Every flight of the run, the nominal included, at the dispersion's own tolerance: the
+  // statistics need centimetres (DispersionSpec::integrator_tolerance), and the nominal is then
+  // flown as the samples are, so that zero scatter gives back the nominal return to the bit.
+  Problem problem = nominal_problem;
+  problem.simulation.tolerance = spec.integrator_tolerance;
   // simulation.max_wall_time bounds the whole run: every sample shares one deadline (each
   // Simulate below would otherwise give its own flight the whole limit).
   DispersionOptions run_options = options;

@@ -131,7 +131,9 @@ struct DispersionResult {
 // or pitch scatter while the attitude is given by attitude_zxz (they would have no effect).
 bool IsValidForDispersion(const Problem& problem, const DispersionSpec& spec, std::string* error);
 
-// Flies spec.samples throws of problem's [throw] scattered by spec. Preconditions:
+// Flies spec.samples throws of problem's [throw] scattered by spec, each to its return point,
+// every flight (the nominal's too) at spec.integrator_tolerance instead of
+// problem.simulation.tolerance. Preconditions:
 // IsValidForDispersion and options.IsValid(); throws std::invalid_argument otherwise.
 DispersionResult RunDispersion(const Problem& problem, const DispersionSpec& spec,
                                const DispersionOptions& options = {});

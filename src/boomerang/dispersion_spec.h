@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <string>
 
+#include "boomerang/integrator_tolerance.h"
+
 namespace boomerang {
 
 struct DispersionSpec {
@@ -36,11 +38,19 @@ struct DispersionSpec {
   // A return within this distance [m] of the catch point (in 3-D, at the closest approach) is
   // caught.
   double catch_radius = 2.0;
+  // The dopri5 relative and absolute tolerance per step of every flight of a dispersion (the
+  // nominal, the samples, the sensitivity flights), in place of simulation.tolerance. The catch
+  // statistics need no more than a centimetre per throw: at 3e-6 the return points of the
+  // shipped sport boomerangs under a thrower's scatter are within 5 mm of the same throws flown
+  // at 1e-10 (1e-5 gives 2 cm; docs/performance.md), at a fifth of the right-hand-side
+  // evaluations of 1e-8. Not used with RK4 (its step is fixed).
+  double integrator_tolerance = 3e-6;
 
   // True when at least one standard deviation is positive.
   bool HasScatter() const;
   // The standard deviations finite and >= 0, 1 <= samples <= kMaxDispersionSamples, catch
-  // radius finite and > 0.
+  // radius finite and > 0, integrator_tolerance in [kMinIntegratorTolerance,
+  // kMaxIntegratorTolerance].
   bool IsValid(std::string* error) const;
 };
 

@@ -107,6 +107,7 @@ class FlightIntegrator {
   FlightRun<T> Run(const State& x0) {
     run_ = FlightRun<T>();
     return_found_ = false;
+    peak_distance_ = 0.0;
     event_time_ = -1.0;
     next_sample_ = 1;
     FlightResult& result = run_.result;
@@ -352,7 +353,10 @@ class FlightIntegrator {
         case internal::EventKind::kDistanceRate:
           if (e.sign_before > 0.0) {
             result.reached_outbound_peak = true;
-          } else if (result.reached_outbound_peak && !return_found_) {
+            peak_distance_ = std::max(peak_distance_, DistanceToCatchPoint(sd, e.time));
+          } else if (result.reached_outbound_peak && !return_found_ &&
+                     DistanceToCatchPoint(sd, e.time) <=
+                         (1.0 - kReturnDistanceDrop) * peak_distance_) {
             SetReturnPoint(ReturnKind::kClosestApproach, e.time, sd, segment);
             if (run_options_.stop_at_return) {
               ended = true;
@@ -537,6 +541,16 @@ class FlightIntegrator {
   }
 
   static constexpr int kEventCount = 4;
+  // A closest approach is the return only once the distance to C has fallen by this fraction
+  // of the largest peak so far. The blade-element loads pulse twice a turn, so near a turning
+  // point of |P - C| the distance ripples by micrometres; a ripple's dip is a closest approach
+  // in form, 20 m from the hand, and whether a step resolves it depends on the tolerance
+  // (docs/physics.md §7.2). A real return falls by most of the distance.
+  static constexpr double kReturnDistanceDrop = 0.01;
+
+  double DistanceToCatchPoint(const DenseSegment<double, kStateSize>& sd, double t) const {
+    return (sd.At(t).template segment<3>(0) - catch_point_).norm();
+  }
 
   const BoomerangDynamics& dynamics_;
   Eigen::Vector3d catch_point_;
@@ -547,6 +561,7 @@ class FlightIntegrator {
   double previous_value_[kEventCount] = {};  // the event functions at the last step's end
   double previous_sign_[kEventCount] = {};
   bool return_found_ = false;
+  double peak_distance_ = 0.0;  // the largest local maximum of |P - C| so far [m]
   State event_state_;  // the state at the last located return or landing, corrected
   double event_time_ = -1.0;
   DenseSegment<double, kStateSize> scalar_segment_;  // scratch for T != double

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "boomerang/enum_names.h"
+#include "boomerang/integrator_tolerance.h"
 
 namespace boomerang {
 namespace {
@@ -87,11 +88,14 @@ bool OptimizerOptions::IsValid(std::string* error) const {
   }
   if (num_starts < 1 || num_starts > 64) return fail("num_starts must be in [1, 64]");
   if (num_threads < 1 || num_threads > 256) return fail("num_threads must be in [1, 256]");
-  if (!(global_stage_tolerance > 0.0) || !(global_stage_tolerance <= 1e-2)) {
-    return fail("global_stage_tolerance must be in (0, 1e-2]");
+  if (!IsValidIntegratorTolerance(global_stage_tolerance)) {
+    return fail(fmt::format("global_stage_tolerance = {} must be in [{}, {}]",
+                            global_stage_tolerance, kMinIntegratorTolerance,
+                            kMaxIntegratorTolerance));
   }
-  if (!(local_stage_tolerance > 0.0) || !(local_stage_tolerance <= 1e-2)) {
-    return fail("local_stage_tolerance must be in (0, 1e-2]");
+  if (!IsValidIntegratorTolerance(local_stage_tolerance)) {
+    return fail(fmt::format("local_stage_tolerance = {} must be in [{}, {}]", local_stage_tolerance,
+                            kMinIntegratorTolerance, kMaxIntegratorTolerance));
   }
   return true;
 }

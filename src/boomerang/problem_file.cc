@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "boomerang/airfoil_polar.h"
+#include "boomerang/integrator_tolerance.h"
 #include "boomerang/optimizer_options.h"
 #include "boomerang/planform.h"
 #include "boomerang/spelling_suggestion.h"
@@ -410,7 +411,7 @@ std::vector<KeySpec> MakeSchema() {
                  }),
           Number("simulation", "time_step", "s", AboveZero(1), 0.001,
                  [](P& p, const V& v) { p.simulation.time_step = v.number; }),
-          Number("simulation", "tolerance", "", Closed(1e-14, 1e-2), 1e-8,
+          Number("simulation", "tolerance", "", Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 1e-8,
                  [](P& p, const V& v) { p.simulation.tolerance = v.number; }),
           Number("simulation", "max_time", "s", AboveZero(3600), 20.0,
                  [](P& p, const V& v) { p.simulation.max_time = v.number; }),
@@ -467,9 +468,9 @@ std::vector<KeySpec> MakeSchema() {
           Integer(
               "optimize", "max_evaluations", Closed(1, 100'000'000), 1500,
               [](P& p, const V& v) { p.optimizer.max_evaluations = static_cast<long>(v.integer); }),
-          Number("optimize", "global_stage_tolerance", "", Closed(1e-14, 1e-2), 1e-3,
+          Number("optimize", "global_stage_tolerance", "", Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 1e-3,
                  [](P& p, const V& v) { p.optimizer.global_stage_tolerance = v.number; }),
-          Number("optimize", "local_stage_tolerance", "", Closed(1e-14, 1e-2), 3e-6,
+          Number("optimize", "local_stage_tolerance", "", Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 3e-6,
                  [](P& p, const V& v) { p.optimizer.local_stage_tolerance = v.number; }),
           Number("optimize", "max_time_s", "s", AboveZero(86400), 60.0,
                  [](P& p, const V& v) { p.optimizer.max_time_s = v.number; }),
@@ -534,6 +535,9 @@ std::vector<KeySpec> MakeSchema() {
               [](P& p, const V& v) { p.dispersion.seed = static_cast<std::uint64_t>(v.integer); }),
           Number("dispersion", "catch_radius_m", "m", AboveZero(100), 2.0,
                  [](P& p, const V& v) { p.dispersion.catch_radius = v.number; }),
+          Number("dispersion", "integrator_tolerance", "",
+                 Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 3e-6,
+                 [](P& p, const V& v) { p.dispersion.integrator_tolerance = v.number; }),
 
           // [family]: how `boomerang family` and objective.prefer trace the family of returns
           // (docs/optimizer.md). Steps in box units: each free parameter scaled to [0, 1] over its

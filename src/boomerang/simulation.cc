@@ -7,6 +7,7 @@
 
 #include "boomerang/boomerang_dynamics.h"
 #include "boomerang/flight_integrator.h"
+#include "boomerang/integrator_tolerance.h"
 #include "boomerang/throw_state.h"
 
 namespace boomerang {
@@ -35,7 +36,10 @@ bool IsValid(const Problem& p, std::string* error) {
   }
   const auto& s = p.simulation;
   if (!(s.time_step > 0.0) || !std::isfinite(s.time_step)) return fail("time_step must be > 0");
-  if (!(s.tolerance > 0.0) || !std::isfinite(s.tolerance)) return fail("tolerance must be > 0");
+  if (!IsValidIntegratorTolerance(s.tolerance)) {
+    return fail(fmt::format("tolerance = {} must be in [{}, {}]", s.tolerance,
+                            kMinIntegratorTolerance, kMaxIntegratorTolerance));
+  }
   if (!(s.max_time > 0.0) || !std::isfinite(s.max_time)) return fail("max_time must be > 0");
   if (!(s.output_interval > 0.0) || !std::isfinite(s.output_interval)) {
     return fail("output_interval must be > 0");

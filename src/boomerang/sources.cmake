@@ -57,6 +57,7 @@ set(boomerang_public_headers
   dispersion_csv.h
   dispersion_sampler.h
   dispersion_spec.h
+  integrator_tolerance.h
   enum_names.h
   family_csv.h
   family_options.h
