@@ -75,6 +75,8 @@ struct SearchContext {
   nlopt::opt* opt;
   GlobalSearchResult* result;
   long max_evaluations;
+  SharedStopEvaluation* shared;
+  double stop_cost;
   bool stop_requested = false;
 };
 
@@ -84,6 +86,11 @@ double ObjectiveFunction(unsigned n, const double* x, double* gradient, void* da
   GlobalSearchResult& r = *ctx->result;
   // MLSL's local searches do not count against maxeval; guard the budget here as well.
   if (r.evaluations >= ctx->max_evaluations) {
+    ctx->opt->force_stop();
+    return r.best_cost;
+  }
+  // Another start has reached the stop value within as many evaluations as this one has made.
+  if (ctx->shared != nullptr && r.evaluations >= ctx->shared->evaluations.load()) {
     ctx->opt->force_stop();
     return r.best_cost;
   }
@@ -106,6 +113,14 @@ double ObjectiveFunction(unsigned n, const double* x, double* gradient, void* da
     r.best_cost = cost;
     r.best_miss = e.miss_distance;
     r.history.emplace_back(r.evaluations, e.miss_distance);
+    r.history_best.push_back(r.best);
+    r.history_cost.push_back(cost);
+  }
+  if (ctx->shared != nullptr && cost <= ctx->stop_cost) {
+    long current = ctx->shared->evaluations.load();
+    while (r.evaluations < current &&
+           !ctx->shared->evaluations.compare_exchange_weak(current, r.evaluations)) {
+    }
   }
   if (!(*ctx->on_evaluation)(r.best_miss)) {
     ctx->stop_requested = true;
@@ -121,7 +136,8 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
                                    const std::vector<double>& upper, std::vector<double> start,
                                    long max_evaluations, const StopCondition& stop,
                                    std::uint64_t seed,
-                                   const std::function<bool(double)>& on_evaluation) {
+                                   const std::function<bool(double)>& on_evaluation,
+                                   SharedStopEvaluation* shared) {
   GlobalSearchResult result;
   const unsigned n = static_cast<unsigned>(lower.size());
   for (unsigned i = 0; i < n; ++i) start[i] = std::clamp(start[i], lower[i], upper[i]);
@@ -153,15 +169,15 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
   opt.set_upper_bounds(upper);
   opt.set_maxeval(static_cast<int>(std::min<long>(max_evaluations, 1L << 30)));
   // A miss well inside the tolerance is as good as the global stage needs to get.
-  const double stop_miss = 0.1 * options.tolerance;
-  opt.set_stopval(0.5 * stop_miss * stop_miss);
+  opt.set_stopval(options.StopCost());
   if (options.global_algorithm == GlobalAlgorithm::kMlslLds) {
     nlopt::opt local(ToNlopt(options.mlsl_local_algorithm), n);
     local.set_xtol_rel(1e-6);
     local.set_maxeval(static_cast<int>(std::max<long>(20, max_evaluations / 10)));
     opt.set_local_optimizer(local);
   }
-  SearchContext ctx{&objective, &on_evaluation, &stop, &opt, &result, max_evaluations};
+  SearchContext ctx{&objective, &on_evaluation, &stop,          &opt,
+                    &result,    max_evaluations, shared, options.StopCost()};
   opt.set_min_objective(ObjectiveFunction, &ctx);
   double value = 0.0;
   try {
@@ -185,6 +201,9 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
     result.termination = "interrupted";
   } else if (result.termination == "forced_stop" && result.evaluations >= max_evaluations) {
     result.termination = "maxeval_reached";
+  } else if (result.termination == "forced_stop" && shared != nullptr &&
+             result.evaluations >= shared->evaluations.load()) {
+    result.termination = "another_start_returned";
   }
   if (result.best.empty() && result.evaluations < max_evaluations) {
     result.best = start;
@@ -196,6 +215,23 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
     result.best = start;
   }
   return result;
+}
+
+void TruncateGlobalSearch(long evaluations, GlobalSearchResult* search) {
+  if (search->evaluations <= evaluations) return;
+  // The improvements made within the first `evaluations`; the first evaluation is always one.
+  size_t kept = 0;
+  while (kept < search->history.size() && search->history[kept].first <= evaluations) ++kept;
+  search->history.resize(kept);
+  search->history_best.resize(kept);
+  search->history_cost.resize(kept);
+  search->evaluations = evaluations;
+  search->termination = "another_start_returned";
+  if (kept > 0) {
+    search->best = search->history_best.back();
+    search->best_cost = search->history_cost.back();
+    search->best_miss = search->history.back().second;
+  }
 }
 
 }  // namespace boomerang::internal

@@ -66,12 +66,17 @@ std::unique_ptr<ceres::CostFunction> MakeThrowCost(const ThrowObjective& objecti
 // last accepted point (USER_SUCCESS), where an abort would leave the parameters at the start.
 class ProgressCallback : public ceres::IterationCallback {
  public:
-  ProgressCallback(const std::function<bool(double)>* on_iteration, const StopCondition* stop)
-      : on_iteration_(on_iteration), stop_(stop) {}
+  ProgressCallback(const std::function<bool(double)>* on_iteration, const StopCondition* stop,
+                   double stop_cost)
+      : on_iteration_(on_iteration), stop_(stop), stop_cost_(stop_cost) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
     // cost = 1/2 |r|^2; the miss is bounded by sqrt(2 cost).
     if (!(*on_iteration_)(std::sqrt(2.0 * summary.cost))) {
       forced_stop = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
+    if (summary.cost <= stop_cost_) {
+      reached_stop_cost = true;
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
     stopped_by = stop_->Check();
@@ -79,18 +84,21 @@ class ProgressCallback : public ceres::IterationCallback {
     return ceres::SOLVER_CONTINUE;
   }
   bool forced_stop = false;
+  bool reached_stop_cost = false;
   StopReason stopped_by = StopReason::kNone;
 
  private:
   const std::function<bool(double)>* on_iteration_;
   const StopCondition* stop_;
+  double stop_cost_;
 };
 
 }  // namespace
 
 LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vector<double>& start,
                                  int max_iterations, const StopCondition& stop,
-                                 const std::function<bool(double)>& on_iteration, int num_threads) {
+                                 const std::function<bool(double)>& on_iteration, int num_threads,
+                                 double stop_cost) {
   std::vector<double> free_values = start;
   for (size_t k = 0; k < free_values.size(); ++k) {
     free_values[k] =
@@ -132,7 +140,7 @@ LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vec
   // The nominal stage parallelises over candidates instead (num_threads 1); the robust stage
   // over its samples' residual blocks.
   options.num_threads = std::max(1, num_threads);
-  ProgressCallback callback(&on_iteration, &stop);
+  ProgressCallback callback(&on_iteration, &stop, stop_cost);
   options.callbacks.push_back(&callback);
 
   ceres::Solver::Summary summary;
@@ -145,6 +153,7 @@ LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vec
   result.termination = summary.message;
   result.usable = summary.IsSolutionUsable();
   result.forced_stop = callback.forced_stop;
+  result.reached_stop_cost = callback.reached_stop_cost;
   result.stopped_by = callback.stopped_by;
   return result;
 }

@@ -20,6 +20,7 @@ struct LocalPolishResult {
   std::string termination;   // Ceres' summary message.
   bool usable = false;       // Ceres' IsSolutionUsable().
   bool forced_stop = false;  // on_iteration asked to stop
+  bool reached_stop_cost = false;  // ended at the cost asked for (stop_cost)
   // What `stop` ended it with (kNone: Ceres' own stopping rules did).
   StopReason stopped_by = StopReason::kNone;
 };
@@ -28,12 +29,14 @@ struct LocalPolishResult {
 // Levenberg-Marquardt iteration; a Jacobian flight in progress is cut by the objective's own stop
 // condition, so the step it belonged to is rejected). Ceres' own clock is not used, so that a
 // simulated clock governs the polish too. `on_iteration(miss)` is called after each iteration and
-// returns false to stop; a stopped polish keeps the best point it reached. A robust objective's
-// samples are evaluated on up to num_threads threads (the result does not depend on it).
+// returns false to stop; a stopped polish keeps the best point it reached. It ends successfully
+// as soon as the cost is at most stop_cost (0: only Ceres' own rules end it;
+// OptimizerOptions::StopCost() for the optimizer). A robust objective's samples are evaluated on
+// up to num_threads threads (the result does not depend on it).
 LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vector<double>& start,
                                  int max_iterations, const StopCondition& stop,
                                  const std::function<bool(double)>& on_iteration,
-                                 int num_threads = 1);
+                                 int num_threads = 1, double stop_cost = 0.0);
 
 // The residuals and their Jacobian (row-major, num_residuals x num_free) at `free_values`, by
 // automatic differentiation: the quantity the local stage uses, exposed for tests and for the

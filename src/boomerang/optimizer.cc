@@ -165,7 +165,9 @@ NominalObjectives MakeNominalObjectives(const Problem& problem, const OptimizerO
 
 // Stage 1: independent global searches. DIRECT is deterministic, so its starts search slabs of
 // the box along the first free parameter; the stochastic algorithms search the whole box with
-// seeds seed, seed + 1, ...
+// seeds seed, seed + 1, ... Once one start reaches the stop value the others stop too, as if
+// they ran in lock step: each is cut back to as many evaluations as the first success took
+// (global_search.h), so the result does not depend on the threads' timing.
 std::vector<internal::GlobalSearchResult> RunGlobalStage(const ThrowObjective& objective,
                                                          const std::vector<double>& start,
                                                          const OptimizerOptions& options,
@@ -180,6 +182,7 @@ std::vector<internal::GlobalSearchResult> RunGlobalStage(const ThrowObjective& o
   }
   std::vector<internal::GlobalSearchResult> global(starts);
   std::atomic<long> evaluations{0};
+  internal::SharedStopEvaluation first_success;
   internal::RunParallel(starts, options.num_threads, [&](int k) {
     // The budget shared out exactly: the first max_evaluations % starts starts get one more
     // (OptimizerOptions::IsValid ensures at least one each).
@@ -199,8 +202,12 @@ std::vector<internal::GlobalSearchResult> RunGlobalStage(const ThrowObjective& o
     };
     global[k] =
         internal::RunGlobalSearch(objective, options, lower, upper, start, budget, limits.search,
-                                  options.seed + static_cast<unsigned>(k), on_evaluation);
+                                  options.seed + static_cast<unsigned>(k), on_evaluation,
+                                  &first_success);
   });
+  for (internal::GlobalSearchResult& g : global) {
+    internal::TruncateGlobalSearch(first_success.evaluations.load(), &g);
+  }
   return global;
 }
 
@@ -248,7 +255,7 @@ std::vector<Candidate> PolishAndJudge(const Problem& problem, const NominalObjec
       };
       c.polish =
           internal::RunLocalPolish(objectives.polish, c.free_values, options.max_local_iterations,
-                                   limits.search, on_iteration);
+                                   limits.search, on_iteration, 1, options.StopCost());
       c.free_values = c.polish.best;
       c.stopped_by = c.polish.stopped_by;
     }
@@ -258,18 +265,22 @@ std::vector<Candidate> PolishAndJudge(const Problem& problem, const NominalObjec
                                                       kConstraintSlack * options.tolerance)
                              .empty();
   };
-  // The promising starts first: those whose best cost is within kPromisingCostRatio of the best
-  // start's (a miss within a factor of 10), or within the tolerance. The others are polished only
-  // if none of these returns: a start whose search ended a hundred times further from a return
-  // than another's rarely polishes into one, and its polish, which then runs until it stalls,
-  // would cost more than the one that succeeds (docs/performance.md).
+  // The promising starts first: those that reached the stop value if any did, else those whose
+  // best cost is within kPromisingCostRatio of the best start's (a miss within a factor of 10),
+  // or within the tolerance. The others are polished only if none of these returns: a start whose
+  // search ended a hundred times further from a return than another's rarely polishes into one,
+  // and its polish, which then runs until it stalls, would cost more than the one that succeeds
+  // (docs/performance.md).
   double best_cost = std::numeric_limits<double>::infinity();
   for (const auto& g : global) best_cost = std::min(best_cost, g.best_cost);
+  const bool some_start_returned = best_cost <= options.StopCost();
   std::vector<int> first, later;
   for (int k = 0; k < static_cast<int>(global.size()); ++k) {
-    const bool promising = options.local != LocalStage::kCeres ||
-                           global[k].best_cost <= kPromisingCostRatio * best_cost ||
-                           global[k].best_miss <= options.tolerance;
+    const bool promising =
+        options.local != LocalStage::kCeres ||
+        (some_start_returned ? global[k].best_cost <= options.StopCost()
+                             : global[k].best_cost <= kPromisingCostRatio * best_cost ||
+                                   global[k].best_miss <= options.tolerance);
     (promising ? first : later).push_back(k);
   }
   internal::RunParallel(static_cast<int>(first.size()), options.num_threads,

@@ -81,7 +81,7 @@ struct OptimizerOptions {
   // Levenberg-Marquardt iterations per polished candidate.
   int max_local_iterations = 50;
   // The miss [m] that counts as a return: below it (with every constraint met) the answer is
-  // converged and the command exits 0.
+  // converged and the command exits 0. Both stages stop once they reach StopCost().
   double tolerance = 0.01;
   // Independent global starts (stochastic algorithms: seeds seed, seed+1, ...; DIRECT: slabs of
   // the box along the first free parameter), each polished by Ceres. They run on up to
@@ -115,6 +115,19 @@ struct OptimizerOptions {
 
   // The share of max_time_s the searches may use; the rest is kept for the answer's flights.
   static constexpr double kSearchShareOfTimeLimit = 0.9;
+
+  // The cost (1/2 |r|^2 of the search's residuals) at which a search stage has found what it
+  // needs and stops: a miss of a tenth of the tolerance, with nothing else left in the
+  // residuals. The global stage hands it to NLopt as its stop value; the polish ends there
+  // instead of converging to the flights' integration noise (a return judged again at the
+  // problem's own tolerance misses by the polish's miss plus that noise, under a millimetre:
+  // docs/performance.md). An objective whose minimum is not a zero miss (a catch-speed weight,
+  // robust samples, a bound or a constraint in the way) never reaches it.
+  double StopCost() const {
+    const double stop_miss = kStopShareOfTolerance * tolerance;
+    return 0.5 * stop_miss * stop_miss;
+  }
+  static constexpr double kStopShareOfTolerance = 0.1;
 
   bool IsValid(std::string* error) const;
 };
