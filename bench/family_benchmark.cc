@@ -19,9 +19,10 @@ namespace boomerang {
 namespace {
 
 // `max_members` caps the work per iteration (the start included).
-void RunFamilyBenchmark(benchmark::State& state, const Problem& problem, int max_members) {
-  FamilyOptions options = problem.family;
-  options.tolerance = problem.optimizer.tolerance;
+// `file.family` has the file's optimize.tolerance (the reader gives it).
+void RunFamilyBenchmark(benchmark::State& state, const ProblemFile& file, int max_members) {
+  const Problem& problem = file.problem;
+  FamilyOptions options = file.family;
   options.max_time_s = std::numeric_limits<double>::infinity();
   options.max_members = max_members;
   options.dispersion_samples = 0;
@@ -47,15 +48,17 @@ void RunFamilyBenchmark(benchmark::State& state, const Problem& problem, int max
 
 // The paper's boomerang in wind: its whole curve (about 30-60 members).
 void BM_FamilyPaperWind(benchmark::State& state) {
-  Problem problem = testing::LoadShippedProblem("paper_wind.toml");
+  ProblemFile file = testing::LoadShippedProblemFile("paper_wind.toml");
+  Problem& problem = file.problem;
   // The file's [throw] is the search's start, not a return: start from the optimizer's answer.
-  const OptimizationSummary answer = Optimize(problem, problem.optimizer);
+  const OptimizationSummary answer =
+      Optimize(problem, file.optimizer, file.dispersion, file.family);
   if (!answer.IsConverged()) {
     state.SkipWithError(answer.message.c_str());
     return;
   }
   problem.throw_parameters = answer.best_throw;
-  RunFamilyBenchmark(state, problem, 200);
+  RunFamilyBenchmark(state, file, 200);
 }
 BENCHMARK(BM_FamilyPaperWind)->Iterations(2)->Unit(benchmark::kSecond)->UseRealTime();
 
@@ -64,10 +67,11 @@ BENCHMARK(BM_FamilyPaperWind)->Iterations(2)->Unit(benchmark::kSecond)->UseRealT
 // min_range is relaxed to 15 m; the curve through the start alone (mesh_values 1: speed and spin
 // held), its first 12 members.
 void BM_FamilySportVWind(benchmark::State& state) {
-  Problem problem = testing::LoadShippedProblem("sport_v_wind.toml");
+  ProblemFile file = testing::LoadShippedProblemFile("sport_v_wind.toml");
+  Problem& problem = file.problem;
   problem.optimization.min_range = 15.0;
-  problem.family.mesh_values = 1;
-  RunFamilyBenchmark(state, problem, 12);
+  file.family.mesh_values = 1;
+  RunFamilyBenchmark(state, file, 12);
 }
 BENCHMARK(BM_FamilySportVWind)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 

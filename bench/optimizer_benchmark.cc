@@ -15,22 +15,22 @@
 namespace boomerang {
 namespace {
 
-Problem ShippedProblem(const std::string& file) {
-  Problem p;
+ProblemFile ShippedProblem(const std::string& file) {
+  ProblemFile f;
   std::string error;
-  if (!LoadProblemFile(std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + file, {}, &p, &error)) {
+  if (!LoadProblemFile(std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + file, {}, &f, &error)) {
     throw std::runtime_error(error);
   }
-  return p;
+  return f;
 }
 
 void BM_OptimizeCalmProblem(benchmark::State& state) {
-  const Problem problem = ShippedProblem("paper_calm.toml");
-  OptimizerOptions options = problem.optimizer;
+  const ProblemFile file = ShippedProblem("paper_calm.toml");
+  OptimizerOptions options = file.optimizer;
   options.num_threads = static_cast<int>(state.range(0));
   OptimizationSummary summary;
   for (auto _ : state) {
-    summary = Optimize(problem, options);
+    summary = Optimize(file.problem, options, file.dispersion, file.family);
     benchmark::DoNotOptimize(summary.miss_distance);
   }
   state.counters["global_evaluations"] = static_cast<double>(summary.global_evaluations);
@@ -47,10 +47,10 @@ BENCHMARK(BM_OptimizeCalmProblem)
 // The blade-element sport boomerang held to the throwers' rules: a whole optimization on both
 // cores.
 void BM_OptimizeSportV(benchmark::State& state) {
-  const Problem problem = ShippedProblem("sport_v.toml");
+  const ProblemFile file = ShippedProblem("sport_v.toml");
   OptimizationSummary summary;
   for (auto _ : state) {
-    summary = Optimize(problem, problem.optimizer);
+    summary = Optimize(file.problem, file.optimizer, file.dispersion, file.family);
     benchmark::DoNotOptimize(summary.miss_distance);
   }
   state.counters["global_evaluations"] = static_cast<double>(summary.global_evaluations);
@@ -63,7 +63,7 @@ BENCHMARK(BM_OptimizeSportV)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTi
 // paper_calm.toml (the paper model, five free parameters) and sport_v.toml (blade elements,
 // four free parameters).
 void BM_ResidualJacobian(benchmark::State& state, const std::string& file) {
-  const Problem problem = ShippedProblem(file);
+  const Problem problem = ShippedProblem(file).problem;
   const ThrowObjective objective(problem, problem.simulation);
   const std::vector<double> free_values =
       objective.FreeValues(ToThrowVector(problem.throw_parameters));
@@ -77,7 +77,7 @@ void BM_ResidualJacobian(benchmark::State& state, const std::string& file) {
 // The same flight in double alone (the Jacobian's flight takes the same steps): the ratio of the
 // two is what the derivatives cost.
 void BM_Residuals(benchmark::State& state, const std::string& file) {
-  const Problem problem = ShippedProblem(file);
+  const Problem problem = ShippedProblem(file).problem;
   const ThrowObjective objective(problem, problem.simulation);
   const std::vector<double> free_values =
       objective.FreeValues(ToThrowVector(problem.throw_parameters));

@@ -20,9 +20,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   if (!current.empty()) overrides.push_back(current);
-  boomerang::Problem problem;
+  boomerang::ProblemFile file;
   std::string error;
-  if (!boomerang::ParseProblemText("", "fuzz.toml", overrides, &problem, &error) && error.empty()) {
+  if (!boomerang::ParseProblemText("", "fuzz.toml", overrides, &file, &error) && error.empty()) {
     std::abort();
   }
   return 0;

@@ -13,12 +13,13 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  boomerang::Problem problem;
+  boomerang::ProblemFile file;
   std::string error;
-  if (!boomerang::ParseProblemText(text, "fuzz.toml", {}, &problem, &error)) {
+  if (!boomerang::ParseProblemText(text, "fuzz.toml", {}, &file, &error)) {
     if (error.empty()) std::abort();  // a refusal must say why
     return 0;
   }
+  boomerang::Problem& problem = file.problem;
   if (!boomerang::IsValid(problem, &error)) return 0;
   problem.simulation.max_steps = std::min<long>(problem.simulation.max_steps, 20000);
   problem.simulation.output_interval = std::max(problem.simulation.output_interval, 0.05);

@@ -305,22 +305,23 @@ TEST(Dispersion, BadSettingsAreRefusedWithTheReason) {
 }
 
 // paper_calm's returning throw, with a scatter under which it is caught about half the time.
-Problem ScatteredCalmProblem(int robust_samples) {
-  Problem p = testing::LoadShippedProblem("paper_calm.toml");
-  p.dispersion.spin_rate_sd = RevPerSecondToRadPerSecond(0.3);
-  p.dispersion.layover_sd = DegreesToRadians(2.0);
-  p.dispersion.gust_horizontal_sd = 0.3;
-  p.dispersion.samples = 300;
-  p.objective.robust = true;
-  p.objective.robust_samples = robust_samples;
-  return p;
+ProblemFile ScatteredCalmProblem(int robust_samples) {
+  ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
+  file.dispersion.spin_rate_sd = RevPerSecondToRadPerSecond(0.3);
+  file.dispersion.layover_sd = DegreesToRadians(2.0);
+  file.dispersion.gust_horizontal_sd = 0.3;
+  file.dispersion.samples = 300;
+  file.problem.objective.robust = true;
+  file.problem.objective.robust_samples = robust_samples;
+  return file;
 }
 
 // The robust cost is the mean of the nominal cost over the common samples: the stacked miss
 // residuals scaled by 1/sqrt(K) give the mean squared miss of the K scattered flights.
 TEST(RobustObjective, IsTheMeanOverTheCommonSamples) {
-  const Problem robust_problem = ScatteredCalmProblem(5);
-  const ThrowObjective robust(robust_problem, robust_problem.simulation);
+  const ProblemFile file = ScatteredCalmProblem(5);
+  const Problem& robust_problem = file.problem;
+  const ThrowObjective robust(robust_problem, robust_problem.simulation, file.dispersion);
   EXPECT_EQ(robust.num_robust_samples(), 5);
   EXPECT_EQ(robust.num_residuals(), 5 * robust.residuals_per_sample());
   const std::vector<double> x = robust.FreeValues(ToThrowVector(robust_problem.throw_parameters));
@@ -331,8 +332,7 @@ TEST(RobustObjective, IsTheMeanOverTheCommonSamples) {
   double sum = 0.0;
   for (int k = 0; k < 5; ++k) {
     const Problem p = ScatteredProblem(
-        nominal_problem, DrawScatter(robust_problem.dispersion,
-                                     RobustSampleSeed(robust_problem.dispersion.seed), k));
+        nominal_problem, DrawScatter(file.dispersion, RobustSampleSeed(file.dispersion.seed), k));
     const FlightResult flight = Simulate(p, ReturnOnly());
     sum += flight.return_point.miss_vector.squaredNorm();
   }
@@ -344,11 +344,11 @@ TEST(RobustObjective, IsTheMeanOverTheCommonSamples) {
 // probability on the (independent, larger) evaluation samples is at least the nominal's within
 // three standard errors of the paired difference.
 TEST(RobustObjective, RobustThrowIsCaughtAtLeastAsOftenAsTheNominalThrow) {
-  const Problem problem = ScatteredCalmProblem(4);
-  OptimizerOptions options = problem.optimizer;
+  const ProblemFile file = ScatteredCalmProblem(4);
+  OptimizerOptions options = file.optimizer;
   options.max_local_iterations = 8;
   options.record_trajectory = false;
-  const OptimizationSummary summary = Optimize(problem, options);
+  const OptimizationSummary summary = Optimize(file.problem, options, file.dispersion);
   ASSERT_TRUE(summary.IsConverged()) << summary.message;
   ASSERT_TRUE(summary.robust.has_value());
   const RobustOptimum& r = *summary.robust;
@@ -359,8 +359,8 @@ TEST(RobustObjective, RobustThrowIsCaughtAtLeastAsOftenAsTheNominalThrow) {
   robust.throw_parameters = r.robust_throw;
   DispersionOptions no_sensitivity;
   no_sensitivity.compute_sensitivity = false;
-  const DispersionResult a = RunDispersion(nominal, problem.dispersion, no_sensitivity);
-  const DispersionResult b = RunDispersion(robust, problem.dispersion, no_sensitivity);
+  const DispersionResult a = RunDispersion(nominal, file.dispersion, no_sensitivity);
+  const DispersionResult b = RunDispersion(robust, file.dispersion, no_sensitivity);
   EXPECT_EQ(a.catch_probability.successes, r.nominal_catch_probability.successes);
   EXPECT_EQ(b.catch_probability.successes, r.robust_catch_probability.successes);
   double only_nominal = 0, only_robust = 0;
@@ -378,12 +378,12 @@ TEST(RobustObjective, RobustThrowIsCaughtAtLeastAsOftenAsTheNominalThrow) {
 
 // paper_calm's returning throw (rounded) with a practised thrower's scatter, under which it is
 // caught about 40 % of the time: samples on both sides of the catch circle.
-Problem ReturningThrowWithScatter(int robust_samples) {
-  Problem p = testing::LoadShippedProblem("paper_calm_dispersion.toml");
-  p.objective.robust = true;
-  p.objective.robust_samples = robust_samples;
-  p.objective.robust_measure = RobustMeasure::kCatchProbability;
-  return p;
+ProblemFile ReturningThrowWithScatter(int robust_samples) {
+  ProblemFile file = testing::LoadShippedProblemFile("paper_calm_dispersion.toml");
+  file.problem.objective.robust = true;
+  file.problem.objective.robust_samples = robust_samples;
+  file.problem.objective.robust_measure = RobustMeasure::kCatchProbability;
+  return file;
 }
 
 // The catch measure's residual for sample k is R sqrt(2 (1 - s_k) / K), s_k the logistic of
@@ -391,11 +391,13 @@ Problem ReturningThrowWithScatter(int robust_samples) {
 // (smoothed); its misses are those of the squared-miss objective on the same common samples.
 TEST(RobustObjective, CatchMeasureIsTheSmoothedFractionCaught) {
   constexpr int kSamples = 5;
-  const Problem catch_problem = ReturningThrowWithScatter(kSamples);
+  const ProblemFile file = ReturningThrowWithScatter(kSamples);
+  const Problem& catch_problem = file.problem;
   Problem squared_miss_problem = catch_problem;
   squared_miss_problem.objective.robust_measure = RobustMeasure::kMeanSquaredMiss;
-  const ThrowObjective catch_objective(catch_problem, catch_problem.simulation);
-  const ThrowObjective squared_miss(squared_miss_problem, catch_problem.simulation);
+  const ThrowObjective catch_objective(catch_problem, catch_problem.simulation, file.dispersion);
+  const ThrowObjective squared_miss(squared_miss_problem, catch_problem.simulation,
+                                    file.dispersion);
   ASSERT_TRUE(catch_objective.catch_measure());
   EXPECT_EQ(catch_objective.residuals_per_sample(), squared_miss.residuals_per_sample() - 2);
   EXPECT_EQ(catch_objective.num_residuals(), kSamples * catch_objective.residuals_per_sample());
@@ -406,7 +408,7 @@ TEST(RobustObjective, CatchMeasureIsTheSmoothedFractionCaught) {
   EXPECT_NEAR(e.mean_squared_miss, reference.mean_squared_miss,
               1e-12 * reference.mean_squared_miss);
 
-  const double R = catch_problem.dispersion.catch_radius;
+  const double R = file.dispersion.catch_radius;
   const double w = R / 5.0;
   const int per_sample = catch_objective.residuals_per_sample();
   double fraction = 0.0;
@@ -432,9 +434,10 @@ TEST(RobustObjective, CatchMeasureIsTheSmoothedFractionCaught) {
 // The catch measure's derivatives (through the logistic and the root) against central
 // differences, with the bound of jacobian_check.h.
 TEST(RobustObjective, CatchMeasureJacobianMatchesCentralDifferences) {
-  Problem p = ReturningThrowWithScatter(5);
+  ProblemFile file = ReturningThrowWithScatter(5);
+  Problem& p = file.problem;
   p.simulation.tolerance = 1e-12;
-  const ThrowObjective objective(p, p.simulation);
+  const ThrowObjective objective(p, p.simulation, file.dispersion);
   const std::vector<double> x = objective.FreeValues(ToThrowVector(p.throw_parameters));
   // Only a sample near the circle has a catch residual whose derivative is not negligible.
   const ObjectiveEvaluation at_x = objective.Evaluate(x.data());
@@ -454,19 +457,20 @@ TEST(RobustObjective, CatchMeasureJacobianMatchesCentralDifferences) {
 // robust throw costs at most what the squared-miss answer and the nominal throw cost. The
 // reported fractions are the catch objective's own evaluations.
 TEST(RobustObjective, CatchMeasureThrowCostsAtMostTheSquaredMissAndNominalThrows) {
-  Problem problem = ScatteredCalmProblem(4);
-  OptimizerOptions options = problem.optimizer;
+  ProblemFile file = ScatteredCalmProblem(4);
+  Problem& problem = file.problem;
+  OptimizerOptions options = file.optimizer;
   options.max_local_iterations = 4;
   options.record_trajectory = false;
-  const OptimizationSummary squared = Optimize(problem, options);
+  const OptimizationSummary squared = Optimize(problem, options, file.dispersion);
   problem.objective.robust_measure = RobustMeasure::kCatchProbability;
-  const OptimizationSummary summary = Optimize(problem, options);
+  const OptimizationSummary summary = Optimize(problem, options, file.dispersion);
   ASSERT_TRUE(squared.robust.has_value() && summary.robust.has_value()) << summary.message;
   const RobustOptimum& r = *summary.robust;
   EXPECT_EQ(squared.robust->measure, RobustMeasure::kMeanSquaredMiss);
   EXPECT_EQ(r.measure, RobustMeasure::kCatchProbability);
 
-  const ThrowObjective judge(problem, problem.simulation);
+  const ThrowObjective judge(problem, problem.simulation, file.dispersion);
   const auto judged = [&](const ThrowParameters& t) {
     const std::vector<double> x = judge.FreeValues(ToThrowVector(t));
     return judge.Evaluate(x.data());
@@ -485,9 +489,10 @@ TEST(RobustObjective, CatchMeasureThrowCostsAtMostTheSquaredMissAndNominalThrows
 // A flight that cannot be integrated keeps the failure penalty under the catch measure: capped
 // like a far miss it would cost less than a flight that misses and breaks a constraint.
 TEST(RobustObjective, CatchMeasureKeepsTheFailurePenalty) {
-  Problem p = ReturningThrowWithScatter(3);
+  ProblemFile file = ReturningThrowWithScatter(3);
+  Problem& p = file.problem;
   p.simulation.max_steps = 5;  // no flight gets back within five steps
-  const ThrowObjective objective(p, p.simulation);
+  const ThrowObjective objective(p, p.simulation, file.dispersion);
   const std::vector<double> x = objective.FreeValues(ToThrowVector(p.throw_parameters));
   const ObjectiveEvaluation e = objective.Evaluate(x.data());
   EXPECT_TRUE(e.failed);
@@ -502,7 +507,7 @@ TEST(RobustObjective, NeedsScatter) {
   Problem problem = testing::LoadShippedProblem("paper_calm.toml");
   problem.objective.robust = true;
   std::string error;
-  EXPECT_FALSE(IsValidForOptimization(problem, &error));
+  EXPECT_FALSE(IsValidForOptimization(problem, DispersionSpec{}, FamilyOptions{}, &error));
   EXPECT_NE(error.find("[dispersion]"), std::string::npos) << error;
 }
 

@@ -27,18 +27,15 @@ namespace boomerang {
 namespace {
 
 // The options a command line would use, without a binding time limit.
-FamilyOptions OptionsFor(const Problem& problem) {
-  FamilyOptions o = testing::WithoutTimeLimit(problem.family);
-  o.tolerance = problem.optimizer.tolerance;
-  return o;
-}
+// (The reader gives [family] the file's optimize.tolerance.)
+FamilyOptions OptionsFor(const ProblemFile& file) { return testing::WithoutTimeLimit(file.family); }
 
 // problems/paper_wind.toml with its [throw] near a return: the optimizer's answer
 // (docs/optimizer.md, GN_DIRECT_L) to the digits shown, a few centimetres from the family; the
 // tracer corrects it onto the family by Newton's method (as the tests below check of every member),
 // so that the tests need no search of their own.
-Problem WindProblemNearItsAnswer() {
-  return testing::LoadShippedProblem(
+ProblemFile WindProblemNearItsAnswer() {
+  return testing::LoadShippedProblemFile(
       "paper_wind.toml",
       {"throw.elevation_deg=20.56", "throw.azimuth_deg=-133.37", "throw.layover_deg=75.12"});
 }
@@ -46,14 +43,14 @@ Problem WindProblemNearItsAnswer() {
 // The paper's boomerang in calm air, speed and spin fixed at paper_calm.toml's answer, the
 // direction free all round: [throw] is that answer rounded (problems/paper_calm_dispersion.toml),
 // a few centimetres from a return.
-Problem CalmCircleProblem() {
-  Problem p = testing::LoadShippedProblem(
+ProblemFile CalmCircleProblem() {
+  ProblemFile f = testing::LoadShippedProblemFile(
       "paper_calm.toml",
       {"throw.speed=13.93", "throw.elevation_deg=14.07", "throw.azimuth_deg=14.91",
        "throw.layover_deg=88.38", "optimize.bounds.azimuth_deg=[-180, 180]"});
-  p.optimization.bounds[static_cast<int>(ThrowParameter::kSpeed)].reset();
-  p.optimization.bounds[static_cast<int>(ThrowParameter::kSpinRate)].reset();
-  return p;
+  f.problem.optimization.bounds[static_cast<int>(ThrowParameter::kSpeed)].reset();
+  f.problem.optimization.bounds[static_cast<int>(ThrowParameter::kSpinRate)].reset();
+  return f;
 }
 
 double Value(const ThrowParameters& t, ThrowParameter p) {
@@ -132,14 +129,15 @@ TEST(FamilyOptions, DefaultsAreValidAndBadValuesAreNamed) {
 }
 
 TEST(ReturnFamily, MisuseThrowsWithTheDocumentedPrecondition) {
-  Problem p = testing::LoadShippedProblem("paper_wind.toml");
-  FamilyOptions o = OptionsFor(p);
+  ProblemFile file = testing::LoadShippedProblemFile("paper_wind.toml");
+  Problem& p = file.problem;
+  FamilyOptions o = OptionsFor(file);
   o.max_step = 0.0;
   EXPECT_THROW(TraceReturnFamily(p, o), std::invalid_argument);
   p.optimization.bounds = {};
   std::string error;
-  EXPECT_FALSE(IsValidForFamily(p, &error));
-  EXPECT_THROW(TraceReturnFamily(p, OptionsFor(p)), std::invalid_argument);
+  EXPECT_FALSE(IsValidForFamily(p, file.dispersion, &error));
+  EXPECT_THROW(TraceReturnFamily(p, OptionsFor(file)), std::invalid_argument);
 }
 
 TEST(ReturnFamily, TheTracedParametersPreferTheThrowersOnesAndCalmAirHoldsTheAzimuth) {
@@ -173,7 +171,8 @@ TEST(ReturnConditions, TheMissPlaneBasisIsOrthonormalAndNormalToTheVelocity) {
 // return their Jacobian is the derivative of F itself (the basis's own change multiplies a zero
 // miss), which central differences confirm with jacobian_check.h's bound.
 TEST(ReturnConditions, TheTwoConditionsAreTheMissAndTheirJacobianIsExactOnTheFamily) {
-  Problem p = WindProblemNearItsAnswer();
+  ProblemFile p_file = WindProblemNearItsAnswer();
+  Problem& p = p_file.problem;
   p.simulation.tolerance = 1e-12;
   const internal::ReturnConditions conditions(p, 0.0, {});
   const ThrowObjective& objective = conditions.objective();
@@ -215,8 +214,9 @@ TEST(ReturnConditions, TheTwoConditionsAreTheMissAndTheirJacobianIsExactOnTheFam
 // optimize.tolerance at a closest approach, inside the bounds, and meets every constraint as the
 // optimizer judges them.
 TEST(ReturnFamily, EveryMemberReturnsWithinTheToleranceAndMeetsTheConstraints) {
-  const Problem p = WindProblemNearItsAnswer();
-  const FamilyOptions o = OptionsFor(p);
+  const ProblemFile p_file = WindProblemNearItsAnswer();
+  const Problem& p = p_file.problem;
+  const FamilyOptions o = OptionsFor(p_file);
   const ReturnFamilySummary f = TraceReturnFamily(p, o);
   ASSERT_EQ(f.termination_type, FamilyTermination::kTraced) << f.FullReport();
   ASSERT_GE(f.members.size(), 3u);
@@ -227,16 +227,16 @@ TEST(ReturnFamily, EveryMemberReturnsWithinTheToleranceAndMeetsTheConstraints) {
     again.throw_parameters = m.throw_parameters;
     const FlightResult flight = Simulate(again);
     EXPECT_EQ(flight.return_point.kind, ReturnKind::kClosestApproach);
-    EXPECT_LE(flight.return_point.miss_distance, p.optimizer.tolerance);
+    EXPECT_LE(flight.return_point.miss_distance, p_file.optimizer.tolerance);
     // The corrector's own target, a tenth of it.
     EXPECT_LE(flight.return_point.miss_distance,
-              FamilyOptions::kCorrectorShareOfTolerance * p.optimizer.tolerance);
+              FamilyOptions::kCorrectorShareOfTolerance * p_file.optimizer.tolerance);
     EXPECT_EQ(flight.return_point.miss_distance, m.flight.return_point.miss_distance);
     const ObjectiveEvaluation e =
         judge.Evaluate(judge.FreeValues(ToThrowVector(m.throw_parameters)).data());
-    EXPECT_EQ(
-        DescribeConstraintViolations(p.optimization, e, kConstraintSlack * p.optimizer.tolerance),
-        "");
+    EXPECT_EQ(DescribeConstraintViolations(p.optimization, e,
+                                           kConstraintSlack * p_file.optimizer.tolerance),
+              "");
     for (int i = 0; i < kThrowParameterCount; ++i) {
       if (const auto& b = p.optimization.bounds[i]) {
         EXPECT_GE(ToThrowVector(m.throw_parameters)[i], b->lower);
@@ -269,8 +269,9 @@ TEST(ReturnFamily, EveryMemberReturnsWithinTheToleranceAndMeetsTheConstraints) {
 // order; so its layover and elevation are within that of the start's (itself on the circle
 // within its own bound).
 TEST(ReturnFamily, InCalmAirTheFamilyIsTheCircleOfAzimuths) {
-  const Problem p = CalmCircleProblem();
-  const FamilyOptions o = OptionsFor(p);
+  const ProblemFile file = CalmCircleProblem();
+  const Problem& p = file.problem;
+  const FamilyOptions o = OptionsFor(file);
   const ReturnFamilySummary f = TraceReturnFamily(p, o);
   ASSERT_EQ(f.termination_type, FamilyTermination::kTraced) << f.FullReport();
   ASSERT_EQ(f.curves.size(), 1u);
@@ -303,8 +304,9 @@ TEST(ReturnFamily, InCalmAirTheFamilyIsTheCircleOfAzimuths) {
 // the box at once, the other runs the whole curve backwards): every member of each lies on the
 // first trace's curve within CurveDistanceBound, and the ends are the same.
 TEST(ReturnFamily, TracesFromDifferentReturnsAndInEitherDirectionAgree) {
-  const Problem p = WindProblemNearItsAnswer();
-  const FamilyOptions o = OptionsFor(p);
+  const ProblemFile file = WindProblemNearItsAnswer();
+  const Problem& p = file.problem;
+  const FamilyOptions o = OptionsFor(file);
   const ReturnFamilySummary a = TraceReturnFamily(p, o);
   ASSERT_EQ(a.termination_type, FamilyTermination::kTraced) << a.FullReport();
   ASSERT_GE(a.members.size(), 4u);
@@ -329,11 +331,12 @@ TEST(ReturnFamily, TracesFromDifferentReturnsAndInEitherDirectionAgree) {
 // the end member is on min_range, to the constraint slack and the located margin.
 TEST(ReturnFamily, ACurveEndsWhereAConstraintWouldBreak) {
   // Near its answer (README), corrected onto the family by the tracer.
-  Problem p = testing::LoadShippedProblem("paper_calm.toml",
-                                          {"throw.speed=13.93", "throw.elevation_deg=14.07",
-                                           "throw.azimuth_deg=-14.99", "throw.layover_deg=88.38"});
+  ProblemFile file = testing::LoadShippedProblemFile(
+      "paper_calm.toml", {"throw.speed=13.93", "throw.elevation_deg=14.07",
+                          "throw.azimuth_deg=-14.99", "throw.layover_deg=88.38"});
+  Problem& p = file.problem;
   p.optimization.bounds[static_cast<int>(ThrowParameter::kSpinRate)].reset();
-  const FamilyOptions o = OptionsFor(p);
+  const FamilyOptions o = OptionsFor(file);
   const ReturnFamilySummary f = TraceReturnFamily(p, o);
   ASSERT_EQ(f.termination_type, FamilyTermination::kTraced) << f.FullReport();
   ASSERT_EQ(f.curves.size(), 1u);  // the symmetric azimuth is held, not meshed
@@ -358,17 +361,19 @@ TEST(ReturnFamily, ACurveEndsWhereAConstraintWouldBreak) {
 
 // Two free parameters: two conditions, so the returns are isolated: the family is the start.
 TEST(ReturnFamily, WithTwoFreeParametersTheReturnIsIsolated) {
-  Problem p = WindProblemNearItsAnswer();
+  ProblemFile file = WindProblemNearItsAnswer();
+  Problem& p = file.problem;
   p.optimization.bounds[static_cast<int>(ThrowParameter::kAzimuth)].reset();
-  const ReturnFamilySummary f = TraceReturnFamily(p, OptionsFor(p));
+  const ReturnFamilySummary f = TraceReturnFamily(p, OptionsFor(file));
   ASSERT_EQ(f.members.size(), 1u) << f.FullReport();
   EXPECT_EQ(f.termination_type, FamilyTermination::kTraced);
-  EXPECT_LE(f.members[0].flight.return_point.miss_distance, p.optimizer.tolerance);
+  EXPECT_LE(f.members[0].flight.return_point.miss_distance, file.optimizer.tolerance);
 }
 
 TEST(ReturnFamily, AStartThatCannotReturnIsAnAnswerWithAReason) {
-  const Problem p = testing::LoadShippedProblem("vacuum_no_return.toml");
-  const ReturnFamilySummary f = TraceReturnFamily(p, OptionsFor(p));
+  const ProblemFile file = testing::LoadShippedProblemFile("vacuum_no_return.toml");
+  const Problem& p = file.problem;
+  const ReturnFamilySummary f = TraceReturnFamily(p, OptionsFor(file));
   EXPECT_EQ(f.termination_type, FamilyTermination::kNoStart);
   EXPECT_TRUE(f.members.empty());
   EXPECT_FALSE(f.HasMembers());
@@ -378,16 +383,17 @@ TEST(ReturnFamily, AStartThatCannotReturnIsAnAnswerWithAReason) {
 // The members so far, each a return, when Ctrl-C, the time limit (on a simulated clock that
 // moves only when the test says) or the callback stops the tracing; max_members caps it.
 TEST(ReturnFamily, StopsWithTheMembersSoFar) {
-  const Problem p = WindProblemNearItsAnswer();
+  const ProblemFile p_file = WindProblemNearItsAnswer();
+  const Problem& p = p_file.problem;
   const auto check_members = [&](const ReturnFamilySummary& f) {
     ASSERT_FALSE(f.members.empty()) << f.FullReport();
     for (const ReturnFamilyMember& m : f.members) {
-      EXPECT_LE(m.flight.return_point.miss_distance, p.optimizer.tolerance);
+      EXPECT_LE(m.flight.return_point.miss_distance, p_file.optimizer.tolerance);
     }
   };
   {
     std::atomic<bool> interrupt{false};
-    FamilyOptions o = OptionsFor(p);
+    FamilyOptions o = OptionsFor(p_file);
     o.interrupt = &interrupt;
     o.progress = [&](const FamilyProgress& progress) {
       if (progress.stage == FamilyStage::kTrace && progress.members >= 3) interrupt = true;
@@ -399,7 +405,7 @@ TEST(ReturnFamily, StopsWithTheMembersSoFar) {
   }
   {
     testing::SimulatedClock clock;
-    FamilyOptions o = OptionsFor(p);
+    FamilyOptions o = OptionsFor(p_file);
     o.clock = &clock;
     o.max_time_s = 100.0;
     o.progress = [&](const FamilyProgress& progress) {
@@ -413,14 +419,14 @@ TEST(ReturnFamily, StopsWithTheMembersSoFar) {
     check_members(f);
   }
   {
-    FamilyOptions o = OptionsFor(p);
+    FamilyOptions o = OptionsFor(p_file);
     o.progress = [](const FamilyProgress& progress) { return progress.members < 2; };
     const ReturnFamilySummary f = TraceReturnFamily(p, o);
     EXPECT_EQ(f.termination_type, FamilyTermination::kForcedStop) << f.message;
     check_members(f);
   }
   {
-    FamilyOptions o = OptionsFor(p);
+    FamilyOptions o = OptionsFor(p_file);
     o.max_members = 5;
     const ReturnFamilySummary f = TraceReturnFamily(p, o);
     EXPECT_EQ(f.termination_type, FamilyTermination::kMaxMembers) << f.message;
@@ -432,14 +438,15 @@ TEST(ReturnFamily, StopsWithTheMembersSoFar) {
 // With scatter in the file every member gets a catch probability over min(samples, the cap)
 // throws, the same draws for each (six members: what holds of each holds of any number).
 TEST(ReturnFamily, WithScatterEveryMemberHasACatchProbability) {
-  Problem p = WindProblemNearItsAnswer();
-  p.dispersion.speed_sd = 0.5;
-  p.dispersion.azimuth_sd = DegreesToRadians(2.0);
-  p.dispersion.samples = 1000;
-  FamilyOptions o = OptionsFor(p);
+  ProblemFile p_file = WindProblemNearItsAnswer();
+  Problem& p = p_file.problem;
+  p_file.dispersion.speed_sd = 0.5;
+  p_file.dispersion.azimuth_sd = DegreesToRadians(2.0);
+  p_file.dispersion.samples = 1000;
+  FamilyOptions o = OptionsFor(p_file);
   o.dispersion_samples = 40;
   o.max_members = 6;
-  const ReturnFamilySummary f = TraceReturnFamily(p, o);
+  const ReturnFamilySummary f = TraceReturnFamily(p, o, p_file.dispersion);
   ASSERT_TRUE(f.HasMembers()) << f.FullReport();
   for (const ReturnFamilyMember& m : f.members) {
     ASSERT_TRUE(m.forgiveness.catch_probability.has_value());
@@ -457,8 +464,9 @@ TEST(ReturnFamily, WithScatterEveryMemberHasACatchProbability) {
 // differences of one degree (or m/s) of each free parameter agree to the second-order term,
 // bounded by the change of the first-order term over the step.
 TEST(ReturnFamily, TheSensitivitiesArePerFileUnitOfEachFreeParameter) {
-  const Problem p = WindProblemNearItsAnswer();
-  FamilyOptions o = OptionsFor(p);
+  const ProblemFile file = WindProblemNearItsAnswer();
+  const Problem& p = file.problem;
+  FamilyOptions o = OptionsFor(file);
   o.max_members = 1;
   const ReturnFamilySummary f = TraceReturnFamily(p, o);
   ASSERT_EQ(f.members.size(), 1u);
@@ -502,8 +510,9 @@ TEST(FamilyChoice, TheThrowersRulesAndTheSideOfTheWind) {
 }
 
 TEST(FamilyChoice, EachPreferencePicksTheMemberItPromises) {
-  const Problem p = WindProblemNearItsAnswer();
-  FamilyOptions o = OptionsFor(p);
+  const ProblemFile file = WindProblemNearItsAnswer();
+  const Problem& p = file.problem;
+  FamilyOptions o = OptionsFor(file);
   o.max_members = 8;  // the choice among any members
   const ReturnFamilySummary f = TraceReturnFamily(p, o);
   ASSERT_TRUE(f.HasMembers());
@@ -528,17 +537,18 @@ TEST(FamilyChoice, EachPreferencePicksTheMemberItPromises) {
 // answer; first_found traces nothing.
 TEST(FamilyChoice, OptimizeReportsThePreferredMember) {
   // The polish alone, from near the answer: the family stage follows any search.
-  Problem p = WindProblemNearItsAnswer();
-  p.optimizer.global_algorithm = GlobalAlgorithm::kNone;
-  const OptimizationSummary first = Optimize(p, p.optimizer);
+  ProblemFile file = WindProblemNearItsAnswer();
+  Problem& p = file.problem;
+  file.optimizer.global_algorithm = GlobalAlgorithm::kNone;
+  const OptimizationSummary first = Optimize(p, file.optimizer, file.dispersion, file.family);
   ASSERT_TRUE(first.IsConverged()) << first.FullReport();
   EXPECT_FALSE(first.family.has_value());
   p.objective.prefer = FamilyPreference::kGentlestCatch;
-  const OptimizationSummary s = Optimize(p, p.optimizer);
+  const OptimizationSummary s = Optimize(p, file.optimizer, file.dispersion, file.family);
   ASSERT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
   ASSERT_TRUE(s.family.has_value());
   EXPECT_GT(s.family->members, 1);
-  EXPECT_LE(s.miss_distance, p.optimizer.tolerance);
+  EXPECT_LE(s.miss_distance, file.optimizer.tolerance);
   EXPECT_EQ(s.constraint_violations, "");
   EXPECT_LE(s.flight.return_point.ground_speed, first.flight.return_point.ground_speed);
   Problem again = p;

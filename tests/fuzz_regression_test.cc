@@ -21,17 +21,17 @@ TEST(FuzzRegressions, EveryKeptInputIsAcceptedOrRefusedWithAMessage) {
     std::ifstream in(entry.path(), std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();
-    Problem problem;
+    ProblemFile file;
     std::string error;
     bool accepted = false;
     EXPECT_NO_THROW(accepted = ParseProblemText(text.str(), entry.path().filename().string(), {},
-                                                &problem, &error))
+                                                &file, &error))
         << entry.path();
     if (!accepted) {
       EXPECT_FALSE(error.empty()) << entry.path();
-    } else if (IsValid(problem, &error)) {
-      problem.simulation.max_steps = 20000;
-      const FlightResult r = Simulate(problem);
+    } else if (IsValid(file.problem, &error)) {
+      file.problem.simulation.max_steps = 20000;
+      const FlightResult r = Simulate(file.problem);
       EXPECT_FALSE(r.message.empty()) << entry.path();
     }
     ++count;

@@ -52,11 +52,11 @@ TEST(Optimizer, MisuseThrowsWithTheDocumentedPrecondition) {
   p.optimization.bounds = {};
   EXPECT_THROW(Optimize(p, OptimizerOptions()), std::invalid_argument);
   std::string error;
-  EXPECT_FALSE(IsValidForOptimization(p, &error));
+  EXPECT_FALSE(IsValidForOptimization(p, DispersionSpec{}, FamilyOptions{}, &error));
   EXPECT_NE(error.find("optimize.bounds"), std::string::npos) << error;
   p = ThreeParameterProblem();
   p.optimization.bounds[static_cast<int>(ThrowParameter::kSpeed)] = ParameterBounds{20.0, 20.0};
-  EXPECT_FALSE(IsValidForOptimization(p, &error));
+  EXPECT_FALSE(IsValidForOptimization(p, DispersionSpec{}, FamilyOptions{}, &error));
   EXPECT_NE(error.find("lower < upper"), std::string::npos) << error;
 }
 
@@ -64,10 +64,11 @@ TEST(Optimizer, MisuseThrowsWithTheDocumentedPrecondition) {
 // leg reaches min_range. The reported miss is that of an independent simulation of the answer
 // with the file's own integrator settings.
 TEST(Optimizer, FindsAReturningThrowForThePapersBoomerangInCalmAir) {
-  const Problem problem = testing::LoadShippedProblem("paper_calm.toml");
-  const OptimizationSummary s = Optimize(problem, problem.optimizer);
+  const ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
+  const Problem& problem = file.problem;
+  const OptimizationSummary s = Optimize(problem, file.optimizer);
   ASSERT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
-  EXPECT_LE(s.miss_distance, problem.optimizer.tolerance);
+  EXPECT_LE(s.miss_distance, file.optimizer.tolerance);
   EXPECT_GE(s.flight.outbound_range, problem.optimization.min_range);
   EXPECT_EQ(s.flight.return_point.kind, ReturnKind::kClosestApproach);
   Problem check = problem;
@@ -88,11 +89,12 @@ TEST(Optimizer, FindsAReturningThrowForThePapersBoomerangInCalmAir) {
 // By default the catch point is the release point, so with a free release height the target
 // moves with it: the miss the search drives to zero is the one reported.
 TEST(Optimizer, TheDefaultCatchPointFollowsAFreeReleaseHeight) {
-  const Problem problem =
-      testing::LoadShippedProblem("paper_calm.toml", {"optimize.bounds.release_height=[1.0, 2.0]"});
-  const OptimizationSummary s = Optimize(problem, problem.optimizer);
+  const ProblemFile file = testing::LoadShippedProblemFile(
+      "paper_calm.toml", {"optimize.bounds.release_height=[1.0, 2.0]"});
+  const Problem& problem = file.problem;
+  const OptimizationSummary s = Optimize(problem, file.optimizer);
   ASSERT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
-  EXPECT_LE(s.miss_distance, problem.optimizer.tolerance);
+  EXPECT_LE(s.miss_distance, file.optimizer.tolerance);
   EXPECT_EQ(s.problem.CatchPoint()(2), s.best_throw.release_height);
   EXPECT_NE(s.best_throw.release_height, problem.throw_parameters.release_height);
 }
@@ -178,11 +180,12 @@ TEST(Optimizer, EveryListedGlobalAlgorithmRuns) {
 
 // Without air the horizontal velocity is constant: a throw that goes 10 m out cannot come back.
 TEST(Optimizer, AnUnanswerableProblemIsAnAnswerWithAReason) {
-  const Problem problem = testing::LoadShippedProblem("vacuum_no_return.toml");
-  const OptimizationSummary s = Optimize(problem, problem.optimizer);
+  const ProblemFile file = testing::LoadShippedProblemFile("vacuum_no_return.toml");
+  const Problem& problem = file.problem;
+  const OptimizationSummary s = Optimize(problem, file.optimizer);
   EXPECT_EQ(s.termination_type, TerminationType::kNoConvergence);
   EXPECT_FALSE(s.IsConverged());
-  EXPECT_GT(s.miss_distance, problem.optimizer.tolerance);
+  EXPECT_GT(s.miss_distance, file.optimizer.tolerance);
   EXPECT_NE(s.message.find("no returning throw"), std::string::npos) << s.message;
   EXPECT_TRUE(std::isfinite(s.miss_distance));
 }
@@ -209,15 +212,16 @@ TEST(Optimizer, AProgressCallbackCanStopTheSearch) {
 // The progress callback moves the clock past the searches' share at the polish's first report
 // within the tolerance.
 TEST(Optimizer, ATimeLimitAfterTheToleranceIsReachedStillGivesTheAnswer) {
-  Problem problem = testing::LoadShippedProblem("paper_calm.toml");
-  const OptimizationSummary exact = Optimize(problem, problem.optimizer);
+  ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
+  Problem& problem = file.problem;
+  const OptimizationSummary exact = Optimize(problem, file.optimizer);
   ASSERT_EQ(exact.termination_type, TerminationType::kConverged) << exact.FullReport();
   EXPECT_FALSE(exact.time_limit_reached);
   EXPECT_EQ(exact.TimeLimitNote(), "");
 
   problem.throw_parameters = exact.best_throw;
   testing::SimulatedClock clock;  // still, but for the callback's jump
-  OptimizerOptions options = problem.optimizer;
+  OptimizerOptions options = file.optimizer;
   options.global_algorithm = GlobalAlgorithm::kNone;
   options.max_time_s = 10.0;
   options.clock = &clock;
@@ -246,11 +250,12 @@ TEST(Optimizer, ATimeLimitAfterTheToleranceIsReachedStillGivesTheAnswer) {
 // reads it every FlightRunOptions::kStopCheckInterval steps, so after the limit each flight in
 // progress reads it once more, and the summary once: the bound below.
 TEST(Optimizer, TheTimeLimitHoldsForTheAnswersFlightsToo) {
-  Problem problem = testing::LoadShippedProblem("paper_calm.toml");
+  ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
+  Problem& problem = file.problem;
   problem.simulation.tolerance = 1e-12;  // flights of many check intervals
   constexpr double kStep = 1e-3;         // [s] per reading
   testing::SimulatedClock clock(kStep);
-  OptimizerOptions options = problem.optimizer;
+  OptimizerOptions options = file.optimizer;
   options.max_time_s = 0.05;  // a few flights
   options.num_threads = 1;
   options.clock = &clock;
@@ -264,9 +269,10 @@ TEST(Optimizer, TheTimeLimitHoldsForTheAnswersFlightsToo) {
 
 // A limit shorter than any stage is said in the summary, whatever the search found.
 TEST(Optimizer, ABindingTimeLimitIsReported) {
-  const Problem problem = testing::LoadShippedProblem("paper_calm.toml");
+  const ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
+  const Problem& problem = file.problem;
   testing::SimulatedClock clock(1.0);  // a second per reading
-  OptimizerOptions options = problem.optimizer;
+  OptimizerOptions options = file.optimizer;
   options.max_time_s = 0.5;  // already past at the first reading
   options.clock = &clock;
   const OptimizationSummary s = Optimize(problem, options);
@@ -278,9 +284,10 @@ TEST(Optimizer, ABindingTimeLimitIsReported) {
 // flown whole and reported as interrupted. The flag is raised after a fixed number of global
 // evaluations on one thread, so the stop comes at the same point on every machine.
 TEST(Optimizer, AnInterruptStopsTheSearchAndKeepsTheBestThrowSoFar) {
-  const Problem problem = testing::LoadShippedProblem("paper_calm.toml");
+  const ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
+  const Problem& problem = file.problem;
   std::atomic<bool> interrupt{false};
-  OptimizerOptions options = problem.optimizer;
+  OptimizerOptions options = file.optimizer;
   options.num_threads = 1;
   options.interrupt = &interrupt;
   long reports = 0;

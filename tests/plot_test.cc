@@ -95,7 +95,8 @@ std::vector<FlightCurve> FourFlights() {
   for (const double speed : {19.0, 22.0, 25.0, 28.0}) {
     Problem p = testing::PaperStandardProblem();
     p.throw_parameters.speed = speed;
-    curves.push_back(MakeFlightCurve(fmt::format("v = {} m/s", speed), p, Simulate(p)));
+    curves.push_back(MakeFlightCurve(fmt::format("v = {} m/s", speed), p, Simulate(p),
+                                     OptimizerOptions{}.tolerance, kDefaultPlotSpacingS));
   }
   return curves;
 }
@@ -157,7 +158,8 @@ TEST(FlightFigure, ThePlottedDataAreTheSimulatedSamples) {
   const Problem p = testing::PaperStandardProblem();
   const FlightResult flight = Simulate(p);
   FlightFigure figure;
-  figure.flights.push_back(MakeFlightCurve("standard", p, flight));
+  figure.flights.push_back(
+      MakeFlightCurve("standard", p, flight, OptimizerOptions{}.tolerance, kDefaultPlotSpacingS));
   const std::string script = FlightFigureScript(figure);
   const std::vector<std::vector<double>> rows = DataBlock(script, "flight1");
   ASSERT_EQ(rows.size(), figure.flights[0].rows.size());

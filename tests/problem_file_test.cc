@@ -23,13 +23,13 @@ constexpr std::string_view kFile = "problems/a.toml";
 
 struct Parsed {
   bool ok = false;
-  Problem problem;
+  ProblemFile file;
   std::string error;
 };
 
 Parsed Parse(std::string_view text, const std::vector<std::string>& overrides = {}) {
   Parsed parsed;
-  parsed.ok = ParseProblemText(text, kFile, overrides, &parsed.problem, &parsed.error);
+  parsed.ok = ParseProblemText(text, kFile, overrides, &parsed.file, &parsed.error);
   return parsed;
 }
 
@@ -122,33 +122,35 @@ class ProblemFileOnDisk : public ::testing::Test {
 TEST(ProblemFile, EmptyFileGivesTheProblemDefaults) {
   const Parsed parsed = Parse("");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  ExpectSameProblem(parsed.problem, Problem{});
-  EXPECT_FALSE(parsed.problem.throw_parameters.attitude_zxz.has_value());
-  EXPECT_FALSE(parsed.problem.objective.catch_point.has_value());
+  ExpectSameProblem(parsed.file.problem, Problem{});
+  EXPECT_FALSE(parsed.file.problem.throw_parameters.attitude_zxz.has_value());
+  EXPECT_FALSE(parsed.file.problem.objective.catch_point.has_value());
 }
 
 TEST(ProblemFile, EmptySectionsGiveTheProblemDefaults) {
   const Parsed parsed =
       Parse("[boomerang]\n[aerodynamics]\n[environment]\n[throw]\n[simulation]\n[objective]\n");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  ExpectSameProblem(parsed.problem, Problem{});
+  ExpectSameProblem(parsed.file.problem, Problem{});
 }
 
 TEST(ProblemFile, NameIsTheSourceStem) {
-  Problem problem;
+  ProblemFile file;
+  Problem& problem = file.problem;
   std::string error;
-  ASSERT_TRUE(ParseProblemText("", "some/dir/paper_throw.toml", {}, &problem, &error)) << error;
+  ASSERT_TRUE(ParseProblemText("", "some/dir/paper_throw.toml", {}, &file, &error)) << error;
   EXPECT_EQ(problem.name, "paper_throw");
-  ASSERT_TRUE(ParseProblemText("", kFile, {}, &problem, &error)) << error;
+  ASSERT_TRUE(ParseProblemText("", kFile, {}, &file, &error)) << error;
   EXPECT_EQ(problem.name, "a");
 }
 
 TEST(ProblemFile, KeysLeftOutTakeDefaultsWhateverTheProblemHeld) {
-  Problem problem;
+  ProblemFile file;
+  Problem& problem = file.problem;
   problem.throw_parameters.speed = 99.0;
   problem.objective.catch_point = Eigen::Vector3d(1, 2, 3);
   std::string error;
-  ASSERT_TRUE(ParseProblemText("", kFile, {}, &problem, &error)) << error;
+  ASSERT_TRUE(ParseProblemText("", kFile, {}, &file, &error)) << error;
   EXPECT_EQ(problem.throw_parameters.speed, Problem{}.throw_parameters.speed);
   EXPECT_FALSE(problem.objective.catch_point.has_value());
 }
@@ -198,7 +200,7 @@ max_steps = 12345
 catch_point = [0.5, -1.25, 1.6]
 )");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  const Problem& p = parsed.problem;
+  const Problem& p = parsed.file.problem;
   EXPECT_EQ(p.name, "a");
   EXPECT_EQ(p.boomerang.arm_length, 0.35);
   EXPECT_EQ(p.boomerang.arm_width, 0.045);
@@ -236,9 +238,9 @@ TEST(ProblemFile, IntegersAreAcceptedWhereNumbersAre) {
   const Parsed parsed =
       Parse("[throw]\nspeed = 30\nelevation_deg = 10\n[objective]\ncatch_point = [1, -2, 3]\n");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  EXPECT_EQ(parsed.problem.throw_parameters.speed, 30.0);
-  EXPECT_DOUBLE_EQ(parsed.problem.throw_parameters.elevation, 10 * kDegree);
-  EXPECT_EQ(*parsed.problem.objective.catch_point, Eigen::Vector3d(1, -2, 3));
+  EXPECT_EQ(parsed.file.problem.throw_parameters.speed, 30.0);
+  EXPECT_DOUBLE_EQ(parsed.file.problem.throw_parameters.elevation, 10 * kDegree);
+  EXPECT_EQ(*parsed.file.problem.objective.catch_point, Eigen::Vector3d(1, -2, 3));
 }
 
 TEST(ProblemFile, ClosedRangeEndsAreAccepted) {
@@ -255,23 +257,25 @@ TEST(ProblemFile, ClosedRangeEndsAreAccepted) {
 TEST(ProblemFile, AttitudeZxzSetsTheOptionalInRadians) {
   const Parsed parsed = Parse("[throw]\nattitude_zxz_deg = [30, 45.5, -90]\n");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  const std::optional<Eigen::Vector3d>& attitude = parsed.problem.throw_parameters.attitude_zxz;
+  const std::optional<Eigen::Vector3d>& attitude =
+      parsed.file.problem.throw_parameters.attitude_zxz;
   ASSERT_TRUE(attitude.has_value());
   EXPECT_DOUBLE_EQ(attitude->x(), 30 * kDegree);
   EXPECT_DOUBLE_EQ(attitude->y(), 45.5 * kDegree);
   EXPECT_DOUBLE_EQ(attitude->z(), -90 * kDegree);
-  EXPECT_EQ(parsed.problem.throw_parameters.layover, 0.0);
+  EXPECT_EQ(parsed.file.problem.throw_parameters.layover, 0.0);
 }
 
 TEST(ProblemFile, DottedKeysAndInlineTablesAreTheSameKeys) {
   const Parsed parsed = Parse("throw.speed = 31\nenvironment = { gravity = 9.5 }\n");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  EXPECT_EQ(parsed.problem.throw_parameters.speed, 31.0);
-  EXPECT_EQ(parsed.problem.environment.gravity, 9.5);
+  EXPECT_EQ(parsed.file.problem.throw_parameters.speed, 31.0);
+  EXPECT_EQ(parsed.file.problem.environment.gravity, 9.5);
 }
 
 TEST(ProblemFile, ErrorLeavesTheProblemUntouched) {
-  Problem problem;
+  ProblemFile file;
+  Problem& problem = file.problem;
   problem.name = "sentinel";
   problem.throw_parameters.speed = 99.0;
   problem.simulation.integrator = IntegratorType::kRk4;
@@ -280,11 +284,11 @@ TEST(ProblemFile, ErrorLeavesTheProblemUntouched) {
   for (const char* text : {"[throw]\nspeed = 30\nelevation_deg = 100\n",  // a range error
                            "[throw]\nspeed = 30\n[trow]\n",               // a structural error
                            "[throw]\nspeed = \n"}) {                      // a syntax error
-    EXPECT_FALSE(ParseProblemText(text, kFile, {}, &problem, &error)) << text;
+    EXPECT_FALSE(ParseProblemText(text, kFile, {}, &file, &error)) << text;
     EXPECT_EQ(problem.name, "sentinel");
     ExpectSameProblem(problem, before);
   }
-  EXPECT_FALSE(ParseProblemText("", kFile, {"throw.speed=-1"}, &problem, &error));
+  EXPECT_FALSE(ParseProblemText("", kFile, {"throw.speed=-1"}, &file, &error));
   EXPECT_EQ(problem.name, "sentinel");
   ExpectSameProblem(problem, before);
 }
@@ -541,9 +545,10 @@ TEST(ProblemFile, RepeatedTableIsASyntaxErrorThatSaysSo) {
 TEST_F(ProblemFileOnDisk, ReadsTheFileAndAppliesOverrides) {
   const std::filesystem::path path =
       Write("my_throw.toml", "[throw]\nspeed = 30\nelevation_deg = 5\n");
-  Problem problem;
+  ProblemFile file;
+  Problem& problem = file.problem;
   std::string error;
-  ASSERT_TRUE(LoadProblemFile(path, {"throw.speed=31"}, &problem, &error)) << error;
+  ASSERT_TRUE(LoadProblemFile(path, {"throw.speed=31"}, &file, &error)) << error;
   EXPECT_EQ(problem.name, "my_throw");
   EXPECT_EQ(problem.throw_parameters.speed, 31.0);
   EXPECT_DOUBLE_EQ(problem.throw_parameters.elevation, 5 * kDegree);
@@ -551,25 +556,25 @@ TEST_F(ProblemFileOnDisk, ReadsTheFileAndAppliesOverrides) {
 
 TEST_F(ProblemFileOnDisk, MessagesNameTheFilePath) {
   const std::filesystem::path path = Write("b.toml", "[throw]\nspeed = -3\n");
-  Problem problem;
+  ProblemFile file;
   std::string error;
-  ASSERT_FALSE(LoadProblemFile(path, {}, &problem, &error));
+  ASSERT_FALSE(LoadProblemFile(path, {}, &file, &error));
   EXPECT_EQ(error,
             path.string() + ":2: throw.speed = -3 is out of range: must be in [0, 200] (m/s)");
 }
 
 TEST_F(ProblemFileOnDisk, MissingFile) {
-  Problem problem;
+  ProblemFile read;
   std::string error;
   const std::filesystem::path path = dir_ / "missing.toml";
-  ASSERT_FALSE(LoadProblemFile(path, {}, &problem, &error));
+  ASSERT_FALSE(LoadProblemFile(path, {}, &read, &error));
   EXPECT_EQ(error, "cannot read " + path.string() + ": No such file or directory");
 }
 
 TEST_F(ProblemFileOnDisk, DirectoryIsNotAFile) {
-  Problem problem;
+  ProblemFile file;
   std::string error;
-  ASSERT_FALSE(LoadProblemFile(dir_, {}, &problem, &error));
+  ASSERT_FALSE(LoadProblemFile(dir_, {}, &file, &error));
   EXPECT_EQ(error, "cannot read " + dir_.string() + ": Is a directory");
 }
 
@@ -578,14 +583,15 @@ TEST_F(ProblemFileOnDisk, FileOverTheSizeLimitIsRefused) {
   const std::string head = "[throw]\nspeed = 30\n";
   std::string text = head + std::string(kMaxProblemFileBytes - head.size() - 1, '#') + "\n";
   ASSERT_EQ(text.size(), kMaxProblemFileBytes);
-  Problem problem;
+  ProblemFile file;
+  Problem& problem = file.problem;
   std::string error;
-  EXPECT_TRUE(LoadProblemFile(Write("at_limit.toml", text), {}, &problem, &error)) << error;
+  EXPECT_TRUE(LoadProblemFile(Write("at_limit.toml", text), {}, &file, &error)) << error;
   EXPECT_EQ(problem.throw_parameters.speed, 30.0);
 
   text += "\n";
   const std::filesystem::path path = Write("over_limit.toml", text);
-  ASSERT_FALSE(LoadProblemFile(path, {}, &problem, &error));
+  ASSERT_FALSE(LoadProblemFile(path, {}, &file, &error));
   EXPECT_TRUE(ContainsAll(error, {path.string(), "1 MiB", "1048576 bytes"}));
 }
 
@@ -595,30 +601,30 @@ TEST_F(ProblemFileOnDisk, FileOverTheSizeLimitIsRefused) {
 TEST(ProblemFileOverride, ReplacesTheFileValue) {
   const Parsed parsed = Parse("[throw]\nspeed = 30\npitch_deg = 3\n", {"throw.speed=22.5"});
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  EXPECT_EQ(parsed.problem.throw_parameters.speed, 22.5);
-  EXPECT_DOUBLE_EQ(parsed.problem.throw_parameters.pitch, 3 * kDegree);
+  EXPECT_EQ(parsed.file.problem.throw_parameters.speed, 22.5);
+  EXPECT_DOUBLE_EQ(parsed.file.problem.throw_parameters.pitch, 3 * kDegree);
 }
 
 TEST(ProblemFileOverride, AddsKeysAndSectionsTheFileLacks) {
   const Parsed parsed =
       Parse("", {"environment.wind_speed=3", "throw.spin_rev_per_s=-8", "description=hello"});
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  EXPECT_EQ(parsed.problem.environment.wind_speed, 3.0);
-  EXPECT_DOUBLE_EQ(parsed.problem.throw_parameters.spin_rate, -16.0 * std::numbers::pi);
+  EXPECT_EQ(parsed.file.problem.environment.wind_speed, 3.0);
+  EXPECT_DOUBLE_EQ(parsed.file.problem.throw_parameters.spin_rate, -16.0 * std::numbers::pi);
 }
 
 TEST(ProblemFileOverride, ApplyInOrder) {
   const Parsed parsed = Parse("", {"throw.speed=1", "throw.speed=2"});
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  EXPECT_EQ(parsed.problem.throw_parameters.speed, 2.0);
+  EXPECT_EQ(parsed.file.problem.throw_parameters.speed, 2.0);
 }
 
 TEST(ProblemFileOverride, BareWordIsAString) {
   const Parsed parsed = Parse("[simulation]\nintegrator = \"dopri5\"\n",
                               {"simulation.integrator=rk4", "aerodynamics.lift_curve = hess"});
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  EXPECT_EQ(parsed.problem.simulation.integrator, IntegratorType::kRk4);
-  EXPECT_EQ(parsed.problem.aerodynamics.lift_curve, LiftCurve::kHess);
+  EXPECT_EQ(parsed.file.problem.simulation.integrator, IntegratorType::kRk4);
+  EXPECT_EQ(parsed.file.problem.aerodynamics.lift_curve, LiftCurve::kHess);
 }
 
 TEST(ProblemFileOverride, QuotedStringAndArray) {
@@ -626,16 +632,16 @@ TEST(ProblemFileOverride, QuotedStringAndArray) {
       Parse("", {"simulation.integrator=\"rk4\"", "objective.catch_point=[1,2,1.5]",
                  "throw.attitude_zxz_deg=[10, 20, 30]"});
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  EXPECT_EQ(parsed.problem.simulation.integrator, IntegratorType::kRk4);
-  EXPECT_EQ(*parsed.problem.objective.catch_point, Eigen::Vector3d(1, 2, 1.5));
-  EXPECT_DOUBLE_EQ(parsed.problem.throw_parameters.attitude_zxz->y(), 20 * kDegree);
+  EXPECT_EQ(parsed.file.problem.simulation.integrator, IntegratorType::kRk4);
+  EXPECT_EQ(*parsed.file.problem.objective.catch_point, Eigen::Vector3d(1, 2, 1.5));
+  EXPECT_DOUBLE_EQ(parsed.file.problem.throw_parameters.attitude_zxz->y(), 20 * kDegree);
 }
 
 TEST(ProblemFileOverride, ValidationIsOnTheMergedTable) {
   // The file alone is invalid; the override fixes it.
   const Parsed parsed = Parse("[throw]\nspeed = -3\n", {"throw.speed=3"});
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  EXPECT_EQ(parsed.problem.throw_parameters.speed, 3.0);
+  EXPECT_EQ(parsed.file.problem.throw_parameters.speed, 3.0);
   // And a cross-check sees the override together with the file.
   EXPECT_TRUE(
       ContainsAll(ErrorOf("[boomerang]\narm_length = 0.3\n", {"boomerang.arm_width=0.3"}),
@@ -725,23 +731,24 @@ namespace {
 
 // [optimize] and [optimize.bounds]: bounds in file units become SI bounds of the right parameter.
 TEST(ProblemFileOptimize, BoundsAndSettingsAreReadAndConverted) {
-  Problem p;
+  ProblemFile file;
+  Problem& p = file.problem;
   std::string error;
   ASSERT_TRUE(ParseProblemText(
       "[optimize]\nmin_range = 15\nmax_height = 12.5\nglobal_algorithm = \"GN_ISRES\"\n"
       "seed = 7\nlocal = \"none\"\ntolerance = 0.002\n"
       "[optimize.bounds]\nspeed = [15, 30]\nlayover_deg = [0.0, 60.0]\n"
       "spin_rev_per_s = [8, 12]\n",
-      "problems/o.toml", {}, &p, &error))
+      "problems/o.toml", {}, &file, &error))
       << error;
   EXPECT_EQ(p.optimization.min_range, 15.0);
   ASSERT_TRUE(p.optimization.max_height.has_value());
   EXPECT_EQ(*p.optimization.max_height, 12.5);
   EXPECT_FALSE(p.optimization.min_flight_time.has_value());
-  EXPECT_EQ(p.optimizer.global_algorithm, GlobalAlgorithm::kIsres);
-  EXPECT_EQ(p.optimizer.seed, 7u);
-  EXPECT_EQ(p.optimizer.local, LocalStage::kNone);
-  EXPECT_EQ(p.optimizer.tolerance, 0.002);
+  EXPECT_EQ(file.optimizer.global_algorithm, GlobalAlgorithm::kIsres);
+  EXPECT_EQ(file.optimizer.seed, 7u);
+  EXPECT_EQ(file.optimizer.local, LocalStage::kNone);
+  EXPECT_EQ(file.optimizer.tolerance, 0.002);
   const auto& speed = p.optimization.bounds[static_cast<int>(ThrowParameter::kSpeed)];
   ASSERT_TRUE(speed.has_value());
   EXPECT_EQ(speed->lower, 15.0);
@@ -757,21 +764,21 @@ TEST(ProblemFileOptimize, BoundsAndSettingsAreReadAndConverted) {
 
 TEST(ProblemFileOptimize, EveryListedGlobalAlgorithmIsAcceptedAndAnUnknownOneListsThem) {
   for (std::string_view name : GlobalAlgorithmNames()) {
-    Problem p;
+    ProblemFile file;
     std::string error;
     EXPECT_TRUE(ParseProblemText("", "problems/o.toml",
-                                 {"optimize.global_algorithm=" + std::string(name)}, &p, &error))
+                                 {"optimize.global_algorithm=" + std::string(name)}, &file, &error))
         << name << ": " << error;
-    EXPECT_EQ(ToString(p.optimizer.global_algorithm), name);
+    EXPECT_EQ(ToString(file.optimizer.global_algorithm), name);
   }
   for (const char* required : {"GN_DIRECT_L", "GN_CRS2_LM", "GN_ISRES", "GN_ESCH", "G_MLSL_LDS"}) {
     GlobalAlgorithm a;
     EXPECT_TRUE(StringToGlobalAlgorithm(required, &a)) << required;
   }
-  Problem p;
+  ProblemFile file;
   std::string error;
   EXPECT_FALSE(ParseProblemText("[optimize]\nglobal_algorithm = \"GN_DIRECT\"\n", "problems/o.toml",
-                                {}, &p, &error));
+                                {}, &file, &error));
   for (std::string_view name : GlobalAlgorithmNames()) {
     EXPECT_NE(error.find(name), std::string::npos) << error;
   }
@@ -779,35 +786,35 @@ TEST(ProblemFileOptimize, EveryListedGlobalAlgorithmIsAcceptedAndAnUnknownOneLis
 }
 
 TEST(ProblemFileOptimize, BoundsMustBeTwoIncreasingNumbersInRange) {
-  Problem p;
+  ProblemFile file;
   std::string error;
-  EXPECT_FALSE(
-      ParseProblemText("[optimize.bounds]\nspeed = [30, 15]\n", "problems/o.toml", {}, &p, &error));
+  EXPECT_FALSE(ParseProblemText("[optimize.bounds]\nspeed = [30, 15]\n", "problems/o.toml", {},
+                                &file, &error));
   EXPECT_NE(
       error.find("problems/o.toml:2: optimize.bounds.speed = [30, 15] must have lower < upper"),
       std::string::npos)
       << error;
-  EXPECT_FALSE(
-      ParseProblemText("[optimize.bounds]\nspeed = [20, 20]\n", "problems/o.toml", {}, &p, &error));
+  EXPECT_FALSE(ParseProblemText("[optimize.bounds]\nspeed = [20, 20]\n", "problems/o.toml", {},
+                                &file, &error));
   EXPECT_NE(error.find("leave it out"), std::string::npos) << error;
   EXPECT_FALSE(
-      ParseProblemText("[optimize.bounds]\nspeed = [15]\n", "problems/o.toml", {}, &p, &error));
+      ParseProblemText("[optimize.bounds]\nspeed = [15]\n", "problems/o.toml", {}, &file, &error));
   EXPECT_NE(error.find("array [lower, upper] of 2 numbers (m/s), got 1"), std::string::npos)
       << error;
-  EXPECT_FALSE(ParseProblemText("[optimize.bounds]\nspeed = [15, 500]\n", "problems/o.toml", {}, &p,
-                                &error));
+  EXPECT_FALSE(ParseProblemText("[optimize.bounds]\nspeed = [15, 500]\n", "problems/o.toml", {},
+                                &file, &error));
   EXPECT_NE(error.find("[0, 200]"), std::string::npos) << error;
-  EXPECT_FALSE(
-      ParseProblemText("[optimize.bounds]\nsped = [15, 20]\n", "problems/o.toml", {}, &p, &error));
+  EXPECT_FALSE(ParseProblemText("[optimize.bounds]\nsped = [15, 20]\n", "problems/o.toml", {},
+                                &file, &error));
   EXPECT_NE(error.find("did you mean 'speed'?"), std::string::npos) << error;
 }
 
 TEST(ProblemFileOptimize, AttitudeZxzCannotHaveFreeLayover) {
-  Problem p;
+  ProblemFile file;
   std::string error;
   EXPECT_FALSE(ParseProblemText(
       "[throw]\nattitude_zxz_deg = [180, 10, 90]\n[optimize.bounds]\nlayover_deg = [0, 60]\n",
-      "problems/o.toml", {}, &p, &error));
+      "problems/o.toml", {}, &file, &error));
   EXPECT_NE(error.find("optimize.bounds.layover_deg"), std::string::npos) << error;
   EXPECT_NE(error.find("throw.attitude_zxz_deg"), std::string::npos) << error;
 }
@@ -839,7 +846,7 @@ seed = 42
 catch_radius_m = 1.5
 )");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  const DispersionSpec& d = parsed.problem.dispersion;
+  const DispersionSpec& d = parsed.file.dispersion;
   EXPECT_EQ(d.release_height_sd, 0.05);
   EXPECT_EQ(d.speed_sd, 0.5);
   EXPECT_DOUBLE_EQ(d.elevation_sd, 1.0 * kDegree);
@@ -854,29 +861,29 @@ catch_radius_m = 1.5
   EXPECT_EQ(d.samples, 500);
   EXPECT_EQ(d.seed, 42u);
   EXPECT_EQ(d.catch_radius, 1.5);
-  EXPECT_TRUE(parsed.problem.objective.robust);
-  EXPECT_EQ(parsed.problem.objective.robust_samples, 24);
-  EXPECT_EQ(parsed.problem.objective.robust_measure, RobustMeasure::kCatchProbability);
+  EXPECT_TRUE(parsed.file.problem.objective.robust);
+  EXPECT_EQ(parsed.file.problem.objective.robust_samples, 24);
+  EXPECT_EQ(parsed.file.problem.objective.robust_measure, RobustMeasure::kCatchProbability);
 }
 
 TEST(ProblemFile, DispersionDefaultsAreTheLibrarys) {
   const Parsed parsed = Parse("[dispersion]\n");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  const DispersionSpec& d = parsed.problem.dispersion;
+  const DispersionSpec& d = parsed.file.dispersion;
   const DispersionSpec defaults;
   EXPECT_FALSE(d.HasScatter());
   EXPECT_EQ(d.samples, defaults.samples);
   EXPECT_EQ(d.seed, defaults.seed);
   EXPECT_EQ(d.catch_radius, defaults.catch_radius);
-  EXPECT_EQ(parsed.problem.objective.robust, Objective{}.robust);
-  EXPECT_EQ(parsed.problem.objective.robust_samples, Objective{}.robust_samples);
-  EXPECT_EQ(parsed.problem.objective.robust_measure, RobustMeasure::kMeanSquaredMiss);
+  EXPECT_EQ(parsed.file.problem.objective.robust, Objective{}.robust);
+  EXPECT_EQ(parsed.file.problem.objective.robust_samples, Objective{}.robust_samples);
+  EXPECT_EQ(parsed.file.problem.objective.robust_measure, RobustMeasure::kMeanSquaredMiss);
 }
 
 TEST(ProblemFile, FamilyDefaultsAreTheLibrarys) {
   const Parsed parsed = Parse("[family]\n[objective]\n");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  const FamilyOptions& f = parsed.problem.family;
+  const FamilyOptions& f = parsed.file.family;
   const FamilyOptions defaults;
   EXPECT_EQ(f.initial_step, defaults.initial_step);
   EXPECT_EQ(f.min_step, defaults.min_step);
@@ -887,8 +894,8 @@ TEST(ProblemFile, FamilyDefaultsAreTheLibrarys) {
   EXPECT_EQ(f.mesh_spacing, defaults.mesh_spacing);
   EXPECT_EQ(f.dispersion_samples, defaults.dispersion_samples);
   EXPECT_EQ(f.max_time_s, defaults.max_time_s);
-  EXPECT_EQ(parsed.problem.objective.prefer, Objective{}.prefer);
-  EXPECT_EQ(parsed.problem.objective.prefer, FamilyPreference::kFirstFound);
+  EXPECT_EQ(parsed.file.problem.objective.prefer, Objective{}.prefer);
+  EXPECT_EQ(parsed.file.problem.objective.prefer, FamilyPreference::kFirstFound);
 }
 
 TEST(ProblemFile, FamilyKeysAreReadAndConverted) {
@@ -897,8 +904,8 @@ TEST(ProblemFile, FamilyKeysAreReadAndConverted) {
       "max_step = 0.1\nmax_turn_deg = 10\nmax_members = 50\nmesh_values = 5\n"
       "mesh_spacing = 0.2\ndispersion_samples = 0\nmax_time_s = 30\n");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  const FamilyOptions& f = parsed.problem.family;
-  EXPECT_EQ(parsed.problem.objective.prefer, FamilyPreference::kTypicalThrow);
+  const FamilyOptions& f = parsed.file.family;
+  EXPECT_EQ(parsed.file.problem.objective.prefer, FamilyPreference::kTypicalThrow);
   EXPECT_EQ(f.initial_step, 0.01);
   EXPECT_EQ(f.min_step, 0.001);
   EXPECT_EQ(f.max_step, 0.1);
@@ -953,7 +960,7 @@ TEST(ProblemFile, RobustMustBeABoolean) {
                           {"objective.robust must be a boolean (true or false), not an integer"}));
   const Parsed parsed = Parse("", {"objective.robust=true"});
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  EXPECT_TRUE(parsed.problem.objective.robust);
+  EXPECT_TRUE(parsed.file.problem.objective.robust);
 }
 
 TEST(ProblemFile, RobustMeasureIsOneOfTwoNames) {
@@ -1004,7 +1011,7 @@ wind_reference_height = 5
 wind_exponent = 0.2
 )");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  const Problem& p = parsed.problem;
+  const Problem& p = parsed.file.problem;
   EXPECT_EQ(p.boomerang.planform, PlanformKind::kVShape);
   EXPECT_EQ(p.boomerang.handedness, Handedness::kLeft);
   EXPECT_EQ(*p.boomerang.tip_chord, 0.04);
@@ -1048,7 +1055,7 @@ pitch_deg = 2
 model = "blade_element"
 )");
   ASSERT_TRUE(parsed.ok) << parsed.error;
-  const std::vector<ArmSpec>& arms = parsed.problem.boomerang.arms;
+  const std::vector<ArmSpec>& arms = parsed.file.problem.boomerang.arms;
   ASSERT_EQ(arms.size(), 2u);
   EXPECT_NEAR(arms[0].direction, -60 * kDegree, 1e-15);
   EXPECT_EQ(arms[0].tip_chord, 0.035);
@@ -1097,23 +1104,24 @@ TEST_F(ProblemFileOnDisk, APolarTableIsReadBesideTheProblemFile) {
       Write("p.toml",
             "[aerodynamics]\nmodel = \"blade_element\"\npolar = \"table\"\n"
             "polar_file = \"section.csv\"\n");
-  Problem p;
+  ProblemFile read;
+  Problem& p = read.problem;
   std::string error;
-  ASSERT_TRUE(LoadProblemFile(problem, {}, &p, &error)) << error;
+  ASSERT_TRUE(LoadProblemFile(problem, {}, &read, &error)) << error;
   EXPECT_EQ(p.aerodynamics.polar.kind, PolarKind::kTable);
   ASSERT_EQ(p.aerodynamics.polar.table.alpha.size(), 3u);
   EXPECT_EQ(p.aerodynamics.polar.table.lift[1], 0.4);
 
   // Its own mistakes are reported at its own line; a missing file names the key.
   Write("section.csv", "-180 0 0.05\n0 0.4\n180 0 0.05\n");
-  EXPECT_FALSE(LoadProblemFile(problem, {}, &p, &error));
+  EXPECT_FALSE(LoadProblemFile(problem, {}, &read, &error));
   EXPECT_TRUE(ContainsAll(error, {"section.csv:2:", "each row is alpha_deg, C_L, C_D"}));
-  EXPECT_FALSE(LoadProblemFile(problem, {"aerodynamics.polar_file=missing.csv"}, &p, &error));
+  EXPECT_FALSE(LoadProblemFile(problem, {"aerodynamics.polar_file=missing.csv"}, &read, &error));
   EXPECT_TRUE(ContainsAll(error, {"aerodynamics.polar_file", "missing.csv", "No such file"}));
-  EXPECT_FALSE(LoadProblemFile(problem, {"aerodynamics.polar=hess"}, &p, &error));
+  EXPECT_FALSE(LoadProblemFile(problem, {"aerodynamics.polar=hess"}, &read, &error));
   EXPECT_TRUE(ContainsAll(error, {"polar_file is read only with aerodynamics.polar = \"table\""}));
   EXPECT_FALSE(ParseProblemText("[aerodynamics]\nmodel = \"blade_element\"\npolar = \"table\"\n",
-                                "x.toml", {}, &p, &error));
+                                "x.toml", {}, &read, &error));
   EXPECT_TRUE(ContainsAll(error, {"x.toml:3", "needs aerodynamics.polar_file"}));
 }
 
@@ -1188,8 +1196,8 @@ TEST(ProblemFileRules, SeedsAreComparedAsIntegersUpToTwoToThe53) {
     const Parsed at_limit = Parse(largest);
     ASSERT_TRUE(at_limit.ok) << at_limit.error;
     const std::uint64_t seed = std::string_view(section) == "optimize"
-                                   ? at_limit.problem.optimizer.seed
-                                   : at_limit.problem.dispersion.seed;
+                                   ? at_limit.file.optimizer.seed
+                                   : at_limit.file.dispersion.seed;
     EXPECT_EQ(seed, 9007199254740992ULL);
     EXPECT_TRUE(ContainsAll(ErrorOf(fmt::format("[{}]\nseed = 9007199254740993\n", section)),
                             {"a.toml:2", "seed = 9007199254740993 is out of range"}))
@@ -1227,10 +1235,10 @@ TEST(ProblemFileRules, ABladeElementBoomerangMayHaveAChordOfAFewMillimetres) {
 }
 
 TEST(ProblemFileRules, AWallClockLimitIsReadInSecondsAndIsOptional) {
-  EXPECT_FALSE(Parse("").problem.simulation.max_wall_time.has_value());
+  EXPECT_FALSE(Parse("").file.problem.simulation.max_wall_time.has_value());
   const Parsed limited = Parse("[simulation]\nmax_wall_time_s = 2.5\n");
   ASSERT_TRUE(limited.ok) << limited.error;
-  EXPECT_EQ(limited.problem.simulation.max_wall_time, 2.5);
+  EXPECT_EQ(limited.file.problem.simulation.max_wall_time, 2.5);
   EXPECT_TRUE(ContainsAll(ErrorOf("[simulation]\nmax_wall_time_s = 0\n"),
                           {"a.toml:2", "max_wall_time_s = 0 is out of range", "(0, 86400] (s)"}));
 }

@@ -15,10 +15,10 @@ namespace {
 
 TEST(SimulationLayer, ReadsAProblemFileAndFliesItWithoutTheSearchLayer) {
   const std::string path = std::string(BOOMERANG_SOURCE_DIR) + "/problems/paper_standard.toml";
-  Problem problem;
+  ProblemFile file;
   std::string error;
-  ASSERT_TRUE(LoadProblemFile(path, {}, &problem, &error)) << error;
-  const FlightResult flight = Simulate(problem);
+  ASSERT_TRUE(LoadProblemFile(path, {}, &file, &error)) << error;
+  const FlightResult flight = Simulate(file.problem);
   // A flight of the paper's standard throw ends with a reason and finite figures.
   EXPECT_GT(flight.flight_time, 0.0);
   EXPECT_TRUE(std::isfinite(flight.max_height));

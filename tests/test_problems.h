@@ -80,17 +80,23 @@ inline FamilyOptions WithoutTimeLimit(FamilyOptions options) {
   return options;
 }
 
-// A problem shipped in problems/, read as the CLI reads it (for the tests whose subject is a
+// A problem file shipped in problems/, read as the CLI reads it (for the tests whose subject is a
 // shipped file: the README's default problem, the paper's Figure 9), with its optimizer settings
 // WithoutTimeLimit.
-inline Problem LoadShippedProblem(const std::string& file_name,
-                                  const std::vector<std::string>& overrides = {}) {
-  Problem p;
+inline ProblemFile LoadShippedProblemFile(const std::string& file_name,
+                                          const std::vector<std::string>& overrides = {}) {
+  ProblemFile f;
   std::string error;
   const std::string path = std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + file_name;
-  EXPECT_TRUE(LoadProblemFile(path, overrides, &p, &error)) << error;
-  p.optimizer = WithoutTimeLimit(p.optimizer);
-  return p;
+  EXPECT_TRUE(LoadProblemFile(path, overrides, &f, &error)) << error;
+  f.optimizer = WithoutTimeLimit(f.optimizer);
+  return f;
+}
+
+// Its problem alone, for the tests that only fly it.
+inline Problem LoadShippedProblem(const std::string& file_name,
+                                  const std::vector<std::string>& overrides = {}) {
+  return LoadShippedProblemFile(file_name, overrides).problem;
 }
 
 }  // namespace boomerang::testing

@@ -31,8 +31,12 @@ int main() {
 
   OptimizerOptions options;  // GN_DIRECT_L, then Ceres; documented defaults
   options.max_evaluations = 800;
+  // A nominal problem (neither objective.robust nor objective.prefer): no scatter and no family
+  // settings to give, so the defaults.
+  const DispersionSpec no_scatter;
+  const FamilyOptions no_family;
   std::string error;
-  if (!IsValidForOptimization(problem, &error) || !options.IsValid(&error)) {
+  if (!IsValidForOptimization(problem, no_scatter, no_family, &error) || !options.IsValid(&error)) {
     std::cerr << "invalid problem: " << error << "\n";
     return 2;
   }

@@ -11,6 +11,7 @@
 namespace boomerang::internal {
 
 void RunFamilyStage(const Problem& problem, const OptimizerOptions& options,
+                    const DispersionSpec& dispersion, const FamilyOptions& family,
                     const OptimizationLimits& limits, ProgressReporter& reporter,
                     OptimizationSummary* summary) {
   const FamilyPreference prefer = problem.objective.prefer;
@@ -29,7 +30,7 @@ void RunFamilyStage(const Problem& problem, const OptimizerOptions& options,
     summary->family = choice;
     return;
   }
-  FamilyOptions family_options = problem.family;
+  FamilyOptions family_options = family;
   family_options.tolerance = options.tolerance;
   family_options.clock = limits.clock;
   family_options.interrupt = options.interrupt;
@@ -43,27 +44,27 @@ void RunFamilyStage(const Problem& problem, const OptimizerOptions& options,
   };
   Problem family_problem = summary->problem;
   family_problem.objective.robust = false;
-  const ReturnFamilySummary family = TraceReturnFamily(family_problem, family_options);
-  choice.members = static_cast<long>(family.members.size());
-  choice.family_termination = family.termination_type;
-  choice.family_message = family.message;
-  choice.flights = family.flights + family.jacobian_flights + family.forgiveness_flights;
-  choice.wall_time_s = family.wall_time_s;
-  summary->time_limit_reached = summary->time_limit_reached || family.time_limit_reached;
-  if (family.termination_type == FamilyTermination::kInterrupted) {
+  const ReturnFamilySummary traced = TraceReturnFamily(family_problem, family_options, dispersion);
+  choice.members = static_cast<long>(traced.members.size());
+  choice.family_termination = traced.termination_type;
+  choice.family_message = traced.message;
+  choice.flights = traced.flights + traced.jacobian_flights + traced.forgiveness_flights;
+  choice.wall_time_s = traced.wall_time_s;
+  summary->time_limit_reached = summary->time_limit_reached || traced.time_limit_reached;
+  if (traced.termination_type == FamilyTermination::kInterrupted) {
     summary->termination_type = TerminationType::kInterrupted;
     summary->message = "interrupted while tracing the family; " + summary->message;
   }
-  const int chosen = PreferredMember(family, prefer);
-  if (chosen < 0 || family.start_member < 0) {
+  const int chosen = PreferredMember(traced, prefer);
+  if (chosen < 0 || traced.start_member < 0) {
     summary->family = choice;
     return;
   }
-  const ReturnFamilyMember& member = family.members[chosen];
+  const ReturnFamilyMember& member = traced.members[chosen];
   choice.first_found_figure =
-      PreferenceFigure(problem, prefer, family.members[family.start_member]);
+      PreferenceFigure(problem, prefer, traced.members[traced.start_member]);
   choice.chosen_figure = PreferenceFigure(problem, prefer, member);
-  if (chosen != family.start_member) {
+  if (chosen != traced.start_member) {
     // The chosen member flown whole and judged as the search's candidates are; it returns by
     // construction, and should its flight disagree (a cut flight) the search's answer stays.
     Problem chosen_problem = summary->problem;

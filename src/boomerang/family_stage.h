@@ -1,10 +1,13 @@
 // The optimizer's family stage (objective.prefer other than first_found, docs/optimizer.md): the
-// family of exact returns through the nominal answer, traced with the problem's [family] settings
-// in the time left to the searches, and the answer replaced by the member the preference picks.
+// family of exact returns through the nominal answer, traced with the FamilyOptions handed to
+// Optimize in the time left to the searches, and the answer replaced by the member the
+// preference picks.
 // Internal to the optimizer.
 #ifndef BOOMERANG_FAMILY_STAGE_H_
 #define BOOMERANG_FAMILY_STAGE_H_
 
+#include "boomerang/dispersion_spec.h"
+#include "boomerang/family_options.h"
 #include "boomerang/optimization_limits.h"
 #include "boomerang/optimization_summary.h"
 #include "boomerang/optimizer_options.h"
@@ -14,10 +17,13 @@
 namespace boomerang::internal {
 
 // `summary` is the finished nominal summary of `problem`; nothing happens unless it converged
-// and problem.objective.prefer asks for a choice. Sets summary->family, and replaces its
+// and problem.objective.prefer asks for a choice. `family` gives the tracing settings (the rest
+// are the optimizer's), `dispersion` the scatter most_forgiving judges by (preconditions:
+// IsValidForOptimization(problem, dispersion, family)). Sets summary->family, and replaces its
 // best_throw, problem's [throw], flight, miss_distance and constraint_violations with the chosen
 // member's when that is another throw.
 void RunFamilyStage(const Problem& problem, const OptimizerOptions& options,
+                    const DispersionSpec& dispersion, const FamilyOptions& family,
                     const OptimizationLimits& limits, ProgressReporter& reporter,
                     OptimizationSummary* summary);
 

@@ -62,7 +62,8 @@ struct MemberForgiveness {
   // sqrt(sum of horizontal_miss_per_unit^2): the horizontal miss of independent errors of one
   // file unit in every free parameter, to first order [m]. Smaller is more forgiving.
   double linearized_miss = 0.0;
-  // Under the problem's [dispersion] scatter, when it has any and dispersion_samples > 0.
+  // Under the DispersionSpec TraceReturnFamily was given, when it has any and dispersion_samples >
+  // 0.
   std::optional<ProportionEstimate> catch_probability;
   double rms_miss = 0.0;  // [m] of the same samples (0 without them)
 };
@@ -111,7 +112,8 @@ struct ReturnFamilySummary {
   FamilyTermination termination_type = FamilyTermination::kNoStart;
   std::string message;  // Why it ended, in words.
 
-  Problem problem;  // as given: its [throw] is the start
+  Problem problem;            // as given: its [throw] is the start
+  DispersionSpec dispersion;  // as given: the scatter the catch probabilities are under
   std::vector<ThrowParameter> free_parameters;
   // Calm air with the catch point above the thrower: every rotation of a return about the
   // vertical is another return, so the azimuth is held (and not meshed) unless fewer than three

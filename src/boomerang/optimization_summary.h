@@ -12,6 +12,7 @@
 #include "boomerang/family_options.h"
 #include "boomerang/family_summary.h"
 #include "boomerang/flight_result.h"
+#include "boomerang/optimizer_options.h"
 #include "boomerang/problem.h"
 
 namespace boomerang {
@@ -52,7 +53,9 @@ struct RobustOptimum {
   double robust_mean_squared_miss = 0.0;
   double nominal_smoothed_catch_probability = 0.0;
   double robust_smoothed_catch_probability = 0.0;
-  // On the [dispersion] samples (seed dispersion.seed, a stream apart from the K common ones).
+  // On the [dispersion] samples (seed dispersion.seed, a stream apart from the K common ones),
+  // caught within catch_radius.
+  double catch_radius = 0.0;  // [m] the DispersionSpec's
   ProportionEstimate nominal_catch_probability;
   ProportionEstimate robust_catch_probability;
   double nominal_rms_miss = 0.0;    // [m]
@@ -64,7 +67,7 @@ struct RobustOptimum {
 };
 
 // objective.prefer other than first_found: the family of returns through the search's answer,
-// traced with the problem's [family] settings, and the member chosen from it by the preference
+// traced with the FamilyOptions handed to Optimize, and the member chosen from it by the preference
 // (family_choice.h). OptimizationSummary's best_throw, flight and miss_distance are the chosen
 // member's.
 struct FamilyChoice {

@@ -64,7 +64,8 @@ std::string_view ToString(TerminationType type) {
   return "unknown";
 }
 
-bool IsValidForOptimization(const Problem& problem, std::string* error) {
+bool IsValidForOptimization(const Problem& problem, const DispersionSpec& dispersion,
+                            const FamilyOptions& family, std::string* error) {
   auto fail = [&](const std::string& why) {
     if (error != nullptr) *error = why;
     return false;
@@ -108,13 +109,13 @@ bool IsValidForOptimization(const Problem& problem, std::string* error) {
   }
   if (problem.objective.prefer != FamilyPreference::kFirstFound) {
     std::string why;
-    if (!problem.family.IsValid(&why)) return fail("objective.prefer: " + why);
-    if (!IsValidForDispersion(problem, problem.dispersion, &why)) return fail(why);
+    if (!family.IsValid(&why)) return fail("objective.prefer: " + why);
+    if (!IsValidForDispersion(problem, dispersion, &why)) return fail(why);
   }
   if (problem.objective.robust) {
     std::string why;
-    if (!IsValidForDispersion(problem, problem.dispersion, &why)) return fail(why);
-    if (!problem.dispersion.HasScatter()) {
+    if (!IsValidForDispersion(problem, dispersion, &why)) return fail(why);
+    if (!dispersion.HasScatter()) {
       return fail(
           "objective.robust needs scatter: give at least one standard deviation > 0 in "
           "[dispersion]");
@@ -406,15 +407,18 @@ OptimizationSummary OptimizeNominal(const Problem& problem, const OptimizerOptio
 
 }  // namespace
 
-OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& options) {
+OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& options,
+                             const DispersionSpec& dispersion, const FamilyOptions& family) {
   std::string error;
-  if (!IsValidForOptimization(problem, &error)) throw std::invalid_argument("Optimize: " + error);
+  if (!IsValidForOptimization(problem, dispersion, family, &error)) {
+    throw std::invalid_argument("Optimize: " + error);
+  }
   if (!options.IsValid(&error)) throw std::invalid_argument("Optimize: " + error);
   const OptimizationLimits limits(options);
   ProgressReporter reporter(options, limits);
   if (!problem.objective.robust) {
     OptimizationSummary summary = OptimizeNominal(problem, options, limits, reporter);
-    internal::RunFamilyStage(problem, options, limits, reporter, &summary);
+    internal::RunFamilyStage(problem, options, dispersion, family, limits, reporter, &summary);
     summary.wall_time_s = limits.ElapsedSeconds();
     return summary;
   }
@@ -423,10 +427,12 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   Problem nominal_problem = problem;
   nominal_problem.objective.robust = false;
   OptimizationSummary summary = OptimizeNominal(nominal_problem, options, limits, reporter);
-  internal::RunFamilyStage(nominal_problem, options, limits, reporter, &summary);
+  internal::RunFamilyStage(nominal_problem, options, dispersion, family, limits, reporter,
+                           &summary);
   if (summary.termination_type != TerminationType::kForcedStop &&
       summary.termination_type != TerminationType::kInterrupted) {
-    summary.robust = internal::RunRobustStage(problem, options, summary, limits, reporter);
+    summary.robust =
+        internal::RunRobustStage(problem, options, dispersion, summary, limits, reporter);
     summary.time_limit_reached = summary.time_limit_reached || summary.robust->time_limit_reached;
     if (summary.robust->interrupted) {
       summary.termination_type = TerminationType::kInterrupted;

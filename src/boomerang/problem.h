@@ -2,6 +2,12 @@
 // integrator settings and the catch point. Every field is SI (metres, kilograms, seconds) and
 // radians; the problem-file reader converts the file's degrees and rev/s. Defaults are the
 // paper's boomerang (model.md §3) thrown the usual way, so a default Problem flies.
+//
+// A Problem is the question only. How to answer it -- the optimizer's settings
+// (OptimizerOptions), the throw-to-throw scatter (DispersionSpec), how to trace the family of
+// returns (FamilyOptions) -- is handed to each entry point beside it (Ceres keeps Solver::Options
+// outside its Problem likewise); a problem file gives both, side by side (ProblemFile,
+// problem_file.h).
 #ifndef BOOMERANG_PROBLEM_H_
 #define BOOMERANG_PROBLEM_H_
 
@@ -13,9 +19,7 @@
 #include <string_view>
 #include <vector>
 
-#include "boomerang/dispersion_spec.h"
 #include "boomerang/family_options.h"
-#include "boomerang/optimizer_options.h"
 #include "boomerang/scalar.h"
 #include "boomerang/units.h"
 
@@ -245,11 +249,16 @@ struct SimulationOptions {
 // What the robust stage optimises over the common random samples (docs/dispersion.md).
 enum class RobustMeasure {
   kMeanSquaredMiss,   // minimise the mean of |miss|^2
-  kCatchProbability,  // maximise the fraction caught within dispersion.catch_radius, smoothed
+  kCatchProbability,  // maximise the fraction caught within the DispersionSpec's catch_radius,
+                      // smoothed
 };
 
 // The problem file's name of a measure: "mean_squared_miss" or "catch_probability".
 std::string_view ToString(RobustMeasure measure);
+
+// The most common random samples objective.robust_samples may ask for: each one is one more
+// flight per evaluation (a ~20 ms Jet flight in the local stage), so keep it moderate.
+inline constexpr int kMaxRobustSamples = 256;
 
 struct Objective {
   // Where the thrower wants to catch it [m]; by default the release point (0, 0, h0).
@@ -258,14 +267,14 @@ struct Objective {
   // a gentle return, traded against the miss at (weight x speed) metres per metre of miss.
   double catch_speed_weight = 0.0;
   // Robust optimization (docs/dispersion.md): optimise the throw for robust_samples common random
-  // samples of the problem's [dispersion] scatter instead of for the exact throw, by
-  // robust_measure.
+  // samples of the scatter handed to Optimize (the file's [dispersion]) instead of for the exact
+  // throw, by robust_measure. robust_samples in [1, kMaxRobustSamples].
   bool robust = false;
   int robust_samples = 16;
   RobustMeasure robust_measure = RobustMeasure::kMeanSquaredMiss;
   // Which returning throw `optimize` reports: the search's own (first_found, no extra cost) or
   // the family's best by a named criterion (docs/optimizer.md; the family is traced with the
-  // problem's [family] settings after the nominal search).
+  // FamilyOptions handed to Optimize, the file's [family], after the nominal search).
   FamilyPreference prefer = FamilyPreference::kFirstFound;
 };
 
@@ -307,9 +316,6 @@ struct Problem {
   SimulationOptions simulation;
   Objective objective;
   OptimizationSpec optimization;
-  OptimizerOptions optimizer;  // How to search: the file's [optimize] solver settings.
-  DispersionSpec dispersion;   // How throws scatter: the file's [dispersion] section.
-  FamilyOptions family;        // How to trace the family of returns: the file's [family].
 
   // The catch point, with the default applied.
   Eigen::Vector3d CatchPoint() const;

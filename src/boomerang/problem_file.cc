@@ -79,7 +79,7 @@ struct Value {
   std::vector<ArmSpec> arms;
 };
 
-using Setter = void (*)(Problem&, const Value&);
+using Setter = void (*)(ProblemFile&, const Value&);
 
 struct KeySpec {
   std::string_view section;  // Dotted table path ("throw", "optimize.bounds"); "" = top level.
@@ -218,8 +218,8 @@ KeySpec ArmList(std::string_view section, std::string_view name, Setter set) {
   return spec;
 }
 
-void SetBounds(Problem& p, ThrowParameter parameter, const Value& v, double to_si) {
-  p.optimization.bounds[static_cast<int>(parameter)] =
+void SetBounds(ProblemFile& p, ThrowParameter parameter, const Value& v, double to_si) {
+  p.problem.optimization.bounds[static_cast<int>(parameter)] =
       ParameterBounds{v.vector.x() * to_si, v.vector.y() * to_si};
 }
 
@@ -235,14 +235,14 @@ constexpr std::array<double, kThrowParameterCount> kThrowParameterDefaults = {1.
                                                                               0.0, 10.0, 0.0, 0.0};
 
 template <std::size_t I>
-void SetThrowParameter(Problem& p, const Value& v) {
-  ThrowVector<double> t = ToThrowVector(p.throw_parameters);
+void SetThrowParameter(ProblemFile& p, const Value& v) {
+  ThrowVector<double> t = ToThrowVector(p.problem.throw_parameters);
   t[I] = v.number * kThrowParameterNames[I].unit.si_per_unit;
-  SetFromThrowVector(t, &p.throw_parameters);
+  SetFromThrowVector(t, &p.problem.throw_parameters);
 }
 
 template <std::size_t I>
-void SetThrowParameterBounds(Problem& p, const Value& v) {
+void SetThrowParameterBounds(ProblemFile& p, const Value& v) {
   SetBounds(p, kThrowParameterNames[I].parameter, v, kThrowParameterNames[I].unit.si_per_unit);
 }
 
@@ -265,10 +265,10 @@ void AppendThrowParameterKeys(std::string_view section, bool bounds, std::vector
 // unit column); the setters convert to the Problem's SI units and radians. The defaults must
 // equal a default-constructed Problem's (a test checks).
 std::vector<KeySpec> MakeSchema() {
-  using P = Problem;
+  using P = ProblemFile;
   using V = Value;
   std::vector<KeySpec> schema = {
-      Text("", "description", [](P& p, const V& v) { p.description = v.text; }),
+      Text("", "description", [](P& p, const V& v) { p.problem.description = v.text; }),
 
       Choice("boomerang", "shape", {"two_wing", "v_shape", "tri_blade", "cross", "arms"},
              "two_wing",
@@ -280,113 +280,123 @@ std::vector<KeySpec> MakeSchema() {
                    {"cross", PlanformKind::kCross},
                    {"arms", PlanformKind::kArms}};
                for (const auto& [name, kind] : kinds) {
-                 if (v.text == name) p.boomerang.planform = kind;
+                 if (v.text == name) p.problem.boomerang.planform = kind;
                }
              }),
       Choice("boomerang", "handedness", {"right", "left"}, "right",
              [](P& p, const V& v) {
-               p.boomerang.handedness = v.text == "left" ? Handedness::kLeft : Handedness::kRight;
+               p.problem.boomerang.handedness =
+                   v.text == "left" ? Handedness::kLeft : Handedness::kRight;
              }),
       Number("boomerang", "arm_length", "m", Closed(0.001, 10), 0.40,
-             [](P& p, const V& v) { p.boomerang.arm_length = v.number; }),
+             [](P& p, const V& v) { p.problem.boomerang.arm_length = v.number; }),
       Number("boomerang", "arm_width", "m", Closed(0.0005, 2), 0.05,
-             [](P& p, const V& v) { p.boomerang.arm_width = v.number; }),
+             [](P& p, const V& v) { p.problem.boomerang.arm_width = v.number; }),
       OptionalNumber("boomerang", "tip_chord", "m", Closed(0.0005, 2),
-                     [](P& p, const V& v) { p.boomerang.tip_chord = v.number; }),
+                     [](P& p, const V& v) { p.problem.boomerang.tip_chord = v.number; }),
       Number("boomerang", "thickness", "m", Closed(0.0001, 0.2), 0.004,
-             [](P& p, const V& v) { p.boomerang.thickness = v.number; }),
+             [](P& p, const V& v) { p.problem.boomerang.thickness = v.number; }),
       Number("boomerang", "areal_density", "kg/m^2", AboveZero(100), 2.56,
-             [](P& p, const V& v) { p.boomerang.areal_density = v.number; }),
+             [](P& p, const V& v) { p.problem.boomerang.areal_density = v.number; }),
       Number("boomerang", "fold_angle_deg", "deg", Closed(45, 170), 120.0,
-             [](P& p, const V& v) { p.boomerang.fold_angle = DegreesToRadians(v.number); }),
+             [](P& p, const V& v) { p.problem.boomerang.fold_angle = DegreesToRadians(v.number); }),
       Number("boomerang", "coning_deg", "deg", Closed(-45, 45), 0.0,
-             [](P& p, const V& v) { p.boomerang.coning = DegreesToRadians(v.number); }),
+             [](P& p, const V& v) { p.problem.boomerang.coning = DegreesToRadians(v.number); }),
       Number("boomerang", "arm_pitch_deg", "deg", Closed(-45, 45), 0.0,
-             [](P& p, const V& v) { p.boomerang.arm_pitch = DegreesToRadians(v.number); }),
-      ArmList("boomerang", "arms", [](P& p, const V& v) { p.boomerang.arms = v.arms; }),
+             [](P& p, const V& v) { p.problem.boomerang.arm_pitch = DegreesToRadians(v.number); }),
+      ArmList("boomerang", "arms", [](P& p, const V& v) { p.problem.boomerang.arms = v.arms; }),
       OptionalNumber("boomerang", "mass", "kg", AboveZero(100),
-                     [](P& p, const V& v) { p.boomerang.mass = v.number; }),
+                     [](P& p, const V& v) { p.problem.boomerang.mass = v.number; }),
       Vector3("boomerang", "inertia_diagonal", "kg m^2", {"Ixx", "Iyy", "Izz"},
               {AboveZero(100), AboveZero(100), AboveZero(100)},
               [](P& p, const V& v) {
-                Eigen::Matrix3d inertia = p.boomerang.inertia.value_or(Eigen::Matrix3d::Zero());
+                Eigen::Matrix3d inertia =
+                    p.problem.boomerang.inertia.value_or(Eigen::Matrix3d::Zero());
                 inertia.diagonal() = v.vector;
-                p.boomerang.inertia = inertia;
+                p.problem.boomerang.inertia = inertia;
               }),
       Vector3("boomerang", "inertia_products", "kg m^2", {"Ixy", "Ixz", "Iyz"},
               {Closed(-100, 100), Closed(-100, 100), Closed(-100, 100)},
               [](P& p, const V& v) {
-                Eigen::Matrix3d inertia = p.boomerang.inertia.value_or(Eigen::Matrix3d::Zero());
+                Eigen::Matrix3d inertia =
+                    p.problem.boomerang.inertia.value_or(Eigen::Matrix3d::Zero());
                 inertia(0, 1) = inertia(1, 0) = v.vector.x();
                 inertia(0, 2) = inertia(2, 0) = v.vector.y();
                 inertia(1, 2) = inertia(2, 1) = v.vector.z();
-                p.boomerang.inertia = inertia;
+                p.problem.boomerang.inertia = inertia;
               }),
 
       Choice("aerodynamics", "model", {"paper", "blade_element", "averaged"}, "paper",
              [](P& p, const V& v) {
-               p.aerodynamics.model = v.text == "blade_element" ? AerodynamicModel::kBladeElement
-                                      : v.text == "averaged"    ? AerodynamicModel::kAveraged
-                                                                : AerodynamicModel::kPaper;
+               p.problem.aerodynamics.model = v.text == "blade_element"
+                                                  ? AerodynamicModel::kBladeElement
+                                              : v.text == "averaged" ? AerodynamicModel::kAveraged
+                                                                     : AerodynamicModel::kPaper;
              }),
       Number("aerodynamics", "lift_coefficient", "", Closed(-3, 3), 0.4,
-             [](P& p, const V& v) { p.aerodynamics.lift_coefficient = v.number; }),
+             [](P& p, const V& v) { p.problem.aerodynamics.lift_coefficient = v.number; }),
       Number("aerodynamics", "drag_coefficient", "", Closed(0, 10), 0.1,
-             [](P& p, const V& v) { p.aerodynamics.drag_coefficient = v.number; }),
+             [](P& p, const V& v) { p.problem.aerodynamics.drag_coefficient = v.number; }),
       Choice("aerodynamics", "lift_curve", {"constant", "hess"}, "constant",
              [](P& p, const V& v) {
-               p.aerodynamics.lift_curve =
+               p.problem.aerodynamics.lift_curve =
                    v.text == "hess" ? LiftCurve::kHess : LiftCurve::kConstant;
              }),
-      Choice("aerodynamics", "polar", PolarKindNames(), ToString(PolarKind::kAzuma2004),
-             [](P& p, const V& v) { StringToPolarKind(v.text, &p.aerodynamics.polar.kind); }),
+      Choice(
+          "aerodynamics", "polar", PolarKindNames(), ToString(PolarKind::kAzuma2004),
+          [](P& p, const V& v) { StringToPolarKind(v.text, &p.problem.aerodynamics.polar.kind); }),
       // Read after the file is validated, relative to the problem file's directory.
       Text("aerodynamics", "polar_file",
-           [](P& p, const V& v) { p.aerodynamics.polar.table.source = v.text; }),
+           [](P& p, const V& v) { p.problem.aerodynamics.polar.table.source = v.text; }),
       Number("aerodynamics", "polar_cl0", "", Closed(-3, 3), 0.40,
-             [](P& p, const V& v) { p.aerodynamics.polar.lift_at_zero = v.number; }),
+             [](P& p, const V& v) { p.problem.aerodynamics.polar.lift_at_zero = v.number; }),
       Number("aerodynamics", "polar_lift_slope_per_rad", "1/rad", Closed(0, 20), 5.74,
-             [](P& p, const V& v) { p.aerodynamics.polar.lift_slope = v.number; }),
+             [](P& p, const V& v) { p.problem.aerodynamics.polar.lift_slope = v.number; }),
       Number("aerodynamics", "polar_cd0", "", Closed(0, 5), 0.028,
-             [](P& p, const V& v) { p.aerodynamics.polar.drag_minimum = v.number; }),
+             [](P& p, const V& v) { p.problem.aerodynamics.polar.drag_minimum = v.number; }),
       Number("aerodynamics", "polar_drag_factor", "", Closed(0, 10), 0.0,
-             [](P& p, const V& v) { p.aerodynamics.polar.drag_factor = v.number; }),
-      Number(
-          "aerodynamics", "polar_stall_deg", "deg", Closed(1, 60), 5.0,
-          [](P& p, const V& v) { p.aerodynamics.polar.stall_angle = DegreesToRadians(v.number); }),
-      Number(
-          "aerodynamics", "polar_stall_blend_deg", "deg", Closed(1, 45), 1.0,
-          [](P& p, const V& v) { p.aerodynamics.polar.stall_blend = DegreesToRadians(v.number); }),
-      Integer(
-          "aerodynamics", "stations_per_arm", Closed(1, 64), 8,
-          [](P& p, const V& v) { p.aerodynamics.stations_per_arm = static_cast<int>(v.integer); }),
+             [](P& p, const V& v) { p.problem.aerodynamics.polar.drag_factor = v.number; }),
+      Number("aerodynamics", "polar_stall_deg", "deg", Closed(1, 60), 5.0,
+             [](P& p, const V& v) {
+               p.problem.aerodynamics.polar.stall_angle = DegreesToRadians(v.number);
+             }),
+      Number("aerodynamics", "polar_stall_blend_deg", "deg", Closed(1, 45), 1.0,
+             [](P& p, const V& v) {
+               p.problem.aerodynamics.polar.stall_blend = DegreesToRadians(v.number);
+             }),
+      Integer("aerodynamics", "stations_per_arm", Closed(1, 64), 8,
+              [](P& p, const V& v) {
+                p.problem.aerodynamics.stations_per_arm = static_cast<int>(v.integer);
+              }),
       Boolean("aerodynamics", "tip_loss", true,
-              [](P& p, const V& v) { p.aerodynamics.tip_loss = v.boolean; }),
+              [](P& p, const V& v) { p.problem.aerodynamics.tip_loss = v.boolean; }),
       Choice("aerodynamics", "inflow", InflowModelNames(), ToString(InflowModel::kDynamic),
-             [](P& p, const V& v) { StringToInflowModel(v.text, &p.aerodynamics.inflow); }),
+             [](P& p, const V& v) { StringToInflowModel(v.text, &p.problem.aerodynamics.inflow); }),
       Number("aerodynamics", "load_line_chord_fraction", "", Closed(0, 1), 0.25,
-             [](P& p, const V& v) { p.aerodynamics.load_line_chord_fraction = v.number; }),
-      Integer(
-          "aerodynamics", "averaged_phases", Closed(3, 64), 8,
-          [](P& p, const V& v) { p.aerodynamics.averaged_phases = static_cast<int>(v.integer); }),
+             [](P& p, const V& v) { p.problem.aerodynamics.load_line_chord_fraction = v.number; }),
+      Integer("aerodynamics", "averaged_phases", Closed(3, 64), 8,
+              [](P& p, const V& v) {
+                p.problem.aerodynamics.averaged_phases = static_cast<int>(v.integer);
+              }),
 
       Number("environment", "air_density", "kg/m^3", Closed(0, 10), 1.225,
-             [](P& p, const V& v) { p.environment.air_density = v.number; }),
+             [](P& p, const V& v) { p.problem.environment.air_density = v.number; }),
       Number("environment", "gravity", "m/s^2", Closed(0, 100), 9.81,
-             [](P& p, const V& v) { p.environment.gravity = v.number; }),
+             [](P& p, const V& v) { p.problem.environment.gravity = v.number; }),
       Number("environment", "wind_speed", "m/s", Closed(0, 50), 0.0,
-             [](P& p, const V& v) { p.environment.wind_speed = v.number; }),
-      Number("environment", "wind_from_deg", "deg", Closed(-360, 360), 0.0,
-             [](P& p, const V& v) { p.environment.wind_from = DegreesToRadians(v.number); }),
+             [](P& p, const V& v) { p.problem.environment.wind_speed = v.number; }),
+      Number(
+          "environment", "wind_from_deg", "deg", Closed(-360, 360), 0.0,
+          [](P& p, const V& v) { p.problem.environment.wind_from = DegreesToRadians(v.number); }),
       Choice("environment", "wind_profile", {"uniform", "power_law"}, "uniform",
              [](P& p, const V& v) {
-               p.environment.wind_profile =
+               p.problem.environment.wind_profile =
                    v.text == "power_law" ? WindProfile::kPowerLaw : WindProfile::kUniform;
              }),
       Number("environment", "wind_reference_height", "m", AboveZero(1000), 10.0,
-             [](P& p, const V& v) { p.environment.wind_reference_height = v.number; }),
+             [](P& p, const V& v) { p.problem.environment.wind_reference_height = v.number; }),
       Number("environment", "wind_exponent", "", Closed(0, 1), 0.14,
-             [](P& p, const V& v) { p.environment.wind_exponent = v.number; }),
+             [](P& p, const V& v) { p.problem.environment.wind_exponent = v.number; }),
 
   };
   // [throw]: one key per throw parameter (kThrowParameterNames).
@@ -398,64 +408,72 @@ std::vector<KeySpec> MakeSchema() {
           Vector3("throw", "attitude_zxz_deg", "deg", {"beta", "i", "theta"},
                   {Closed(-360, 360), Closed(0, 180), Closed(-360, 360)},
                   [](P& p, const V& v) {
-                    p.throw_parameters.attitude_zxz = Eigen::Vector3d(
+                    p.problem.throw_parameters.attitude_zxz = Eigen::Vector3d(
                         DegreesToRadians(v.vector.x()), DegreesToRadians(v.vector.y()),
                         DegreesToRadians(v.vector.z()));
                   }),
 
           Choice("simulation", "integrator", {"rk4", "dopri5"}, "dopri5",
                  [](P& p, const V& v) {
-                   p.simulation.integrator =
+                   p.problem.simulation.integrator =
                        v.text == "rk4" ? IntegratorType::kRk4 : IntegratorType::kDormandPrince5;
                  }),
           Number("simulation", "time_step", "s", AboveZero(1), 0.001,
-                 [](P& p, const V& v) { p.simulation.time_step = v.number; }),
+                 [](P& p, const V& v) { p.problem.simulation.time_step = v.number; }),
           Number("simulation", "tolerance", "", Closed(1e-14, 1e-2), 1e-8,
-                 [](P& p, const V& v) { p.simulation.tolerance = v.number; }),
+                 [](P& p, const V& v) { p.problem.simulation.tolerance = v.number; }),
           Number("simulation", "max_time", "s", AboveZero(3600), 20.0,
-                 [](P& p, const V& v) { p.simulation.max_time = v.number; }),
+                 [](P& p, const V& v) { p.problem.simulation.max_time = v.number; }),
           Number("simulation", "output_interval", "s", AboveZero(60), 0.01,
-                 [](P& p, const V& v) { p.simulation.output_interval = v.number; }),
+                 [](P& p, const V& v) { p.problem.simulation.output_interval = v.number; }),
           Integer("simulation", "max_steps", Closed(1, 1'000'000'000), 2'000'000,
-                  [](P& p, const V& v) { p.simulation.max_steps = static_cast<long>(v.integer); }),
+                  [](P& p, const V& v) {
+                    p.problem.simulation.max_steps = static_cast<long>(v.integer);
+                  }),
           OptionalNumber("simulation", "max_wall_time_s", "s", AboveZero(86400),
-                         [](P& p, const V& v) { p.simulation.max_wall_time = v.number; }),
+                         [](P& p, const V& v) { p.problem.simulation.max_wall_time = v.number; }),
 
           Vector3("objective", "catch_point", "m", {"x", "y", "z"},
                   {Closed(-10000, 10000), Closed(-10000, 10000), Closed(-10000, 10000)},
-                  [](P& p, const V& v) { p.objective.catch_point = v.vector; }),
+                  [](P& p, const V& v) { p.problem.objective.catch_point = v.vector; }),
           Number("objective", "catch_speed_weight", "s", Closed(0, 100), 0.0,
-                 [](P& p, const V& v) { p.objective.catch_speed_weight = v.number; }),
+                 [](P& p, const V& v) { p.problem.objective.catch_speed_weight = v.number; }),
           Boolean("objective", "robust", false,
-                  [](P& p, const V& v) { p.objective.robust = v.boolean; }),
+                  [](P& p, const V& v) { p.problem.objective.robust = v.boolean; }),
           // Each robust sample is one more flight per evaluation (a ~20 ms Jet flight in the local
           // stage): keep it moderate.
-          Integer(
-              "objective", "robust_samples", Closed(1, 256), 16,
-              [](P& p, const V& v) { p.objective.robust_samples = static_cast<int>(v.integer); }),
+          Integer("objective", "robust_samples", Closed(1, 256), 16,
+                  [](P& p, const V& v) {
+                    p.problem.objective.robust_samples = static_cast<int>(v.integer);
+                  }),
           Choice("objective", "robust_measure",
                  {ToString(RobustMeasure::kMeanSquaredMiss),
                   ToString(RobustMeasure::kCatchProbability)},
                  ToString(RobustMeasure::kMeanSquaredMiss),
                  [](P& p, const V& v) {
-                   p.objective.robust_measure = v.text == ToString(RobustMeasure::kCatchProbability)
-                                                    ? RobustMeasure::kCatchProbability
-                                                    : RobustMeasure::kMeanSquaredMiss;
+                   p.problem.objective.robust_measure =
+                       v.text == ToString(RobustMeasure::kCatchProbability)
+                           ? RobustMeasure::kCatchProbability
+                           : RobustMeasure::kMeanSquaredMiss;
                  }),
           Choice("objective", "prefer", FamilyPreferenceNames(),
                  ToString(FamilyPreference::kFirstFound),
-                 [](P& p, const V& v) { StringToFamilyPreference(v.text, &p.objective.prefer); }),
+                 [](P& p, const V& v) {
+                   StringToFamilyPreference(v.text, &p.problem.objective.prefer);
+                 }),
 
           // [optimize]: constraints (into Problem::optimization) and solver settings (into
-          // Problem::optimizer, the OptimizerOptions the CLI passes to Optimize).
+          // ProblemFile::optimizer, the OptimizerOptions for Optimize).
           Number("optimize", "min_range", "m", Closed(0, 1000), 10.0,
-                 [](P& p, const V& v) { p.optimization.min_range = v.number; }),
+                 [](P& p, const V& v) { p.problem.optimization.min_range = v.number; }),
           OptionalNumber("optimize", "max_height", "m", AboveZero(1000),
-                         [](P& p, const V& v) { p.optimization.max_height = v.number; }),
-          OptionalNumber("optimize", "min_flight_time", "s", Closed(0, 3600),
-                         [](P& p, const V& v) { p.optimization.min_flight_time = v.number; }),
-          OptionalNumber("optimize", "max_catch_speed", "m/s", Closed(0, 200),
-                         [](P& p, const V& v) { p.optimization.max_catch_speed = v.number; }),
+                         [](P& p, const V& v) { p.problem.optimization.max_height = v.number; }),
+          OptionalNumber(
+              "optimize", "min_flight_time", "s", Closed(0, 3600),
+              [](P& p, const V& v) { p.problem.optimization.min_flight_time = v.number; }),
+          OptionalNumber(
+              "optimize", "max_catch_speed", "m/s", Closed(0, 200),
+              [](P& p, const V& v) { p.problem.optimization.max_catch_speed = v.number; }),
           Choice("optimize", "global_algorithm", GlobalAlgorithmNames(), "GN_DIRECT_L",
                  [](P& p, const V& v) {
                    StringToGlobalAlgorithm(v.text, &p.optimizer.global_algorithm);
@@ -1062,24 +1080,28 @@ class Reader {
     return CheckConflicts();
   }
 
-  Problem BuildProblem() const {
+  ProblemFile BuildProblemFile() const {
     const std::vector<KeySpec>& schema = Schema();
-    Problem problem;
+    ProblemFile file;
     for (std::size_t i = 0; i < schema.size(); ++i) {
       const Value* value = given_[i]
                                ? &given_[i]->value
                                : (schema[i].default_value ? &*schema[i].default_value : nullptr);
       if (value != nullptr && schema[i].set != nullptr) {
-        schema[i].set(problem, *value);
+        schema[i].set(file, *value);
       }
     }
-    problem.name = std::filesystem::path(source_name_).stem().string();
-    return problem;
+    file.problem.name = std::filesystem::path(source_name_).stem().string();
+    // [family] has no tolerance or threads of its own: those of [optimize].
+    file.family.tolerance = file.optimizer.tolerance;
+    file.family.num_threads = file.optimizer.num_threads;
+    return file;
   }
 
   // What needs several keys at once: the model against the planform, and the polar table, read
   // from its own file (relative to the problem file's directory).
-  std::optional<std::string> CheckModelAndReadPolar(Problem* problem) const {
+  std::optional<std::string> CheckModelAndReadPolar(ProblemFile* file) const {
+    Problem* problem = &file->problem;
     const BoomerangShape& shape = problem->boomerang;
     AerodynamicsConfig& aero = problem->aerodynamics;
     for (const IneffectiveKey& k : IneffectiveKeys()) {
@@ -1140,14 +1162,14 @@ class Reader {
     if (std::string why; shape.planform == PlanformKind::kArms && !Planform::IsValid(shape, &why)) {
       return fmt::format("{}: boomerang.arms: {}", LabelOf("boomerang.arms"), why);
     }
-    if (problem->optimizer.averaged_global_stage && aero.model != AerodynamicModel::kBladeElement) {
+    if (file->optimizer.averaged_global_stage && aero.model != AerodynamicModel::kBladeElement) {
       return fmt::format(
           "{}: optimize.averaged_global_stage needs aerodynamics.model = "
           "\"blade_element\" (it flies the global stage with the averaged "
           "blade elements)",
           LabelOf("optimize.averaged_global_stage"));
     }
-    const FamilyOptions& family = problem->family;
+    const FamilyOptions& family = file->family;
     if (!(family.min_step <= family.initial_step && family.initial_step <= family.max_step)) {
       return fmt::format(
           "{}: the family's steps must satisfy family.min_step <= family.step <= "
@@ -1535,7 +1557,7 @@ class Reader {
 };
 
 bool Parse(std::string_view toml_text, std::string_view source_name,
-           const std::vector<std::string>& overrides, Problem* problem, std::string* error) {
+           const std::vector<std::string>& overrides, ProblemFile* file, std::string* error) {
   toml::table root;
   try {
     root = toml::parse(toml_text, source_name);
@@ -1553,27 +1575,28 @@ bool Parse(std::string_view toml_text, std::string_view source_name,
     *error = std::move(*message);
     return false;
   }
-  Problem built = reader.BuildProblem();
+  ProblemFile built = reader.BuildProblemFile();
   if (std::optional<std::string> message = reader.CheckModelAndReadPolar(&built)) {
     *error = std::move(*message);
     return false;
   }
-  if (std::optional<std::string> message = reader.CheckOrderings(built)) {
+  if (std::optional<std::string> message = reader.CheckOrderings(built.problem)) {
     *error = std::move(*message);
     return false;
   }
-  *problem = std::move(built);
+  built.text = std::string(toml_text);
+  *file = std::move(built);
   return true;
 }
 
 }  // namespace
 
 bool ParseProblemText(std::string_view toml_text, std::string_view source_name,
-                      const std::vector<std::string>& overrides, Problem* problem,
+                      const std::vector<std::string>& overrides, ProblemFile* file,
                       std::string* error) {
   // Bad input is reported, not thrown; only resource exhaustion can land here.
   try {
-    return Parse(toml_text, source_name, overrides, problem, error);
+    return Parse(toml_text, source_name, overrides, file, error);
   } catch (const std::exception& e) {
     *error = fmt::format("{}: {}", source_name, e.what());
     return false;
@@ -1581,10 +1604,10 @@ bool ParseProblemText(std::string_view toml_text, std::string_view source_name,
 }
 
 bool LoadProblemFile(const std::filesystem::path& path, const std::vector<std::string>& overrides,
-                     Problem* problem, std::string* error) {
+                     ProblemFile* file, std::string* error) {
   std::string text;
   if (!ReadSmallFile(path, kMaxProblemFileBytes, "problem files", &text, error)) return false;
-  return ParseProblemText(text, path.string(), overrides, problem, error);
+  return ParseProblemText(text, path.string(), overrides, file, error);
 }
 
 }  // namespace boomerang

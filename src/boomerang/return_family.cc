@@ -61,11 +61,13 @@ std::string_view ToString(FamilyEndKind kind) {
   return "unknown";
 }
 
-bool IsValidForFamily(const Problem& problem, std::string* error) {
+bool IsValidForFamily(const Problem& problem, const DispersionSpec& dispersion,
+                      std::string* error) {
   Problem nominal = problem;
   nominal.objective.robust = false;
-  if (!IsValidForOptimization(nominal, error)) return false;
-  return IsValidForDispersion(problem, problem.dispersion, error);
+  nominal.objective.prefer = FamilyPreference::kFirstFound;
+  if (!IsValidForOptimization(nominal, dispersion, {}, error)) return false;
+  return IsValidForDispersion(problem, dispersion, error);
 }
 
 bool AzimuthIsSymmetry(const Problem& problem) {
@@ -411,16 +413,17 @@ Eigen::MatrixXd MissJacobian(const Problem& nominal, const TracedMember& traced,
 }
 
 // Each member flown whole, its sensitivities, and its catch probability under [dispersion].
-void CompleteMembers(const Problem& nominal, std::vector<TracedMember>* traced,
-                     const FamilyOptions& options, const FamilyLimits& limits,
-                     FamilyReporter& reporter, ReturnFamilySummary* summary) {
+void CompleteMembers(const Problem& nominal, const DispersionSpec& dispersion,
+                     std::vector<TracedMember>* traced, const FamilyOptions& options,
+                     const FamilyLimits& limits, FamilyReporter& reporter,
+                     ReturnFamilySummary* summary) {
   const int count = static_cast<int>(traced->size());
   std::vector<ThrowParameter> free;
   for (int i = 0; i < kThrowParameterCount; ++i) {
     if (nominal.optimization.bounds[i]) free.push_back(static_cast<ThrowParameter>(i));
   }
-  const bool scatter = nominal.dispersion.HasScatter() && options.dispersion_samples > 0;
-  DispersionSpec spec = nominal.dispersion;
+  const bool scatter = dispersion.HasScatter() && options.dispersion_samples > 0;
+  DispersionSpec spec = dispersion;
   spec.samples = std::min(spec.samples, options.dispersion_samples);
   std::atomic<long> done{0}, flights{0}, jacobian_flights{0};
   internal::RunParallel(count, options.num_threads, [&](int k) {
@@ -465,9 +468,9 @@ void CompleteMembers(const Problem& nominal, std::vector<TracedMember>* traced,
 }
 
 // With fewer than three free parameters the returns are isolated: the start, polished.
-ReturnFamilySummary IsolatedReturn(const Problem& nominal, const ThrowParameters& start,
-                                   const FamilyOptions& options, const FamilyLimits& limits,
-                                   FamilyReporter& reporter) {
+ReturnFamilySummary IsolatedReturn(const Problem& nominal, const DispersionSpec& dispersion,
+                                   const ThrowParameters& start, const FamilyOptions& options,
+                                   const FamilyLimits& limits, FamilyReporter& reporter) {
   ReturnFamilySummary summary;
   ThrowObjective judge(nominal, nominal.simulation);
   judge.set_stop_condition(limits.trace);
@@ -505,7 +508,7 @@ ReturnFamilySummary IsolatedReturn(const Problem& nominal, const ThrowParameters
   }
   summary.curves.push_back(curve);
   std::vector<TracedMember> members = {t};
-  CompleteMembers(nominal, &members, options, limits, reporter, &summary);
+  CompleteMembers(nominal, dispersion, &members, options, limits, reporter, &summary);
   summary.members.push_back(members[0].member);
   summary.start_member = 0;
   return summary;
@@ -578,9 +581,10 @@ std::string DescribeEnds(const FamilyCurve& c) {
 
 }  // namespace
 
-ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOptions& options) {
+ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOptions& options,
+                                      const DispersionSpec& dispersion) {
   std::string error;
-  if (!IsValidForFamily(problem, &error)) {
+  if (!IsValidForFamily(problem, dispersion, &error)) {
     throw std::invalid_argument("TraceReturnFamily: " + error);
   }
   if (!options.IsValid(&error)) throw std::invalid_argument("TraceReturnFamily: " + error);
@@ -605,7 +609,7 @@ ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOption
   const std::vector<ThrowParameter> traced = TracedParameters(problem);
   const bool symmetric = AzimuthIsSymmetry(problem);
   if (traced.size() < 3) {
-    summary = IsolatedReturn(nominal, start, options, limits, reporter);
+    summary = IsolatedReturn(nominal, dispersion, start, options, limits, reporter);
   } else {
     const bool all_free_traced = traced.size() == free.size();
     const std::vector<Held> plans =
@@ -684,12 +688,13 @@ ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOption
     summary.time_limit_reached =
         summary.time_limit_reached || limits.trace.Check() == StopReason::kDeadline;
     if (!members.empty()) {
-      CompleteMembers(nominal, &members, options, limits, reporter, &summary);
+      CompleteMembers(nominal, dispersion, &members, options, limits, reporter, &summary);
       for (TracedMember& m : members) summary.members.push_back(std::move(m.member));
     }
   }
 
   summary.problem = problem;
+  summary.dispersion = dispersion;
   summary.free_parameters = free;
   summary.azimuth_is_symmetry = symmetric;
   const StopReason why = limits.members.Check();

@@ -16,15 +16,17 @@
 #include <string>
 #include <vector>
 
+#include "boomerang/dispersion_spec.h"
 #include "boomerang/family_options.h"
 #include "boomerang/family_summary.h"
 #include "boomerang/problem.h"
 
 namespace boomerang {
 
-// Why a problem's family cannot be traced: IsValidForOptimization fails (the family lives in the
-// same box, under the same constraints), or the [dispersion] section is not valid.
-bool IsValidForFamily(const Problem& problem, std::string* error);
+// Why a problem's family cannot be traced: IsValidForOptimization fails for its nominal problem
+// (the family lives in the same box, under the same constraints), or
+// IsValidForDispersion(problem, dispersion) does.
+bool IsValidForFamily(const Problem& problem, const DispersionSpec& dispersion, std::string* error);
 
 // Calm air (no wind) and the catch point on the vertical through the release point: a rotation
 // of a returning throw about the vertical is another returning throw.
@@ -40,9 +42,13 @@ std::vector<ThrowParameter> TracedParameters(const Problem& problem);
 // start is corrected onto the family by Newton's method, and kNoStart is the answer when that
 // fails). problem.objective.robust is ignored: the members return when thrown exactly. With fewer
 // than three free parameters the returns are isolated: the family is the corrected start alone.
-// Preconditions: IsValidForFamily(problem) and options.IsValid(); throws std::invalid_argument
-// with the reason otherwise.
-ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOptions& options);
+// Each member's forgiveness: its linearised sensitivities and, when `dispersion` has scatter and
+// options.dispersion_samples > 0, its catch probability under that scatter (the file's
+// [dispersion]; the default scatters nothing).
+// Preconditions: IsValidForFamily(problem, dispersion) and options.IsValid(); throws
+// std::invalid_argument with the reason otherwise.
+ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOptions& options,
+                                      const DispersionSpec& dispersion = {});
 
 }  // namespace boomerang
 

@@ -29,7 +29,7 @@ ThrowObjective ForSearch(const ThrowObjective& judge, const OptimizerOptions& op
                          const OptimizationLimits& limits) {
   SimulationOptions simulation = judge.problem().simulation;
   simulation.tolerance = std::max(simulation.tolerance, options.local_stage_tolerance);
-  ThrowObjective search(judge.problem(), simulation);
+  ThrowObjective search(judge.problem(), simulation, judge.dispersion());
   search.set_stop_condition(limits.search);
   return search;
 }
@@ -69,11 +69,11 @@ RobustPolish PolishRobustly(const ThrowObjective& judge, const std::vector<doubl
 // answer. The misses, hence the mean squared miss and the smoothed fraction caught, do not depend
 // on the measure: any judge's evaluation of a throw gives both.
 RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& options,
-                             const OptimizationSummary& nominal, const OptimizationLimits& limits,
-                             ProgressReporter& reporter) {
+                             const DispersionSpec& dispersion, const OptimizationSummary& nominal,
+                             const OptimizationLimits& limits, ProgressReporter& reporter) {
   Problem squared_miss_problem = problem;
   squared_miss_problem.objective.robust_measure = RobustMeasure::kMeanSquaredMiss;
-  ThrowObjective squared_miss_judge(squared_miss_problem, problem.simulation);
+  ThrowObjective squared_miss_judge(squared_miss_problem, problem.simulation, dispersion);
   squared_miss_judge.set_stop_condition(limits.answer);
   const std::vector<double> start =
       squared_miss_judge.FreeValues(ToThrowVector(nominal.best_throw));
@@ -83,9 +83,10 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   polish.evaluations += 1;
   RobustOptimum r;
   r.measure = problem.objective.robust_measure;
+  r.catch_radius = dispersion.catch_radius;
   if (r.measure == RobustMeasure::kCatchProbability && !reporter.stopped() &&
       polish.stopped_by == StopReason::kNone) {
-    ThrowObjective catch_judge(problem, problem.simulation);
+    ThrowObjective catch_judge(problem, problem.simulation, dispersion);
     catch_judge.set_stop_condition(limits.answer);
     const ObjectiveEvaluation nominal_catch = catch_judge.Evaluate(start.data());
     const RobustPolish catch_polish =
@@ -139,9 +140,9 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   dispersion_options.stop = limits.answer;
   dispersion_options.clock = limits.clock;
   const DispersionResult nominal_scatter =
-      RunDispersion(nominal.problem, problem.dispersion, dispersion_options);
+      RunDispersion(nominal.problem, dispersion, dispersion_options);
   const DispersionResult robust_scatter =
-      RunDispersion(robust_problem, problem.dispersion, dispersion_options);
+      RunDispersion(robust_problem, dispersion, dispersion_options);
   r.nominal_catch_probability = nominal_scatter.catch_probability;
   r.robust_catch_probability = robust_scatter.catch_probability;
   r.nominal_rms_miss = nominal_scatter.rms_miss;

@@ -4,6 +4,7 @@
 #ifndef BOOMERANG_ROBUST_STAGE_H_
 #define BOOMERANG_ROBUST_STAGE_H_
 
+#include "boomerang/dispersion_spec.h"
 #include "boomerang/optimization_limits.h"
 #include "boomerang/optimization_summary.h"
 #include "boomerang/optimizer_options.h"
@@ -12,12 +13,13 @@
 
 namespace boomerang::internal {
 
-// `nominal` is the finished nominal summary of `problem` (which has objective.robust set). The
-// polish runs under limits.search, the judging flights and the two comparison dispersions under
-// limits.answer.
+// `nominal` is the finished nominal summary of `problem` (which has objective.robust set);
+// `dispersion` is the scatter the common samples are drawn from and both throws are judged by
+// (precondition: IsValidForOptimization(problem, dispersion, ...)). The polish runs under
+// limits.search, the judging flights and the two comparison dispersions under limits.answer.
 RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& options,
-                             const OptimizationSummary& nominal, const OptimizationLimits& limits,
-                             ProgressReporter& reporter);
+                             const DispersionSpec& dispersion, const OptimizationSummary& nominal,
+                             const OptimizationLimits& limits, ProgressReporter& reporter);
 
 }  // namespace boomerang::internal
 

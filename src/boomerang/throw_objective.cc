@@ -12,7 +12,7 @@
 namespace boomerang {
 namespace {
 
-Problem CheckedProblem(const Problem& problem) {
+Problem CheckedProblem(const Problem& problem, const DispersionSpec& dispersion) {
   std::string error;
   if (!IsValid(problem, &error)) throw std::invalid_argument("ThrowObjective: " + error);
   if (problem.optimization.FreeParameterCount() == 0) {
@@ -39,7 +39,7 @@ Problem CheckedProblem(const Problem& problem) {
   }
   if (problem.objective.robust) {
     std::string why;
-    if (!IsValidForDispersion(problem, problem.dispersion, &why)) {
+    if (!IsValidForDispersion(problem, dispersion, &why)) {
       throw std::invalid_argument("ThrowObjective: robust objective: " + why);
     }
     if (problem.objective.robust_samples < 1) {
@@ -51,8 +51,10 @@ Problem CheckedProblem(const Problem& problem) {
 
 }  // namespace
 
-ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& simulation)
-    : problem_(CheckedProblem(problem)),
+ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& simulation,
+                               const DispersionSpec& dispersion)
+    : problem_(CheckedProblem(problem, dispersion)),
+      dispersion_(dispersion),
       simulation_(simulation),
       dynamics_(problem.boomerang, problem.aerodynamics, problem.environment) {
   for (int i = 0; i < kThrowParameterCount; ++i) {
@@ -72,13 +74,13 @@ ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& 
   residuals_per_sample_ = nominal_residuals_per_sample_;
   num_residuals_ = residuals_per_sample_;
   if (problem.objective.robust) {
-    catch_radius_ = problem.dispersion.catch_radius;
+    catch_radius_ = dispersion.catch_radius;
     if (problem.objective.robust_measure == RobustMeasure::kCatchProbability) {
       residuals_per_sample_ = nominal_residuals_per_sample_ - 2;
     }
-    const std::uint64_t seed = RobustSampleSeed(problem.dispersion.seed);
+    const std::uint64_t seed = RobustSampleSeed(dispersion.seed);
     for (int k = 0; k < problem.objective.robust_samples; ++k) {
-      const ScatterDraw draw = DrawScatter(problem.dispersion, seed, k);
+      const ScatterDraw draw = DrawScatter(dispersion, seed, k);
       sample_errors_.push_back(ThrowError(draw));
       sample_dynamics_.emplace_back(problem.boomerang, problem.aerodynamics,
                                     ScatteredEnvironment(problem.environment, draw));

@@ -10,7 +10,7 @@
 //           below min_range, the peak above max_height, the return time below min_flight_time
 //           (scaled by 10 m/s), the catch speed above max_catch_speed (scaled by 1 s).
 // Robust mode (objective.robust, docs/dispersion.md): this block once for each of K common random
-// samples of the [dispersion] scatter (a fixed set, seeded), scaled by 1/sqrt(K), so that the
+// samples of the DispersionSpec's scatter (a fixed set, seeded), scaled by 1/sqrt(K), so that the
 // cost is the sample mean of the nominal cost and stays smooth and deterministic. With
 // robust_measure = catch_probability the three miss components of each block become one
 // residual R sqrt(2 (1 - s)), where R is the catch radius and s = logistic((R^2 - |miss|^2) /
@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "boomerang/boomerang_dynamics.h"
+#include "boomerang/dispersion_spec.h"
 #include "boomerang/flight_integrator.h"
 #include "boomerang/problem.h"
 #include "boomerang/scalar.h"
@@ -72,15 +73,18 @@ T SmoothedMissIndicator(const T& miss_squared, double catch_radius) {
 
 class ThrowObjective {
  public:
-  // Precondition: IsValid(problem) and at least one free parameter with lower < upper;
-  // throws std::invalid_argument otherwise. The flights use `simulation` (the optimizer passes
-  // a looser tolerance for its global stage).
-  ThrowObjective(const Problem& problem, const SimulationOptions& simulation);
+  // Precondition: IsValid(problem) and at least one free parameter with lower < upper; with
+  // objective.robust, IsValidForDispersion(problem, dispersion), from which the common samples
+  // are drawn (a nominal objective does not read it). Throws std::invalid_argument otherwise.
+  // The flights use `simulation` (the optimizer passes a looser tolerance for its global stage).
+  ThrowObjective(const Problem& problem, const SimulationOptions& simulation,
+                 const DispersionSpec& dispersion = {});
 
   int num_residuals() const { return num_residuals_; }
   const std::vector<ThrowParameter>& free_parameters() const { return free_; }
   int num_free() const { return static_cast<int>(free_.size()); }
   const Problem& problem() const { return problem_; }
+  const DispersionSpec& dispersion() const { return dispersion_; }
   // The bounds of the free parameters, in the order of free_parameters().
   const std::vector<double>& lower_bounds() const { return lower_; }
   const std::vector<double>& upper_bounds() const { return upper_; }
@@ -219,6 +223,7 @@ class ThrowObjective {
   }
 
   Problem problem_;
+  DispersionSpec dispersion_;
   SimulationOptions simulation_;
   BoomerangDynamics dynamics_;
   std::vector<ThrowParameter> free_;
@@ -226,7 +231,7 @@ class ThrowObjective {
   int nominal_residuals_per_sample_ = 0;  // the layout at the top of this file
   int residuals_per_sample_ = 0;          // robust catch measure: two fewer
   int num_residuals_ = 0;
-  double catch_radius_ = 0.0;  // [m] robust mode: dispersion.catch_radius
+  double catch_radius_ = 0.0;  // [m] robust mode: dispersion_.catch_radius
   // Robust mode: each common sample's throw error and its air (wind and gust).
   std::vector<ThrowVector<double>> sample_errors_;
   std::vector<BoomerangDynamics> sample_dynamics_;

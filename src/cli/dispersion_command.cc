@@ -21,40 +21,42 @@
 namespace boomerang::cli {
 
 int RunDispersionCommand(const DispersionArguments& arguments) {
-  Problem problem;
+  ProblemFile read;
   std::string error;
   // dispersion has no --report and no --plot-interval (it draws points, not curves).
   OutputOptions outputs;
   outputs.csv_path = arguments.csv_path;
   outputs.plot_path = arguments.plot_path;
   outputs.json = arguments.json;
-  if (!LoadProblemForOutputs(arguments.problem_file, arguments.overrides, outputs, &problem,
-                             &error)) {
+  if (!LoadProblemForOutputs(arguments.problem_file, arguments.overrides, outputs, &read, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
+  Problem& problem = read.problem;
+  const DispersionSpec& dispersion = read.dispersion;
   DispersionOptions options;
   options.num_threads = arguments.threads > 0
                             ? arguments.threads
                             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (!IsValidForDispersion(problem, problem.dispersion, &error) || !options.IsValid(&error)) {
+  if (!IsValidForDispersion(problem, dispersion, &error) || !options.IsValid(&error)) {
     std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
     return 2;
   }
   // Every sample would be the nominal throw: a question without content, refused before any
   // flight (the library answers it, with zero spread, for callers that want that).
-  if (!problem.dispersion.HasScatter()) {
+  if (!dispersion.HasScatter()) {
     std::cerr << "boomerang: " << arguments.problem_file
               << ": nothing to scatter: every [dispersion] standard deviation is 0; give at least "
                  "one, e.g. dispersion.spin_sd_rev_per_s = 0.5 (docs/dispersion.md)\n";
     return 2;
   }
   if (arguments.from_optimum) {
-    if (!IsValidForOptimization(problem, &error) || !problem.optimizer.IsValid(&error)) {
+    if (!IsValidForOptimization(problem, dispersion, read.family, &error) ||
+        !read.optimizer.IsValid(&error)) {
       std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
       return 2;
     }
-    const OptimizationSummary summary = OptimizeForAnotherCommand(problem, arguments.quiet);
+    const OptimizationSummary summary = OptimizeForAnotherCommand(read, arguments.quiet);
     std::cerr << "boomerang: optimum: " << summary.BriefReport() << "\n";
     // Scattering around a throw that does not come back says nothing about catching it.
     if (!summary.IsConverged()) {
@@ -70,7 +72,7 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
   options.progress = [&progress](long flown, long total) {
     progress.Update([&] { return fmt::format("dispersion: {} of {} throws flown", flown, total); });
   };
-  const DispersionResult result = RunDispersion(problem, problem.dispersion, options);
+  const DispersionResult result = RunDispersion(problem, dispersion, options);
   progress.Finish();
   const int status = result.stopped_by == StopReason::kNone ? 0 : 1;
   if (arguments.json) {

@@ -197,7 +197,7 @@ std::string RobustComparisonText(const OptimizationSummary& s) {
   const ProportionEstimate& pr = r.robust_catch_probability;
   row(fmt::format("RMS miss, {} scattered throws [m]", pn.trials), r.nominal_rms_miss,
       r.robust_rms_miss, "{:.3g}");
-  row(fmt::format("caught within {:.2f} m", s.problem.dispersion.catch_radius), 100.0 * pn.estimate,
+  row(fmt::format("caught within {:.2f} m", r.catch_radius), 100.0 * pn.estimate,
       100.0 * pr.estimate, "{:.1f} %");
   text += fmt::format("  {:<40} {:>12} {:>12}\n",
                       fmt::format("  {:.0f} % Wilson interval", 100.0 * pn.confidence),

@@ -24,7 +24,7 @@ namespace {
 
 // Whether the [throw] itself is a return to start from: inside the bounds, back at a closest
 // approach within the tolerance, every constraint met (as the optimizer judges its answers).
-bool ThrowReturns(const Problem& problem) {
+bool ThrowReturns(const Problem& problem, double tolerance) {
   const ThrowVector<double> v = ToThrowVector(problem.throw_parameters);
   for (int i = 0; i < kThrowParameterCount; ++i) {
     const auto& b = problem.optimization.bounds[i];
@@ -35,9 +35,8 @@ bool ThrowReturns(const Problem& problem) {
   const ThrowObjective judge(nominal, nominal.simulation);
   const ObjectiveEvaluation e = judge.Evaluate(judge.FreeValues(v).data());
   return !e.failed && e.return_kind == ReturnKind::kClosestApproach &&
-         e.miss_distance <= problem.optimizer.tolerance &&
-         DescribeConstraintViolations(problem.optimization, e,
-                                      kConstraintSlack * problem.optimizer.tolerance)
+         e.miss_distance <= tolerance &&
+         DescribeConstraintViolations(problem.optimization, e, kConstraintSlack * tolerance)
              .empty();
 }
 
@@ -86,19 +85,18 @@ std::string FamilyProgressText(const FamilyProgress& p) {
 int RunFamily(const FamilyArguments& arguments) {
   std::vector<std::string> overrides = arguments.overrides;
   if (arguments.seed) overrides.push_back(fmt::format("optimize.seed={}", *arguments.seed));
-  Problem problem;
+  ProblemFile read;
   std::string error;
   // family has no --report and no --plot-interval (it draws members and a few tracks).
   const OutputOptions outputs{
       arguments.csv_path, arguments.plot_path, {}, plot::kDefaultPlotSpacingS, arguments.json};
-  if (!LoadProblemForOutputs(arguments.problem_file, overrides, outputs, &problem, &error)) {
+  if (!LoadProblemForOutputs(arguments.problem_file, overrides, outputs, &read, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
-  FamilyOptions options = problem.family;
-  options.tolerance = problem.optimizer.tolerance;
-  options.num_threads = problem.optimizer.num_threads;
-  if (!IsValidForFamily(problem, &error) || !problem.optimizer.IsValid(&error) ||
+  Problem& problem = read.problem;
+  FamilyOptions options = read.family;  // with optimize.tolerance and num_threads
+  if (!IsValidForFamily(problem, read.dispersion, &error) || !read.optimizer.IsValid(&error) ||
       !options.IsValid(&error)) {
     std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
     return 2;
@@ -106,12 +104,12 @@ int RunFamily(const FamilyArguments& arguments) {
 
   // The start: the [throw] when it returns, else the optimizer's answer.
   std::string start;
-  if (ThrowReturns(problem)) {
+  if (ThrowReturns(problem, read.optimizer.tolerance)) {
     start = "the [throw], which returns";
   } else {
-    Problem search = problem;
-    search.objective.robust = false;
-    search.objective.prefer = FamilyPreference::kFirstFound;
+    ProblemFile search = read;
+    search.problem.objective.robust = false;
+    search.problem.objective.prefer = FamilyPreference::kFirstFound;
     const OptimizationSummary summary = OptimizeForAnotherCommand(search, arguments.quiet);
     if (!summary.IsConverged()) {
       std::cerr << "boomerang: " << arguments.problem_file
@@ -131,7 +129,7 @@ int RunFamily(const FamilyArguments& arguments) {
     progress.Update([&] { return FamilyProgressText(p); });
     return true;
   };
-  const ReturnFamilySummary family = TraceReturnFamily(problem, options);
+  const ReturnFamilySummary family = TraceReturnFamily(problem, options, read.dispersion);
   progress.Finish();
   if (arguments.json) {
     nlohmann::ordered_json j = FamilyJson(family);

@@ -199,7 +199,7 @@ std::string FamilyText(const ReturnFamilySummary& f) {
            ? fmt::format(
                  "  forgiving: catch probability under [dispersion] ({} throws each, "
                  "within {:.2g} m)\n",
-                 f.members.front().forgiveness.catch_probability->trials, p.dispersion.catch_radius)
+                 f.members.front().forgiveness.catch_probability->trials, f.dispersion.catch_radius)
            : "  forgiving: horizontal miss of a 1-unit error in each free parameter, to first "
              "order (smaller is more forgiving)\n";
   if (n == 0) return s;

@@ -111,27 +111,20 @@ std::vector<std::string> FlightRow(std::string_view label, const FlightResult& f
 }
 
 std::string ProblemSection(const ReportedProblem& p) {
-  std::string s = fmt::format("<h2>The problem: {}</h2>\n", HtmlEscaped(p.problem.name));
-  if (!p.problem.description.empty()) {
-    s += "<p>" + HtmlEscaped(p.problem.description) + "</p>\n";
+  std::string s = fmt::format("<h2>The problem: {}</h2>\n", HtmlEscaped(p.contents.problem.name));
+  if (!p.contents.problem.description.empty()) {
+    s += "<p>" + HtmlEscaped(p.contents.problem.description) + "</p>\n";
   }
   s += "<p>File <code>" + HtmlEscaped(p.file) + "</code>";
   if (!p.overrides.empty()) {
     s += ", with";
     for (const std::string& o : p.overrides) s += " <code>--set " + HtmlEscaped(o) + "</code>";
   }
-  s += ":</p>\n<pre>" + HtmlEscaped(p.file_text) + "</pre>\n";
+  s += ":</p>\n<pre>" + HtmlEscaped(p.contents.text) + "</pre>\n";
   return s;
 }
 
 }  // namespace
-
-std::string ReadProblemFileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::string HtmlEscaped(std::string_view text) {
   std::string s;
@@ -168,11 +161,13 @@ std::string InlineSvg(std::string_view svg_file) {
 std::string SimulationReportHtml(const std::vector<ReportedProblem>& problems,
                                  const std::vector<FlightResult>& flights, std::string_view svg) {
   std::string names;
-  for (const ReportedProblem& p : problems) names += (names.empty() ? "" : ", ") + p.problem.name;
+  for (const ReportedProblem& p : problems)
+    names += (names.empty() ? "" : ", ") + p.contents.problem.name;
   std::string s = Head("boomerang simulate: " + names);
   s += "<h2>The answer</h2>\n";
   for (size_t k = 0; k < problems.size() && k < flights.size(); ++k) {
-    s += "<pre>" + HtmlEscaped(FlightSummaryText(problems[k].problem, flights[k])) + "</pre>\n";
+    s += "<pre>" + HtmlEscaped(FlightSummaryText(problems[k].contents.problem, flights[k])) +
+         "</pre>\n";
   }
   s += "<h2>The picture</h2>\n";
   s += Figure(svg,
@@ -181,12 +176,12 @@ std::string SimulationReportHtml(const std::vector<ReportedProblem>& problems,
   s += "<h2>The numbers</h2>\n";
   std::vector<std::vector<std::string>> rows;
   for (size_t k = 0; k < problems.size() && k < flights.size(); ++k) {
-    rows.push_back(FlightRow(problems[k].problem.name, flights[k]));
+    rows.push_back(FlightRow(problems[k].contents.problem.name, flights[k]));
   }
   s += Table(FlightHeader(), rows);
   for (const ReportedProblem& p : problems) {
-    s += "<p>The throw of " + HtmlEscaped(p.problem.name) + ":</p>\n";
-    s += ThrowTable(p.problem.throw_parameters);
+    s += "<p>The throw of " + HtmlEscaped(p.contents.problem.name) + ":</p>\n";
+    s += ThrowTable(p.contents.problem.throw_parameters);
   }
   for (const ReportedProblem& p : problems) s += ProblemSection(p);
   return s + "</body>\n</html>\n";
@@ -194,7 +189,7 @@ std::string SimulationReportHtml(const std::vector<ReportedProblem>& problems,
 
 std::string OptimizationReportHtml(const ReportedProblem& problem,
                                    const OptimizationSummary& summary, std::string_view svg) {
-  std::string s = Head("boomerang optimize: " + problem.problem.name);
+  std::string s = Head("boomerang optimize: " + problem.contents.problem.name);
   // The words the command prints, the robust comparison included.
   s += "<h2>The answer</h2>\n<pre>" +
        HtmlEscaped(ThrowAdviceText(summary) + RobustComparisonText(summary)) + "</pre>\n";

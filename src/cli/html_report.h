@@ -10,20 +10,17 @@
 
 #include "boomerang/flight_result.h"
 #include "boomerang/optimization_summary.h"
-#include "boomerang/problem.h"
+#include "boomerang/problem_file.h"
 
 namespace boomerang::cli {
 
-// A problem as the command read it.
+// A problem as the command read it: the report shows the file's text from that one reading
+// (contents.text), so that it is the text the answer was computed from.
 struct ReportedProblem {
   std::string file;                    // The path given on the command line.
-  std::string file_text;               // The file's content.
   std::vector<std::string> overrides;  // --set KEY=VALUE, in order.
-  Problem problem;
+  ProblemFile contents;
 };
-
-// The text of a problem file for the report (empty if it cannot be read any more).
-std::string ReadProblemFileText(const std::string& path);
 
 // Text for HTML element content and attribute values: & < > " ' escaped.
 std::string HtmlEscaped(std::string_view text);

@@ -34,8 +34,8 @@ std::string OptimizationProgressText(const OptimizationProgress& p) {
                      local ? "iterations " : "evaluations", value, p.best_miss, p.elapsed_s);
 }
 
-OptimizationSummary OptimizeForAnotherCommand(const Problem& problem, bool quiet) {
-  OptimizerOptions optimizer = problem.optimizer;
+OptimizationSummary OptimizeForAnotherCommand(const ProblemFile& file, bool quiet) {
+  OptimizerOptions optimizer = file.optimizer;
   optimizer.record_trajectory = false;
   optimizer.interrupt = InterruptFlag();
   ProgressLine progress = ProgressLine::ForStderr(quiet);
@@ -43,7 +43,7 @@ OptimizationSummary OptimizeForAnotherCommand(const Problem& problem, bool quiet
     progress.Update([&] { return "optimum: " + OptimizationProgressText(p); });
     return true;
   };
-  OptimizationSummary summary = Optimize(problem, optimizer);
+  OptimizationSummary summary = Optimize(file.problem, optimizer, file.dispersion, file.family);
   progress.Finish();
   return summary;
 }
@@ -51,20 +51,21 @@ OptimizationSummary OptimizeForAnotherCommand(const Problem& problem, bool quiet
 int RunOptimize(const OptimizeArguments& arguments) {
   std::vector<std::string> overrides = arguments.overrides;
   if (arguments.seed) overrides.push_back(fmt::format("optimize.seed={}", *arguments.seed));
-  Problem problem;
+  ProblemFile read;
   std::string error;
   const OutputOptions outputs{arguments.csv_path, arguments.plot_path, arguments.report_path,
                               arguments.plot_interval_s, arguments.json};
-  if (!LoadProblemForOutputs(arguments.problem_file, overrides, outputs, &problem, &error)) {
+  if (!LoadProblemForOutputs(arguments.problem_file, overrides, outputs, &read, &error)) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
-  if (!IsValidForOptimization(problem, &error) || !problem.optimizer.IsValid(&error)) {
+  if (!IsValidForOptimization(read.problem, read.dispersion, read.family, &error) ||
+      !read.optimizer.IsValid(&error)) {
     std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
     return 2;
   }
 
-  OptimizerOptions options = problem.optimizer;
+  OptimizerOptions options = read.optimizer;
   // Only a CSV and the pictures need the samples.
   options.record_trajectory =
       !arguments.csv_path.empty() || !arguments.plot_path.empty() || !arguments.report_path.empty();
@@ -75,7 +76,7 @@ int RunOptimize(const OptimizeArguments& arguments) {
     progress.Update([&] { return OptimizationProgressText(p); });
     return true;
   };
-  const OptimizationSummary summary = Optimize(problem, options);
+  const OptimizationSummary summary = Optimize(read.problem, options, read.dispersion, read.family);
   progress.Finish();
 
   if (arguments.json) {
@@ -109,20 +110,21 @@ int RunOptimize(const OptimizeArguments& arguments) {
     robust_problem.throw_parameters = summary.robust->robust_throw;
     figure.title = fmt::format("{}: the most forgiving throw (miss {:.3g} m thrown exactly)",
                                summary.problem.name, summary.robust->miss_distance);
-    figure.flights.push_back(plot::MakeFlightCurve(
-        "robust throw", robust_problem, summary.robust->flight, arguments.plot_interval_s));
-    figure.flights.push_back(plot::MakeFlightCurve("nominal throw", summary.problem, summary.flight,
+    figure.flights.push_back(plot::MakeFlightCurve("robust throw", robust_problem,
+                                                   summary.robust->flight, options.tolerance,
                                                    arguments.plot_interval_s));
+    figure.flights.push_back(plot::MakeFlightCurve("nominal throw", summary.problem, summary.flight,
+                                                   options.tolerance, arguments.plot_interval_s));
   } else {
     figure.title = fmt::format("{}: the {} throw (miss {:.3g} m)", summary.problem.name,
                                summary.IsConverged() ? "optimized" : "best (not converged)",
                                summary.miss_distance);
     figure.flights.push_back(plot::MakeFlightCurve(summary.problem.name, summary.problem,
-                                                   summary.flight, arguments.plot_interval_s));
+                                                   summary.flight, options.tolerance,
+                                                   arguments.plot_interval_s));
   }
   figure.miss_history = plot::MissHistoryPoints(summary);
-  const ReportedProblem reported{arguments.problem_file,
-                                 ReadProblemFileText(arguments.problem_file), overrides, problem};
+  const ReportedProblem reported{arguments.problem_file, overrides, read};
   const auto make_report = [&](std::string_view svg) {
     return OptimizationReportHtml(reported, summary, svg);
   };

@@ -10,7 +10,7 @@
 
 #include "boomerang/optimization_summary.h"
 #include "boomerang/optimizer_options.h"
-#include "boomerang/problem.h"
+#include "boomerang/problem_file.h"
 
 namespace boomerang::cli {
 
@@ -35,10 +35,10 @@ int RunOptimize(const OptimizeArguments& arguments);
 // One progress line of the search ("global stage:    312 evaluations, best miss ...").
 std::string OptimizationProgressText(const OptimizationProgress& progress);
 
-// The search another command starts from (dispersion --from-optimum, family): Optimize with the
-// problem's [optimize] settings, no trajectory recorded, Ctrl-C as the interrupt, its progress on
-// stderr as "optimum: ..." unless quiet.
-OptimizationSummary OptimizeForAnotherCommand(const Problem& problem, bool quiet);
+// The search another command starts from (dispersion --from-optimum, family): Optimize of
+// file.problem with the file's settings, no trajectory recorded, Ctrl-C as the interrupt, its
+// progress on stderr as "optimum: ..." unless quiet.
+OptimizationSummary OptimizeForAnotherCommand(const ProblemFile& file, bool quiet);
 
 }  // namespace boomerang::cli
 

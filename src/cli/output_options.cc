@@ -126,10 +126,10 @@ bool CheckOutputsAreNotInputs(const OutputOptions& outputs, const std::vector<In
 
 bool LoadProblemForOutputs(const std::string& problem_file,
                            const std::vector<std::string>& overrides, const OutputOptions& outputs,
-                           Problem* problem, std::string* error) {
+                           ProblemFile* file, std::string* error) {
   return CheckOutputOptions(outputs, error) &&
-         LoadProblemFile(problem_file, overrides, problem, error) &&
-         CheckOutputsAreNotInputs(outputs, InputFilesOf(problem_file, *problem), error);
+         LoadProblemFile(problem_file, overrides, file, error) &&
+         CheckOutputsAreNotInputs(outputs, InputFilesOf(problem_file, file->problem), error);
 }
 
 std::ostream& WordsStream(const OutputOptions& outputs) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "boomerang/problem.h"
+#include "boomerang/problem_file.h"
 #include "plot/flight_figure.h"
 
 namespace boomerang::cli {
@@ -52,7 +53,7 @@ bool CheckOutputsAreNotInputs(const OutputOptions& outputs, const std::vector<In
 // failure's message (the option and path, or the file, line, key and valid range).
 bool LoadProblemForOutputs(const std::string& problem_file,
                            const std::vector<std::string>& overrides, const OutputOptions& outputs,
-                           Problem* problem, std::string* error);
+                           ProblemFile* file, std::string* error);
 
 // Where the command's words go: stdout, or stderr when an output takes stdout ("-").
 std::ostream& WordsStream(const OutputOptions& outputs);

@@ -34,16 +34,16 @@ int RunSimulate(const SimulateArguments& arguments) {
   std::vector<ReportedProblem> problems;
   std::vector<InputFile> inputs;
   for (const std::string& file : arguments.problem_files) {
-    ReportedProblem reported{file, "", arguments.overrides, Problem{}};
-    if (!LoadProblemFile(file, arguments.overrides, &reported.problem, &error)) {
+    ReportedProblem reported{file, arguments.overrides, ProblemFile{}};
+    if (!LoadProblemFile(file, arguments.overrides, &reported.contents, &error)) {
       std::cerr << "boomerang: " << error << "\n";
       return 2;
     }
-    if (!IsValid(reported.problem, &error)) {
+    if (!IsValid(reported.contents.problem, &error)) {
       std::cerr << "boomerang: " << file << ": " << error << "\n";
       return 2;
     }
-    const std::vector<InputFile> read = InputFilesOf(file, reported.problem);
+    const std::vector<InputFile> read = InputFilesOf(file, reported.contents.problem);
     inputs.insert(inputs.end(), read.begin(), read.end());
     problems.push_back(std::move(reported));
   }
@@ -65,11 +65,11 @@ int RunSimulate(const SimulateArguments& arguments) {
     run.stop.interrupt = InterruptFlag();
     run.progress = [&](const FlightProgress& f) {
       progress.Update([&] {
-        return fmt::format("simulate {}: t = {:.2f} s of flight, {} steps", p.problem.name,
+        return fmt::format("simulate {}: t = {:.2f} s of flight, {} steps", p.contents.problem.name,
                            f.flight_time, f.steps);
       });
     };
-    flights.push_back(Simulate(p.problem, run));
+    flights.push_back(Simulate(p.contents.problem, run));
     const FlightEndReason end = flights.back().end_reason;
     cut_short = cut_short || end == FlightEndReason::kInterrupted ||
                 end == FlightEndReason::kDeadlinePassed;
@@ -80,13 +80,13 @@ int RunSimulate(const SimulateArguments& arguments) {
 
   if (arguments.json) {
     if (problems.size() == 1) {
-      std::cout << FlightSummaryJson(problems[0].problem, flights[0]).dump(2) << "\n";
+      std::cout << FlightSummaryJson(problems[0].contents.problem, flights[0]).dump(2) << "\n";
     } else {
       nlohmann::ordered_json all = nlohmann::ordered_json::array();
       for (size_t k = 0; k < problems.size(); ++k) {
         nlohmann::ordered_json j;
-        j["problem"] = problems[k].problem.name;
-        j.update(FlightSummaryJson(problems[k].problem, flights[k]));
+        j["problem"] = problems[k].contents.problem.name;
+        j.update(FlightSummaryJson(problems[k].contents.problem, flights[k]));
         all.push_back(j);
       }
       std::cout << all.dump(2) << "\n";
@@ -94,7 +94,7 @@ int RunSimulate(const SimulateArguments& arguments) {
   } else {
     for (size_t k = 0; k < problems.size(); ++k) {
       if (k > 0) words << "\n";
-      words << FlightSummaryText(problems[k].problem, flights[k]);
+      words << FlightSummaryText(problems[k].contents.problem, flights[k]);
     }
   }
   words.flush();
@@ -111,11 +111,13 @@ int RunSimulate(const SimulateArguments& arguments) {
   if (arguments.plot_path.empty() && arguments.report_path.empty()) return status;
   plot::FlightFigure figure;
   for (size_t k = 0; k < problems.size(); ++k) {
-    figure.title += (k > 0 ? ", " : "") + problems[k].problem.name;
-    figure.flights.push_back(plot::MakeFlightCurve(problems[k].problem.name, problems[k].problem,
-                                                   flights[k], arguments.plot_interval_s));
+    const ProblemFile& read = problems[k].contents;
+    figure.title += (k > 0 ? ", " : "") + read.problem.name;
+    // The circle round the catch point: the miss that would count as a return.
+    figure.flights.push_back(plot::MakeFlightCurve(read.problem.name, read.problem, flights[k],
+                                                   read.optimizer.tolerance,
+                                                   arguments.plot_interval_s));
   }
-  for (ReportedProblem& p : problems) p.file_text = ReadProblemFileText(p.file);
   const auto make_report = [&](std::string_view svg) {
     return SimulationReportHtml(problems, flights, svg);
   };

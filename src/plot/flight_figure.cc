@@ -182,12 +182,12 @@ std::string MissHistory(const FlightFigure& figure, const Panel& panel) {
 }  // namespace
 
 FlightCurve MakeFlightCurve(std::string label, const Problem& problem, const FlightResult& flight,
-                            double min_spacing_s) {
+                            double catch_radius_m, double min_spacing_s) {
   FlightCurve curve;
   curve.label = std::move(label);
   curve.rows = ThinnedPlotRows(flight, min_spacing_s);
   curve.catch_point = problem.CatchPoint();
-  curve.catch_radius_m = problem.optimizer.tolerance;
+  curve.catch_radius_m = catch_radius_m;
   curve.wind_velocity_mps = problem.environment.WindVelocityInertial().head<2>();
   return curve;
 }

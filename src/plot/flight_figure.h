@@ -32,10 +32,11 @@ struct FlightCurve {
   Eigen::Vector2d wind_velocity_mps = Eigen::Vector2d::Zero();  // Horizontal air velocity.
 };
 
-// The flight of a problem, thinned to min_spacing_s, with the problem's catch point, its
-// tolerance (optimize.tolerance) as the catch radius, and its wind.
+// The flight of a problem, thinned to min_spacing_s, with the problem's catch point and wind, and
+// a circle of catch_radius_m [m] round the catch point (the commands pass optimize.tolerance, the
+// miss that counts as a return; 0 draws none).
 FlightCurve MakeFlightCurve(std::string label, const Problem& problem, const FlightResult& flight,
-                            double min_spacing_s = kDefaultPlotSpacingS);
+                            double catch_radius_m, double min_spacing_s);
 
 // One point of the optimizer's progress: the best miss after `evaluation` simulations.
 struct MissHistoryPoint {
