@@ -23,11 +23,15 @@ set(boomerang_simulation_sources
   planform.cc
   problem.cc
   problem_file.cc
+  problem_messages.cc
+  problem_rules.cc
+  problem_schema.cc
   section_polars.cc
   simulation.cc
   spelling_suggestion.cc
   throw_state.cc
   tip_loss.cc
+  toml_walker.cc
   trajectory_csv.cc
   two_wing_geometry.cc
 )
