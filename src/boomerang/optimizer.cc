@@ -18,6 +18,7 @@
 #include "boomerang/parallel_for.h"
 #include "boomerang/progress_reporter.h"
 #include "boomerang/robust_stage.h"
+#include "boomerang/search_box_rules.h"
 #include "boomerang/simulation.h"
 #include "boomerang/throw_objective.h"
 
@@ -75,26 +76,8 @@ bool IsValidForOptimization(const Problem& problem, const DispersionSpec& disper
   if (spec.FreeParameterCount() == 0) {
     return fail("no throw parameter is free: give at least one range in [optimize.bounds]");
   }
-  for (int i = 0; i < kThrowParameterCount; ++i) {
-    const auto& b = spec.bounds[i];
-    if (!b) continue;
-    const auto key = ThrowParameterKey(static_cast<ThrowParameter>(i));
-    if (!std::isfinite(b->lower) || !std::isfinite(b->upper) || !(b->lower < b->upper)) {
-      return fail(fmt::format(
-          "optimize.bounds.{} must be finite with lower < upper (to fix a parameter, leave it out "
-          "of [optimize.bounds])",
-          key));
-    }
-  }
-  if (problem.throw_parameters.attitude_zxz) {
-    for (ThrowParameter p :
-         {ThrowParameter::kLayover, ThrowParameter::kSpinPhase, ThrowParameter::kPitch}) {
-      if (spec.bounds[static_cast<int>(p)]) {
-        return fail(fmt::format(
-            "optimize.bounds.{} has no effect when the attitude is given by attitude_zxz",
-            ThrowParameterKey(p)));
-      }
-    }
+  if (const std::optional<internal::SearchBoxViolation> v = internal::CheckSearchBox(problem)) {
+    return fail(v->message);
   }
   const auto finite_or_unset = [](const std::optional<double>& v) {
     return !v || std::isfinite(*v);
@@ -120,8 +103,8 @@ bool IsValidForOptimization(const Problem& problem, const DispersionSpec& disper
           "objective.robust needs scatter: give at least one standard deviation > 0 in "
           "[dispersion]");
     }
-    if (problem.objective.robust_samples < 1 || problem.objective.robust_samples > 256) {
-      return fail("objective.robust_samples must be in [1, 256]");
+    if (!internal::IsValidRobustSampleCount(problem.objective.robust_samples, &why)) {
+      return fail(why);
     }
   }
   return true;

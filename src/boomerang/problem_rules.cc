@@ -7,6 +7,8 @@
 
 #include "boomerang/planform.h"
 #include "boomerang/problem_schema.h"
+#include "boomerang/search_box_rules.h"
+#include "boomerang/throw_state.h"
 #include "boomerang/units.h"
 
 namespace boomerang::internal {
@@ -29,11 +31,6 @@ const std::vector<Conflict>& Conflicts() {
        {"throw.layover_deg", "throw.spin_phase_deg", "throw.pitch_deg"},
        "both give the attitude at release; use either attitude_zxz_deg or layover_deg, "
        "spin_phase_deg and pitch_deg"},
-      {"throw.attitude_zxz_deg",
-       {"optimize.bounds.layover_deg", "optimize.bounds.spin_phase_deg",
-        "optimize.bounds.pitch_deg"},
-       "with attitude_zxz_deg the layover, spin phase and pitch have no effect, so they cannot "
-       "be free; give the attitude by layover_deg, spin_phase_deg and pitch_deg to optimize it"},
       {"throw.attitude_zxz_deg",
        {"dispersion.layover_sd_deg", "dispersion.pitch_sd_deg"},
        "with attitude_zxz_deg the layover and pitch have no effect, so they cannot scatter; give "
@@ -167,6 +164,17 @@ std::optional<std::string> CheckConflicts(const TomlWalker& given) {
 
 std::optional<std::string> CheckModelRules(const TomlWalker& given, const ProblemFile& file) {
   const Problem* problem = &file.problem;
+  // The search box's rules are the library's (search_box_rules.h), worded there; the reader adds
+  // where the bound, and the attitude that makes it pointless, were given.
+  if (const std::optional<SearchBoxViolation> v = CheckSearchBox(*problem)) {
+    const std::string key = fmt::format("optimize.bounds.{}", ThrowParameterKey(v->parameter));
+    const bool zxz =
+        problem->throw_parameters.attitude_zxz && IsReplacedByZxzAttitude(v->parameter);
+    return fmt::format("{}: {}{}", given.LabelOf(key), v->message,
+                       zxz ? fmt::format(" (throw.attitude_zxz_deg at {})",
+                                         given.LabelOf("throw.attitude_zxz_deg"))
+                           : std::string());
+  }
   const BoomerangShape& shape = problem->boomerang;
   const AerodynamicsConfig& aero = problem->aerodynamics;
   for (const IneffectiveKey& k : IneffectiveKeys()) {

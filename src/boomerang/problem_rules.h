@@ -15,11 +15,12 @@
 namespace boomerang::internal {
 
 // Two given keys that describe the same thing (a measured mass and an areal density, the ZXZ
-// attitude and the layover), or a parameter that attitude_zxz makes free or scattered without
-// effect; on the given keys alone, before the ProblemFile is built.
+// attitude and the layover), or a parameter that attitude_zxz makes scattered without effect; on
+// the given keys alone, before the ProblemFile is built.
 std::optional<std::string> CheckConflicts(const TomlWalker& given);
 
-// On the built file: a given key that the other settings make pointless, a measured inertia
+// On the built file: the search box (CheckSearchBox, search_box_rules.h: a parameter that
+// attitude_zxz makes free without effect), a given key that the other settings make pointless, a measured inertia
 // given in part or not a rigid body's, the Hess polar's stall, the model against the shape and
 // the handedness, the arms, averaged_global_stage, the family's steps, and the polar table's
 // keys (the table itself is read afterwards, problem_file.cc).

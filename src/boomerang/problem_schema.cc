@@ -331,9 +331,8 @@ std::vector<KeySpec> MakeSchema() {
                  [](P& p, const V& v) { p.problem.objective.catch_speed_weight = v.number; }),
           Boolean("objective", "robust", false,
                   [](P& p, const V& v) { p.problem.objective.robust = v.boolean; }),
-          // Each robust sample is one more flight per evaluation (a ~20 ms Jet flight in the local
-          // stage): keep it moderate.
-          Integer("objective", "robust_samples", Closed(1, 256), 16,
+          // The library's range (kMaxRobustSamples, problem.h; search_box_rules.h checks it).
+          Integer("objective", "robust_samples", Closed(1, kMaxRobustSamples), 16,
                   [](P& p, const V& v) {
                     p.problem.objective.robust_samples = static_cast<int>(v.integer);
                   }),

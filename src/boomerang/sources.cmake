@@ -26,6 +26,7 @@ set(boomerang_simulation_sources
   problem_messages.cc
   problem_rules.cc
   problem_schema.cc
+  search_box_rules.cc
   section_polars.cc
   simulation.cc
   spelling_suggestion.cc

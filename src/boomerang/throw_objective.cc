@@ -7,6 +7,7 @@
 
 #include "boomerang/dispersion.h"
 #include "boomerang/dispersion_sampler.h"
+#include "boomerang/search_box_rules.h"
 #include "boomerang/simulation.h"
 
 namespace boomerang {
@@ -18,32 +19,16 @@ Problem CheckedProblem(const Problem& problem, const DispersionSpec& dispersion)
   if (problem.optimization.FreeParameterCount() == 0) {
     throw std::invalid_argument("ThrowObjective: no free throw parameter (optimize.bounds)");
   }
-  for (int i = 0; i < kThrowParameterCount; ++i) {
-    const auto& b = problem.optimization.bounds[i];
-    if (b && !(b->lower < b->upper)) {
-      throw std::invalid_argument(fmt::format(
-          "ThrowObjective: bounds of {} must have lower < upper (a fixed parameter is one "
-          "without bounds)",
-          ThrowParameterKey(static_cast<ThrowParameter>(i))));
-    }
-  }
-  if (problem.throw_parameters.attitude_zxz) {
-    for (ThrowParameter p :
-         {ThrowParameter::kLayover, ThrowParameter::kSpinPhase, ThrowParameter::kPitch}) {
-      if (problem.optimization.bounds[static_cast<int>(p)]) {
-        throw std::invalid_argument(fmt::format(
-            "ThrowObjective: {} cannot be free when the attitude is given by attitude_zxz",
-            ThrowParameterKey(p)));
-      }
-    }
+  if (const std::optional<internal::SearchBoxViolation> v = internal::CheckSearchBox(problem)) {
+    throw std::invalid_argument("ThrowObjective: " + v->message);
   }
   if (problem.objective.robust) {
     std::string why;
     if (!IsValidForDispersion(problem, dispersion, &why)) {
       throw std::invalid_argument("ThrowObjective: robust objective: " + why);
     }
-    if (problem.objective.robust_samples < 1) {
-      throw std::invalid_argument("ThrowObjective: robust_samples must be >= 1");
+    if (!internal::IsValidRobustSampleCount(problem.objective.robust_samples, &why)) {
+      throw std::invalid_argument("ThrowObjective: " + why);
     }
   }
   return problem;

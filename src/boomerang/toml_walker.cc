@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "boomerang/problem_messages.h"
+#include "boomerang/search_box_rules.h"
 #include "boomerang/spelling_suggestion.h"
 
 namespace boomerang::internal {
@@ -372,10 +373,10 @@ std::optional<Value> TomlWalker::Check(const KeySpec& spec, const std::string& k
         if (!number) return std::nullopt;
         ends[i] = *number;
       }
-      if (!(ends[0] < ends[1])) {
-        Report(where, fmt::format("{} = [{}, {}] must have lower < upper (to keep a parameter "
-                                  "fixed, leave it out of [optimize.bounds])",
-                                  key, ends[0], ends[1]));
+      // The library's rule and wording (search_box_rules.h); the reader adds the values as
+      // written and where.
+      if (std::string why; !AreValidBounds(ends[0], ends[1], &why)) {
+        Report(where, fmt::format("{} = [{}, {}] {}", key, ends[0], ends[1], why));
         return std::nullopt;
       }
       value.vector = Eigen::Vector3d(ends[0], ends[1], 0.0);
