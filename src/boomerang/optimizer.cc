@@ -18,6 +18,7 @@
 #include "boomerang/parallel_for.h"
 #include "boomerang/progress_reporter.h"
 #include "boomerang/robust_stage.h"
+#include "boomerang/search_box_rules.h"
 #include "boomerang/simulation.h"
 #include "boomerang/throw_objective.h"
 
@@ -64,7 +65,8 @@ std::string_view ToString(TerminationType type) {
   return "unknown";
 }
 
-bool IsValidForOptimization(const Problem& problem, std::string* error) {
+bool IsValidForOptimization(const Problem& problem, const DispersionSpec& dispersion,
+                            const FamilyOptions& family, std::string* error) {
   auto fail = [&](const std::string& why) {
     if (error != nullptr) *error = why;
     return false;
@@ -74,26 +76,8 @@ bool IsValidForOptimization(const Problem& problem, std::string* error) {
   if (spec.FreeParameterCount() == 0) {
     return fail("no throw parameter is free: give at least one range in [optimize.bounds]");
   }
-  for (int i = 0; i < kThrowParameterCount; ++i) {
-    const auto& b = spec.bounds[i];
-    if (!b) continue;
-    const auto key = ThrowParameterKey(static_cast<ThrowParameter>(i));
-    if (!std::isfinite(b->lower) || !std::isfinite(b->upper) || !(b->lower < b->upper)) {
-      return fail(fmt::format(
-          "optimize.bounds.{} must be finite with lower < upper (to fix a parameter, leave it out "
-          "of [optimize.bounds])",
-          key));
-    }
-  }
-  if (problem.throw_parameters.attitude_zxz) {
-    for (ThrowParameter p :
-         {ThrowParameter::kLayover, ThrowParameter::kSpinPhase, ThrowParameter::kPitch}) {
-      if (spec.bounds[static_cast<int>(p)]) {
-        return fail(fmt::format(
-            "optimize.bounds.{} has no effect when the attitude is given by attitude_zxz",
-            ThrowParameterKey(p)));
-      }
-    }
+  if (const std::optional<internal::SearchBoxViolation> v = internal::CheckSearchBox(problem)) {
+    return fail(v->message);
   }
   const auto finite_or_unset = [](const std::optional<double>& v) {
     return !v || std::isfinite(*v);
@@ -108,19 +92,19 @@ bool IsValidForOptimization(const Problem& problem, std::string* error) {
   }
   if (problem.objective.prefer != FamilyPreference::kFirstFound) {
     std::string why;
-    if (!problem.family.IsValid(&why)) return fail("objective.prefer: " + why);
-    if (!IsValidForDispersion(problem, problem.dispersion, &why)) return fail(why);
+    if (!family.IsValid(&why)) return fail("objective.prefer: " + why);
+    if (!IsValidForDispersion(problem, dispersion, &why)) return fail(why);
   }
   if (problem.objective.robust) {
     std::string why;
-    if (!IsValidForDispersion(problem, problem.dispersion, &why)) return fail(why);
-    if (!problem.dispersion.HasScatter()) {
+    if (!IsValidForDispersion(problem, dispersion, &why)) return fail(why);
+    if (!dispersion.HasScatter()) {
       return fail(
           "objective.robust needs scatter: give at least one standard deviation > 0 in "
           "[dispersion]");
     }
-    if (problem.objective.robust_samples < 1 || problem.objective.robust_samples > 256) {
-      return fail("objective.robust_samples must be in [1, 256]");
+    if (!internal::IsValidRobustSampleCount(problem.objective.robust_samples, &why)) {
+      return fail(why);
     }
   }
   return true;
@@ -417,15 +401,18 @@ OptimizationSummary OptimizeNominal(const Problem& problem, const OptimizerOptio
 
 }  // namespace
 
-OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& options) {
+OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& options,
+                             const DispersionSpec& dispersion, const FamilyOptions& family) {
   std::string error;
-  if (!IsValidForOptimization(problem, &error)) throw std::invalid_argument("Optimize: " + error);
+  if (!IsValidForOptimization(problem, dispersion, family, &error)) {
+    throw std::invalid_argument("Optimize: " + error);
+  }
   if (!options.IsValid(&error)) throw std::invalid_argument("Optimize: " + error);
   const OptimizationLimits limits(options);
   ProgressReporter reporter(options, limits);
   if (!problem.objective.robust) {
     OptimizationSummary summary = OptimizeNominal(problem, options, limits, reporter);
-    internal::RunFamilyStage(problem, options, limits, reporter, &summary);
+    internal::RunFamilyStage(problem, options, dispersion, family, limits, reporter, &summary);
     summary.wall_time_s = limits.ElapsedSeconds();
     return summary;
   }
@@ -434,10 +421,12 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
   Problem nominal_problem = problem;
   nominal_problem.objective.robust = false;
   OptimizationSummary summary = OptimizeNominal(nominal_problem, options, limits, reporter);
-  internal::RunFamilyStage(nominal_problem, options, limits, reporter, &summary);
+  internal::RunFamilyStage(nominal_problem, options, dispersion, family, limits, reporter,
+                           &summary);
   if (summary.termination_type != TerminationType::kForcedStop &&
       summary.termination_type != TerminationType::kInterrupted) {
-    summary.robust = internal::RunRobustStage(problem, options, summary, limits, reporter);
+    summary.robust =
+        internal::RunRobustStage(problem, options, dispersion, summary, limits, reporter);
     summary.time_limit_reached = summary.time_limit_reached || summary.robust->time_limit_reached;
     if (summary.robust->interrupted) {
       summary.termination_type = TerminationType::kInterrupted;

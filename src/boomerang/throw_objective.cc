@@ -7,43 +7,28 @@
 
 #include "boomerang/dispersion.h"
 #include "boomerang/dispersion_sampler.h"
+#include "boomerang/search_box_rules.h"
 #include "boomerang/simulation.h"
 
 namespace boomerang {
 namespace {
 
-Problem CheckedProblem(const Problem& problem) {
+Problem CheckedProblem(const Problem& problem, const DispersionSpec& dispersion) {
   std::string error;
   if (!IsValid(problem, &error)) throw std::invalid_argument("ThrowObjective: " + error);
   if (problem.optimization.FreeParameterCount() == 0) {
     throw std::invalid_argument("ThrowObjective: no free throw parameter (optimize.bounds)");
   }
-  for (int i = 0; i < kThrowParameterCount; ++i) {
-    const auto& b = problem.optimization.bounds[i];
-    if (b && !(b->lower < b->upper)) {
-      throw std::invalid_argument(fmt::format(
-          "ThrowObjective: bounds of {} must have lower < upper (a fixed parameter is one "
-          "without bounds)",
-          ThrowParameterKey(static_cast<ThrowParameter>(i))));
-    }
-  }
-  if (problem.throw_parameters.attitude_zxz) {
-    for (ThrowParameter p :
-         {ThrowParameter::kLayover, ThrowParameter::kSpinPhase, ThrowParameter::kPitch}) {
-      if (problem.optimization.bounds[static_cast<int>(p)]) {
-        throw std::invalid_argument(fmt::format(
-            "ThrowObjective: {} cannot be free when the attitude is given by attitude_zxz",
-            ThrowParameterKey(p)));
-      }
-    }
+  if (const std::optional<internal::SearchBoxViolation> v = internal::CheckSearchBox(problem)) {
+    throw std::invalid_argument("ThrowObjective: " + v->message);
   }
   if (problem.objective.robust) {
     std::string why;
-    if (!IsValidForDispersion(problem, problem.dispersion, &why)) {
+    if (!IsValidForDispersion(problem, dispersion, &why)) {
       throw std::invalid_argument("ThrowObjective: robust objective: " + why);
     }
-    if (problem.objective.robust_samples < 1) {
-      throw std::invalid_argument("ThrowObjective: robust_samples must be >= 1");
+    if (!internal::IsValidRobustSampleCount(problem.objective.robust_samples, &why)) {
+      throw std::invalid_argument("ThrowObjective: " + why);
     }
   }
   return problem;
@@ -51,8 +36,10 @@ Problem CheckedProblem(const Problem& problem) {
 
 }  // namespace
 
-ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& simulation)
-    : problem_(CheckedProblem(problem)),
+ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& simulation,
+                               const DispersionSpec& dispersion)
+    : problem_(CheckedProblem(problem, dispersion)),
+      dispersion_(dispersion),
       simulation_(simulation),
       dynamics_(problem.boomerang, problem.aerodynamics, problem.environment) {
   for (int i = 0; i < kThrowParameterCount; ++i) {
@@ -72,13 +59,13 @@ ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& 
   residuals_per_sample_ = nominal_residuals_per_sample_;
   num_residuals_ = residuals_per_sample_;
   if (problem.objective.robust) {
-    catch_radius_ = problem.dispersion.catch_radius;
+    catch_radius_ = dispersion.catch_radius;
     if (problem.objective.robust_measure == RobustMeasure::kCatchProbability) {
       residuals_per_sample_ = nominal_residuals_per_sample_ - 2;
     }
-    const std::uint64_t seed = RobustSampleSeed(problem.dispersion.seed);
+    const std::uint64_t seed = RobustSampleSeed(dispersion.seed);
     for (int k = 0; k < problem.objective.robust_samples; ++k) {
-      const ScatterDraw draw = DrawScatter(problem.dispersion, seed, k);
+      const ScatterDraw draw = DrawScatter(dispersion, seed, k);
       sample_errors_.push_back(ThrowError(draw));
       sample_dynamics_.emplace_back(problem.boomerang, problem.aerodynamics,
                                     ScatteredEnvironment(problem.environment, draw));
