@@ -75,12 +75,14 @@ class ProgressCallback : public ceres::IterationCallback {
       forced_stop = true;
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
+    // The time limit or an interrupt first, so that a limit that has passed is reported as such
+    // even on the iteration that also reached the stop cost.
+    stopped_by = stop_->Check();
+    if (stopped_by != StopReason::kNone) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     if (summary.cost <= stop_cost_) {
       reached_stop_cost = true;
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
-    stopped_by = stop_->Check();
-    if (stopped_by != StopReason::kNone) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     return ceres::SOLVER_CONTINUE;
   }
   bool forced_stop = false;

@@ -127,14 +127,18 @@ struct NominalObjectives {
 
 NominalObjectives MakeNominalObjectives(const Problem& problem, const OptimizerOptions& options,
                                         const OptimizationLimits& limits) {
-  SimulationOptions global_simulation = problem.simulation;
-  global_simulation.tolerance =
-      std::max(problem.simulation.tolerance, options.global_stage_tolerance);
   Problem global_problem = problem;
   if (options.averaged_global_stage &&
       problem.aerodynamics.model == AerodynamicModel::kBladeElement) {
     global_problem.aerodynamics.model = AerodynamicModel::kAveraged;
   }
+  SimulationOptions global_simulation = problem.simulation;
+  const double global_stage_tolerance =
+      options.global_stage_tolerance.value_or(
+          global_problem.aerodynamics.model == AerodynamicModel::kBladeElement
+              ? OptimizerOptions::kBladeElementGlobalStageTolerance
+              : OptimizerOptions::kSmoothLoadsGlobalStageTolerance);
+  global_simulation.tolerance = std::max(problem.simulation.tolerance, global_stage_tolerance);
   SimulationOptions local_simulation = problem.simulation;
   local_simulation.tolerance =
       std::max(problem.simulation.tolerance, options.local_stage_tolerance);

@@ -88,9 +88,9 @@ bool OptimizerOptions::IsValid(std::string* error) const {
   }
   if (num_starts < 1 || num_starts > 64) return fail("num_starts must be in [1, 64]");
   if (num_threads < 1 || num_threads > 256) return fail("num_threads must be in [1, 256]");
-  if (!IsValidIntegratorTolerance(global_stage_tolerance)) {
+  if (global_stage_tolerance && !IsValidIntegratorTolerance(*global_stage_tolerance)) {
     return fail(fmt::format("global_stage_tolerance = {} must be in [{}, {}]",
-                            global_stage_tolerance, kMinIntegratorTolerance,
+                            *global_stage_tolerance, kMinIntegratorTolerance,
                             kMaxIntegratorTolerance));
   }
   if (!IsValidIntegratorTolerance(local_stage_tolerance)) {

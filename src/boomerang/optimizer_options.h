@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -93,9 +94,14 @@ struct OptimizerOptions {
   // are judged, and the answer flown, with the problem's [simulation] settings. The local stage
   // (the Jacobians' flights among them) keeps the return point of the shipped blade-element
   // problems' returning throws within 1 mm of a 1e-10 flight; the global stage only ranks
-  // throws for the polish, within a few millimetres (docs/performance.md).
-  double global_stage_tolerance = 1e-3;
+  // throws for the polish, to about a centimetre (docs/performance.md). Unset, the global
+  // stage's tolerance depends on the model: the blade elements' loads pulse twice a turn, which
+  // keeps dopri5's steps short, so 1e-3 ranks within 3 cm; the paper's and the averaged loads are
+  // smooth, steps grow long, and 1e-3 misplaces a return by metres, 1e-5 by a centimetre.
+  std::optional<double> global_stage_tolerance;
   double local_stage_tolerance = 3e-6;
+  static constexpr double kBladeElementGlobalStageTolerance = 1e-3;
+  static constexpr double kSmoothLoadsGlobalStageTolerance = 1e-5;
   // With aerodynamics.model = blade_element: true flies the global stage's throws with the
   // averaged model (large steps, docs/physics.md §10) and keeps the blade elements for the Ceres
   // polish and the final report, which therefore answer for the full model.

@@ -376,8 +376,9 @@ std::vector<KeySpec> MakeSchema() {
           Integer(
               "optimize", "max_evaluations", Closed(1, 100'000'000), 1500,
               [](P& p, const V& v) { p.optimizer.max_evaluations = static_cast<long>(v.integer); }),
-          Number("optimize", "global_stage_tolerance", "", Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 1e-3,
-                 [](P& p, const V& v) { p.optimizer.global_stage_tolerance = v.number; }),
+          OptionalNumber("optimize", "global_stage_tolerance", "",
+                         Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance),
+                         [](P& p, const V& v) { p.optimizer.global_stage_tolerance = v.number; }),
           Number("optimize", "local_stage_tolerance", "", Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 3e-6,
                  [](P& p, const V& v) { p.optimizer.local_stage_tolerance = v.number; }),
           Number("optimize", "max_time_s", "s", AboveZero(86400), 60.0,
