@@ -160,11 +160,11 @@ TEST(Dispersion, TheDefaultToleranceKeepsEachReturnWithinACentimetre) {
   for (const DispersionSampleOutcome& s : r.samples) {
     Problem exact = problem;
     exact.throw_parameters = s.throw_parameters;
-    exact.environment = ScatteredProblem(problem, DrawScatter(spec, spec.seed, s.index)).environment;
+    exact.environment =
+        ScatteredProblem(problem, DrawScatter(spec, spec.seed, s.index)).environment;
     const FlightResult reference = Simulate(exact, ReturnOnly());
     ASSERT_EQ(reference.return_point.kind, s.return_point.kind) << s.index;
-    EXPECT_LT((reference.return_point.position - s.return_point.position).norm(), 0.01)
-        << s.index;
+    EXPECT_LT((reference.return_point.position - s.return_point.position).norm(), 0.01) << s.index;
   }
 }
 
@@ -326,8 +326,8 @@ TEST(Dispersion, BadSettingsAreRefusedWithTheReason) {
   spec = DispersionSpec{};
   spec.catch_radius = 0.0;
   EXPECT_FALSE(IsValidForDispersion(problem, spec, &error));
-  for (const double tolerance : {0.0, kMinIntegratorTolerance / 2, 2 * kMaxIntegratorTolerance,
-                                 std::nan("")}) {
+  for (const double tolerance :
+       {0.0, kMinIntegratorTolerance / 2, 2 * kMaxIntegratorTolerance, std::nan("")}) {
     spec = DispersionSpec{};
     spec.integrator_tolerance = tolerance;
     EXPECT_FALSE(IsValidForDispersion(problem, spec, &error)) << tolerance;

@@ -562,7 +562,7 @@ class FlightIntegrator {
   double previous_sign_[kEventCount] = {};
   bool return_found_ = false;
   double peak_distance_ = 0.0;  // the largest local maximum of |P - C| so far [m]
-  State event_state_;  // the state at the last located return or landing, corrected
+  State event_state_;           // the state at the last located return or landing, corrected
   double event_time_ = -1.0;
   DenseSegment<double, kStateSize> scalar_segment_;  // scratch for T != double
   long next_sample_ = 1;  // index k of the next output time k * output_interval

@@ -176,7 +176,7 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
     local.set_maxeval(static_cast<int>(std::max<long>(20, max_evaluations / 10)));
     opt.set_local_optimizer(local);
   }
-  SearchContext ctx{&objective, &on_evaluation, &stop,          &opt,
+  SearchContext ctx{&objective, &on_evaluation,  &stop,  &opt,
                     &result,    max_evaluations, shared, options.StopCost()};
   opt.set_min_objective(ObjectiveFunction, &ctx);
   double value = 0.0;

@@ -67,8 +67,11 @@ std::unique_ptr<ceres::CostFunction> MakeThrowCost(const ThrowObjective& objecti
 class ProgressCallback : public ceres::IterationCallback {
  public:
   ProgressCallback(const std::function<bool(double)>* on_iteration, const StopCondition* stop,
-                   double stop_cost)
-      : on_iteration_(on_iteration), stop_(stop), stop_cost_(stop_cost) {}
+                   double stop_cost, int max_consecutive_rejections)
+      : on_iteration_(on_iteration),
+        stop_(stop),
+        stop_cost_(stop_cost),
+        max_consecutive_rejections_(max_consecutive_rejections) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
     // cost = 1/2 |r|^2; the miss is bounded by sqrt(2 cost).
     if (!(*on_iteration_)(std::sqrt(2.0 * summary.cost))) {
@@ -83,6 +86,10 @@ class ProgressCallback : public ceres::IterationCallback {
       reached_stop_cost = true;
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
+    consecutive_rejections_ = summary.step_is_successful ? 0 : consecutive_rejections_ + 1;
+    if (max_consecutive_rejections_ > 0 && consecutive_rejections_ >= max_consecutive_rejections_) {
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
     return ceres::SOLVER_CONTINUE;
   }
   bool forced_stop = false;
@@ -93,7 +100,11 @@ class ProgressCallback : public ceres::IterationCallback {
   const std::function<bool(double)>* on_iteration_;
   const StopCondition* stop_;
   double stop_cost_;
+  int max_consecutive_rejections_;
+  int consecutive_rejections_ = 0;
 };
+
+constexpr int kRobustMaxConsecutiveRejections = 3;
 
 }  // namespace
 
@@ -128,13 +139,14 @@ LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vec
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.max_num_iterations = max_iterations;
-  // An exact return has zero residual: let LM converge quadratically all the way. Towards it the
-  // cost falls by large factors; a nominal polish whose cost falls by less than a part in 10^4
-  // in an iteration has stalled where no throw returns (a minimum held by a bound or a
-  // constraint's hinge) and ends there, instead of spending its remaining iterations (each a
-  // Jacobian flight) on it. A robust objective's minimum is not zero and is approached
-  // linearly: it keeps the strict rule.
-  options.function_tolerance = objective.num_robust_samples() > 0 ? 1e-16 : 1e-4;
+  // A polish whose cost falls by less than a part in 10^4 in an iteration ends there. Towards an
+  // exact return the cost falls by large factors, so a nominal polish that slows so much has
+  // stalled where no throw returns (a minimum held by a bound or a constraint's hinge), and its
+  // remaining iterations (each a Jacobian flight) would be spent on it. A robust objective's
+  // minimum is not zero: near it, the flights' integration noise (a part in 10^4 of the mean
+  // squared miss at the local stage's tolerance) makes LM reject step after step, and a part in
+  // 10^4 of the cost is a twentieth of a millimetre on a metre of RMS miss (docs/performance.md).
+  options.function_tolerance = 1e-4;
   options.gradient_tolerance = 1e-16;
   options.parameter_tolerance = 1e-12;
   options.logging_type = ceres::SILENT;
@@ -142,7 +154,14 @@ LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vec
   // The nominal stage parallelises over candidates instead (num_threads 1); the robust stage
   // over its samples' residual blocks.
   options.num_threads = std::max(1, num_threads);
-  ProgressCallback callback(&on_iteration, &stop, stop_cost);
+  // A robust objective's minimum is not zero, and near it its flights' integration noise is as
+  // large as the model's predicted decrease: Levenberg-Marquardt then rejects step after step
+  // while its trust region shrinks (the sport V: 14 of 18 iterations, at a part in 10^4 of the
+  // cost). Three rejections in a row have cut the region by 2 x 4 x 8 = 64: the polish ends
+  // there, at its last accepted point.
+  const int max_consecutive_rejections =
+      objective.num_robust_samples() > 0 ? kRobustMaxConsecutiveRejections : 0;
+  ProgressCallback callback(&on_iteration, &stop, stop_cost, max_consecutive_rejections);
   options.callbacks.push_back(&callback);
 
   ceres::Solver::Summary summary;

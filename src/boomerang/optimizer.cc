@@ -133,11 +133,10 @@ NominalObjectives MakeNominalObjectives(const Problem& problem, const OptimizerO
     global_problem.aerodynamics.model = AerodynamicModel::kAveraged;
   }
   SimulationOptions global_simulation = problem.simulation;
-  const double global_stage_tolerance =
-      options.global_stage_tolerance.value_or(
-          global_problem.aerodynamics.model == AerodynamicModel::kBladeElement
-              ? OptimizerOptions::kBladeElementGlobalStageTolerance
-              : OptimizerOptions::kSmoothLoadsGlobalStageTolerance);
+  const double global_stage_tolerance = options.global_stage_tolerance.value_or(
+      global_problem.aerodynamics.model == AerodynamicModel::kBladeElement
+          ? OptimizerOptions::kBladeElementGlobalStageTolerance
+          : OptimizerOptions::kSmoothLoadsGlobalStageTolerance);
   global_simulation.tolerance = std::max(problem.simulation.tolerance, global_stage_tolerance);
   SimulationOptions local_simulation = problem.simulation;
   local_simulation.tolerance =
@@ -188,10 +187,9 @@ std::vector<internal::GlobalSearchResult> RunGlobalStage(const ThrowObjective& o
     const auto on_evaluation = [&](double best_miss) {
       return reporter.Report(OptimizerStage::kGlobal, ++evaluations, best_miss);
     };
-    global[k] =
-        internal::RunGlobalSearch(objective, options, lower, upper, start, budget, limits.search,
-                                  options.seed + static_cast<unsigned>(k), on_evaluation,
-                                  &first_success);
+    global[k] = internal::RunGlobalSearch(objective, options, lower, upper, start, budget,
+                                          limits.search, options.seed + static_cast<unsigned>(k),
+                                          on_evaluation, &first_success);
   });
   for (internal::GlobalSearchResult& g : global) {
     internal::TruncateGlobalSearch(first_success.evaluations.load(), &g);

@@ -1,0 +1,84 @@
+// The optimizer's two stages on their own: the global search cut back to an evaluation count,
+// the starts that stop together once one reaches the stop value, and the polish that ends at
+// the stop cost.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "boomerang/global_search.h"
+#include "boomerang/local_polish.h"
+#include "boomerang/optimizer.h"
+#include "boomerang/throw_objective.h"
+#include "test_problems.h"
+
+namespace boomerang {
+namespace {
+
+struct SearchSetup {
+  ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
+  ThrowObjective objective{file.problem, file.problem.simulation};
+  OptimizerOptions options = file.optimizer;
+};
+
+internal::GlobalSearchResult Search(const SearchSetup& s, long budget,
+                                    internal::SharedStopEvaluation* shared = nullptr) {
+  return internal::RunGlobalSearch(
+      s.objective, s.options, s.objective.lower_bounds(), s.objective.upper_bounds(),
+      s.objective.FreeValues(ToThrowVector(s.file.problem.throw_parameters)), budget,
+      StopCondition{}, s.options.seed, [](double) { return true; }, shared);
+}
+
+// DIRECT is deterministic and its budget only ends it, so a search cut back to k evaluations is
+// the search that was given k: the same best point, cost and history, to the bit.
+TEST(GlobalSearch, ASearchCutBackToKEvaluationsIsTheSearchGivenK) {
+  SearchSetup s;
+  s.options.tolerance = 1e-9;  // no stop value within reach: both run to their budgets
+  internal::GlobalSearchResult cut = Search(s, 300);
+  ASSERT_EQ(cut.evaluations, 300);
+  internal::TruncateGlobalSearch(120, &cut);
+  const internal::GlobalSearchResult given = Search(s, 120);
+  EXPECT_EQ(cut.evaluations, 120);
+  EXPECT_EQ(cut.best, given.best);
+  EXPECT_EQ(cut.best_cost, given.best_cost);
+  EXPECT_EQ(cut.history, given.history);
+  EXPECT_EQ(cut.termination, "another_start_returned");
+}
+
+// Two starts sharing the count: the first reaches the stop value after E evaluations and stops
+// there (NLopt's stopval); the second, started afterwards, stops at E too, so the pair is what
+// starts run in lock step would give, whichever ran first.
+TEST(GlobalSearch, AStartThatReachesTheStopValueStopsTheOthersAtItsCount) {
+  SearchSetup s;
+  s.options.tolerance = 0.05;  // a stop value that one start over the whole box reaches
+  internal::SharedStopEvaluation shared;
+  const internal::GlobalSearchResult first = Search(s, 1000, &shared);
+  ASSERT_LE(first.best_cost, s.options.StopCost()) << "paper_calm returns within its budget";
+  ASSERT_EQ(shared.evaluations.load(), first.evaluations);
+  s.options.tolerance = 1e-9;  // the second never reaches a stop value of its own
+  const internal::GlobalSearchResult second = Search(s, 1000, &shared);
+  EXPECT_EQ(second.evaluations, first.evaluations);
+  EXPECT_EQ(second.termination, "another_start_returned");
+}
+
+// From a throw near a return the polish ends as soon as its cost is at most the stop cost, at
+// a miss of a tenth of the tolerance, and no later than the polish that converges fully.
+TEST(LocalPolish, EndsAtTheStopCost) {
+  ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
+  const OptimizationSummary answer = Optimize(file.problem, file.optimizer);
+  ASSERT_EQ(answer.termination_type, TerminationType::kConverged);
+  const ThrowObjective objective(file.problem, file.problem.simulation);
+  std::vector<double> start = objective.FreeValues(ToThrowVector(answer.best_throw));
+  start[0] += 0.2;  // 0.2 m/s off: a miss of decimetres
+  const auto no_stop = [](double) { return true; };
+  const internal::LocalPolishResult full =
+      internal::RunLocalPolish(objective, start, 50, StopCondition{}, no_stop);
+  const internal::LocalPolishResult stopped = internal::RunLocalPolish(
+      objective, start, 50, StopCondition{}, no_stop, 1, file.optimizer.StopCost());
+  EXPECT_FALSE(full.reached_stop_cost);
+  EXPECT_TRUE(stopped.reached_stop_cost);
+  EXPECT_LE(stopped.cost, file.optimizer.StopCost());
+  EXPECT_LE(stopped.evaluations, full.evaluations);
+}
+
+}  // namespace
+}  // namespace boomerang
