@@ -24,7 +24,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   problem.simulation.max_steps = std::min<long>(problem.simulation.max_steps, 20000);
   problem.simulation.output_interval = std::max(problem.simulation.output_interval, 0.05);
   const boomerang::FlightResult r = boomerang::Simulate(problem);
-  if (r.message.empty()) std::abort();
+  if (r.Message().empty()) std::abort();
   for (double v : {r.flight_time, r.max_height, r.max_range, r.outbound_range,
                    r.return_point.miss_distance, r.return_point.time}) {
     if (!std::isfinite(v)) std::abort();

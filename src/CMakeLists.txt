@@ -23,17 +23,19 @@ add_library(boomerang::simulation ALIAS boomerang_simulation)
 target_include_directories(boomerang_simulation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include>)
-# fmt is public because the templated flight integrator formats its end messages.
+# fmt is private: no public header includes it (messages are formatted on demand in .cc files,
+# e.g. FlightResult::Message()). A static library still names it for linking, so the package's
+# config finds it.
 target_link_libraries(boomerang_simulation
-  PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads
-  PRIVATE $<BUILD_INTERFACE:boomerang_warnings> tomlplusplus::tomlplusplus)
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:boomerang_warnings> fmt::fmt tomlplusplus::tomlplusplus)
 target_compile_features(boomerang_simulation PUBLIC cxx_std_20)
 
 add_library(boomerang ${boomerang_search_sources})
 add_library(boomerang::boomerang ALIAS boomerang)
 target_link_libraries(boomerang
   PUBLIC boomerang_simulation
-  PRIVATE $<BUILD_INTERFACE:boomerang_warnings> Ceres::ceres NLopt::nlopt_cxx)
+  PRIVATE $<BUILD_INTERFACE:boomerang_warnings> Ceres::ceres NLopt::nlopt_cxx fmt::fmt)
 
 # Pictures: gnuplot scripts built from flights (and dispersion results), drawn by running
 # gnuplot (Debian's gnuplot-nox) at run time. Not installed: it is the command line's helper.
@@ -48,7 +50,7 @@ add_library(boomerang_plot STATIC
   plot/rendered_picture.cc
 )
 target_include_directories(boomerang_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(boomerang_plot PUBLIC boomerang PRIVATE boomerang_warnings)
+target_link_libraries(boomerang_plot PUBLIC boomerang PRIVATE boomerang_warnings fmt::fmt)
 
 # The command line, as a library of its commands (tested directly) and a thin main.
 add_library(boomerang_cli_commands STATIC
@@ -75,7 +77,7 @@ add_library(boomerang_cli_commands STATIC
 target_include_directories(boomerang_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(boomerang_cli_commands
   PUBLIC boomerang boomerang_plot nlohmann_json::nlohmann_json CLI11::CLI11
-  PRIVATE boomerang_warnings)
+  PRIVATE boomerang_warnings fmt::fmt)
 
 add_executable(boomerang_cli cli/main.cc)
 set_target_properties(boomerang_cli PROPERTIES OUTPUT_NAME boomerang

@@ -112,7 +112,7 @@ TEST(AerodynamicsLaws, InStillAirABladeElementFlightNeverGainsEnergy) {
     SCOPED_TRACE(::testing::Message()
                  << "throw " << n << ": " << ToString(p.aerodynamics.polar.kind) << ", "
                  << ToString(p.aerodynamics.inflow) << ", tip loss " << p.aerodynamics.tip_loss
-                 << ", " << r.message);
+                 << ", " << r.Message());
     if (!r.IsPhysical()) continue;
     ++flew;
     const double bound =
@@ -130,7 +130,7 @@ TEST(AerodynamicsLaws, TheShippedBladeElementProblemsNeverGainEnergy) {
     ASSERT_EQ(p.environment.wind_speed, 0.0) << file;
     const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
     const FlightResult r = Simulate(p);
-    ASSERT_TRUE(r.IsPhysical()) << file << ": " << r.message;
+    ASSERT_TRUE(r.IsPhysical()) << file << ": " << r.Message();
     EXPECT_LE(r.energy.max - r.energy.initial, EnergyErrorBound(dynamics, r, p.simulation.tolerance,
                                                                 p.throw_parameters.release_height))
         << file;
@@ -258,7 +258,7 @@ TEST(AerodynamicsLaws, NoShippedPolarSpinsABoomerangUp) {
       }
       p.aerodynamics.polar.kind = kind;
       const FlightResult r = Simulate(p);
-      ASSERT_EQ(r.end_reason, FlightEndReason::kLanded) << r.message;
+      ASSERT_EQ(r.end_reason, FlightEndReason::kLanded) << r.Message();
       const double spin0 = std::abs(OmegaBody(r.samples.front().state)(2));
       double fastest = 0.0;
       for (const FlightSample& s : r.samples) {

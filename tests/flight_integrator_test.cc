@@ -64,7 +64,7 @@ TEST(FlightIntegrator, ADivergingIntegrationEndsWithAReason) {
   p.simulation.integrator = IntegratorType::kRk4;
   p.simulation.time_step = 0.0048;
   const FlightResult r = Simulate(p);
-  EXPECT_EQ(r.end_reason, FlightEndReason::kNonFiniteState) << r.message;
+  EXPECT_EQ(r.end_reason, FlightEndReason::kNonFiniteState) << r.Message();
   EXPECT_TRUE(std::isfinite(r.return_point.ground_speed));
   EXPECT_TRUE(std::isfinite(r.max_height));
 }
@@ -89,7 +89,7 @@ TEST(FlightIntegrator, AStopConditionEndsTheFlightWithinOneCheckInterval) {
   run.progress = [&](const FlightProgress& f) { seen.push_back(f); };
   const FlightResult r = Simulate(p, run);
   EXPECT_EQ(r.end_reason, FlightEndReason::kDeadlinePassed);
-  EXPECT_NE(r.message.find("wall-clock time limit"), std::string::npos) << r.message;
+  EXPECT_NE(r.Message().find("wall-clock time limit"), std::string::npos) << r.Message();
   EXPECT_EQ(r.steps, 3 * FlightRunOptions::kStopCheckInterval);
   ASSERT_EQ(seen.size(), 3u);
   for (std::size_t k = 0; k < seen.size(); ++k) {

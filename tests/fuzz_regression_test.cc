@@ -32,7 +32,7 @@ TEST(FuzzRegressions, EveryKeptInputIsAcceptedOrRefusedWithAMessage) {
     } else if (IsValid(file.problem, &error)) {
       file.problem.simulation.max_steps = 20000;
       const FlightResult r = Simulate(file.problem);
-      EXPECT_FALSE(r.message.empty()) << entry.path();
+      EXPECT_FALSE(r.Message().empty()) << entry.path();
     }
     ++count;
   }

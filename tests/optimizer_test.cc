@@ -264,7 +264,7 @@ TEST(Optimizer, TheTimeLimitHoldsForTheAnswersFlightsToo) {
   EXPECT_EQ(s.termination_type, TerminationType::kNoConvergence) << s.FullReport();
   EXPECT_NE(s.message.find("max_time_s"), std::string::npos) << s.message;
   EXPECT_LE(s.wall_time_s, options.max_time_s + (options.num_starts + 3) * kStep);
-  EXPECT_EQ(s.flight.end_reason, FlightEndReason::kDeadlinePassed) << s.flight.message;
+  EXPECT_EQ(s.flight.end_reason, FlightEndReason::kDeadlinePassed) << s.flight.Message();
 }
 
 // A limit shorter than any stage is said in the summary, whatever the search found.
@@ -302,7 +302,7 @@ TEST(Optimizer, AnInterruptStopsTheSearchAndKeepsTheBestThrowSoFar) {
   // The stop came within one evaluation per start of the flag, long before the budget.
   EXPECT_LE(s.global_evaluations, 40 + options.num_starts);
   EXPECT_EQ(s.local_evaluations, 0) << "no polish starts after an interrupt";
-  EXPECT_TRUE(s.flight.IsPhysical()) << s.flight.message;
+  EXPECT_TRUE(s.flight.IsPhysical()) << s.flight.Message();
   EXPECT_TRUE(std::isfinite(s.miss_distance));
   EXPECT_EQ(ToString(s.termination_type), "interrupted");
 }

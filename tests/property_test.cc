@@ -65,8 +65,8 @@ TEST(Properties, EveryRandomFlightEndsWithAReasonAndFiniteFigures) {
     std::string error;
     ASSERT_TRUE(IsValid(p, &error)) << error;
     const FlightResult r = Simulate(p);
-    SCOPED_TRACE(::testing::Message() << "throw " << n << ": " << r.message);
-    EXPECT_FALSE(r.message.empty());
+    SCOPED_TRACE(::testing::Message() << "throw " << n << ": " << r.Message());
+    EXPECT_FALSE(r.Message().empty());
     EXPECT_LE(r.steps + r.rejected_steps, p.simulation.max_steps);
     EXPECT_LE(r.flight_time, p.simulation.max_time);
     for (double v :

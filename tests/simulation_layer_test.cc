@@ -22,7 +22,7 @@ TEST(SimulationLayer, ReadsAProblemFileAndFliesItWithoutTheSearchLayer) {
   // A flight of the paper's standard throw ends with a reason and finite figures.
   EXPECT_GT(flight.flight_time, 0.0);
   EXPECT_TRUE(std::isfinite(flight.max_height));
-  EXPECT_FALSE(flight.message.empty());
+  EXPECT_FALSE(flight.Message().empty());
 }
 
 }  // namespace

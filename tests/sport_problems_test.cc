@@ -55,7 +55,7 @@ void ExpectSpeedSpinAndBankFall(const FlightResult& r, double t_end) {
 TEST_P(SportProblem, ComesBackWithSpeedSpinAndBankFalling) {
   const Problem p = testing::LoadShippedProblem(GetParam());
   const FlightResult r = Simulate(p);
-  ASSERT_EQ(r.return_point.kind, ReturnKind::kClosestApproach) << r.message;
+  ASSERT_EQ(r.return_point.kind, ReturnKind::kClosestApproach) << r.Message();
   // Back to the hand: within the default catch radius (dispersion.catch_radius_m), the
   // answer's throw being given to the file's digits.
   EXPECT_LT(r.return_point.miss_distance, 2.0);
@@ -68,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, SportProblem,
 
 TEST(SportProblem, TheTriBladesBestThrowLosesSpeedSpinAndBankUntilItLands) {
   const FlightResult r = Simulate(testing::LoadShippedProblem("sport_tri_blade.toml"));
-  EXPECT_EQ(r.end_reason, FlightEndReason::kLanded) << r.message;
+  EXPECT_EQ(r.end_reason, FlightEndReason::kLanded) << r.Message();
   ExpectSpeedSpinAndBankFall(r, r.flight_time);
 }
 

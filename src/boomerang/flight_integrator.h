@@ -7,8 +7,6 @@
 #ifndef BOOMERANG_FLIGHT_INTEGRATOR_H_
 #define BOOMERANG_FLIGHT_INTEGRATOR_H_
 
-#include <fmt/format.h>
-
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -503,41 +501,7 @@ class FlightIntegrator {
       xs.segment<4>(6).normalize();
       result.samples.push_back({t, xs, dynamics_.MechanicalEnergy(xs)});
     }
-    result.message = Describe(result);
     return run_;
-  }
-
-  static std::string Describe(const FlightResult& r) {
-    switch (r.end_reason) {
-      case FlightEndReason::kLanded:
-        return fmt::format("landed after {:.2f} s", r.flight_time);
-      case FlightEndReason::kReachedMaxTime:
-        return fmt::format("still flying at the time limit of {:.2f} s", r.flight_time);
-      case FlightEndReason::kStoppedAtReturn:
-        return fmt::format("stopped at the return point after {:.2f} s", r.flight_time);
-      case FlightEndReason::kReleasedBelowGround:
-        return "released at or below the ground (release_height must be positive)";
-      case FlightEndReason::kStepBudgetExhausted:
-        return fmt::format(
-            "gave up after {} integrator steps at t = {:.3f} s (simulation.max_steps)",
-            r.steps + r.rejected_steps, r.flight_time);
-      case FlightEndReason::kStepSizeTooSmall:
-        return fmt::format(
-            "the step size collapsed at t = {:.3f} s: the motion is too violent "
-            "to integrate",
-            r.flight_time);
-      case FlightEndReason::kDeadlinePassed:
-        return fmt::format("stopped at t = {:.3f} s of flight: the wall-clock time limit passed",
-                           r.flight_time);
-      case FlightEndReason::kInterrupted:
-        return fmt::format("interrupted at t = {:.3f} s of flight", r.flight_time);
-      case FlightEndReason::kNonFiniteState:
-        return fmt::format(
-            "the integration diverged (the state became non-finite or absurdly "
-            "large) after t = {:.3f} s",
-            r.flight_time);
-    }
-    return "";
   }
 
   static constexpr int kEventCount = 4;

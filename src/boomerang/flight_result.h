@@ -68,7 +68,6 @@ struct MechanicalEnergy {
 
 struct FlightResult {
   FlightEndReason end_reason = FlightEndReason::kReachedMaxTime;
-  std::string message;  // One sentence on why it ended, for people.
 
   double flight_time = 0.0;            // Time of the last state [s].
   double max_height = 0.0;             // Highest Z of G over the flight [m].
@@ -89,6 +88,10 @@ struct FlightResult {
   // True when the run ended for a physical reason (landed, time limit, stopped at the return),
   // false when it was cut short by the numerics or the input.
   bool IsPhysical() const;
+  // One sentence on why it ended, for people ("landed after 5.82 s"). Formatted on demand from
+  // end_reason and the figures above: the optimizer flies hundreds of thousands of flights, on
+  // Jets too, whose words nobody reads.
+  std::string Message() const;
 };
 
 }  // namespace boomerang

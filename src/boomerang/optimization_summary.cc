@@ -51,7 +51,7 @@ std::string OptimizationSummary::FullReport() const {
   s += fmt::format("  outbound range     {:.2f} m\n", flight.outbound_range);
   s += fmt::format("  max height         {:.2f} m\n", flight.max_height);
   s += fmt::format("  catch speed        {:.2f} m/s\n", flight.return_point.ground_speed);
-  s += fmt::format("  end                {}\n", flight.message);
+  s += fmt::format("  end                {}\n", flight.Message());
   if (!constraint_violations.empty()) {
     s += fmt::format("  constraints        violated: {}\n", constraint_violations);
   }

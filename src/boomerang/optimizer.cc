@@ -319,7 +319,7 @@ void SetTermination(const OptimizerOptions& options, const Candidate& best, bool
         options.max_time_s, summary->miss_distance);
   } else if (best.evaluation.failed) {
     summary->termination_type = TerminationType::kFailure;
-    summary->message = "no throw in the bounds could be simulated: " + flight.message;
+    summary->message = "no throw in the bounds could be simulated: " + flight.Message();
   } else {
     summary->termination_type = TerminationType::kNoConvergence;
     std::string why;

@@ -34,7 +34,7 @@ nlohmann::ordered_json FlightSummaryJson(const Problem& problem, const FlightRes
   j["max_range"] = flight.max_range;
   j["outbound_range"] = flight.outbound_range;
   j["end_reason"] = std::string(ToString(flight.end_reason));
-  j["message"] = flight.message;
+  j["message"] = flight.Message();
   j["catch_point"] = Vector(problem.CatchPoint());
   const ReturnPoint& rp = flight.return_point;
   j["return"] = {{"kind", std::string(ToString(rp.kind))},

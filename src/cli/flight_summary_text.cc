@@ -73,11 +73,11 @@ std::string FlightSummaryText(const Problem& problem, const FlightResult& flight
   // The messages of a physical end read as a verb phrase ("landed after 1.68 s", "still flying
   // at the time limit of 20.00 s"); the others are reasons the integration could not go on.
   if (!flight.IsPhysical()) {
-    s += "The simulation stopped: " + flight.message + ".\n";
+    s += "The simulation stopped: " + flight.Message() + ".\n";
   } else if (flight.end_reason == FlightEndReason::kReachedMaxTime) {
-    s += "It was " + flight.message + ".\n";
+    s += "It was " + flight.Message() + ".\n";
   } else {
-    s += "It " + flight.message + ".\n";
+    s += "It " + flight.Message() + ".\n";
   }
   if (flight.landing_point) {
     s += fmt::format("Landing point: X {:.2f} m, Y {:.2f} m.\n", (*flight.landing_point)(0),

@@ -98,7 +98,7 @@ std::string FlightLine(const FlightResult& f) {
                           r.miss_distance);
       break;
     case ReturnKind::kEndedFirst:
-      text += fmt::format("not back after {:.2f} s ({}).\n", r.time, f.message);
+      text += fmt::format("not back after {:.2f} s ({}).\n", r.time, f.Message());
       break;
   }
   return text;
