@@ -2,7 +2,7 @@ find_package(benchmark REQUIRED)
 find_package(GTest REQUIRED)
 
 # reference_loads.cc: the plain loop the blade elements' loads are priced against, compiled as
-# src/boomerang/blade_element_aerodynamics.cc is.
+# src/boomerang/aero/blade_element_aerodynamics.cc is.
 add_executable(simulation_benchmark simulation_benchmark.cc reference_loads.cc)
 set_source_files_properties(reference_loads.cc PROPERTIES
                             COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")

@@ -4,8 +4,8 @@
 // (2 x flights/s on 1 thread). Figures in docs/performance.md.
 #include <benchmark/benchmark.h>
 
-#include "boomerang/dispersion.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/dispersion/dispersion.h"
 #include "test_problems.h"
 
 namespace boomerang {

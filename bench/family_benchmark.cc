@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/optimizer.h"
-#include "boomerang/return_family.h"
+#include "boomerang/family/return_family.h"
+#include "boomerang/search/optimizer.h"
 #include "test_problems.h"
 
 namespace boomerang {

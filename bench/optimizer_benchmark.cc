@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/local_polish.h"
-#include "boomerang/optimizer.h"
-#include "boomerang/problem_file.h"
-#include "boomerang/throw_objective.h"
+#include "boomerang/io/problem_file.h"
+#include "boomerang/search/local_polish.h"
+#include "boomerang/search/optimizer.h"
+#include "boomerang/search/throw_objective.h"
 
 namespace boomerang {
 namespace {

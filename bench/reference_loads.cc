@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "boomerang/fast_atan2.h"
+#include "boomerang/aero/fast_atan2.h"
 
 // Compiled as blade_element_aerodynamics.cc is (bench/CMakeLists.txt): the same flags and the
 // same clones for the processor's instruction set, chosen when the program starts.

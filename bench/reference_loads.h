@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "boomerang/blade_element_aerodynamics.h"
+#include "boomerang/aero/blade_element_aerodynamics.h"
 
 namespace boomerang::bench {
 

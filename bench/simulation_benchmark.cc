@@ -9,12 +9,12 @@
 #include <random>
 #include <vector>
 
-#include "boomerang/boomerang_dynamics.h"
-#include "boomerang/flight_integrator.h"
-#include "boomerang/simulation.h"
-#include "boomerang/state.h"
-#include "boomerang/throw_state.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/flight/boomerang_dynamics.h"
+#include "boomerang/flight/flight_integrator.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/model/state.h"
+#include "boomerang/model/throw_state.h"
 #include "reference_loads.h"
 #include "test_problems.h"
 

@@ -1,4 +1,4 @@
-# The built-in section polars (src/boomerang/builtin_polars.h): each shipped polars/*.csv it
+# The built-in section polars (src/boomerang/aero/builtin_polars.h): each shipped polars/*.csv it
 # names is compiled in as text. Included by the library's and the fuzz build's CMakeLists, so
 # both compile the same table; the generated source goes to ${CMAKE_CURRENT_BINARY_DIR}.
 set(_boomerang_root ${CMAKE_CURRENT_LIST_DIR}/..)
@@ -9,6 +9,6 @@ function(boomerang_add_builtin_polars sources)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BOOMERANG_BUILTIN_POLAR_SOURCE})
   file(READ ${BOOMERANG_BUILTIN_POLAR_SOURCE} BOOMERANG_BUILTIN_POLAR_TEXT)
   set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_polar_text.cc)
-  configure_file(${_boomerang_root}/src/boomerang/builtin_polar_text.cc.in ${generated} @ONLY)
+  configure_file(${_boomerang_root}/src/boomerang/aero/builtin_polar_text.cc.in ${generated} @ONLY)
   set(${sources} ${${sources}} ${generated} PARENT_SCOPE)
 endfunction()

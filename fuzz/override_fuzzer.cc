@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/problem_file.h"
+#include "boomerang/io/problem_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> overrides;

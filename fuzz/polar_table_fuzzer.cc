@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "boomerang/airfoil_polar.h"
+#include "boomerang/aero/airfoil_polar.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

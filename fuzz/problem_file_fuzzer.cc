@@ -8,8 +8,8 @@
 #include <string>
 #include <string_view>
 
-#include "boomerang/problem_file.h"
-#include "boomerang/simulation.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/io/problem_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

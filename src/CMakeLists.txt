@@ -1,5 +1,6 @@
-# The library: physics, integrators, simulation, problem files. Public headers live beside their
-# sources in boomerang/ and are included as "boomerang/<name>.h".
+# The library: physics, integrators, simulation, problem files. Its files are in role folders
+# (boomerang/core/, model/, aero/, ..., search/; the table in sources.cmake); public headers live
+# beside their sources and are included as "boomerang/<folder>/<name>.h".
 include(boomerang/sources.cmake)
 list(TRANSFORM boomerang_simulation_sources PREPEND boomerang/)
 list(TRANSFORM boomerang_search_sources PREPEND boomerang/)
@@ -10,7 +11,7 @@ boomerang_add_builtin_polars(boomerang_simulation_sources)
 # selects of fast_atan2.h), and round alike in all their instruction-set clones only without
 # contracting a * b + c into FMA (blade_element_aerodynamics.cc). Neither changes a result:
 # nothing reads errno or the floating-point flags.
-set_source_files_properties(boomerang/blade_element_aerodynamics.cc PROPERTIES
+set_source_files_properties(boomerang/aero/blade_element_aerodynamics.cc PROPERTIES
                             COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
 
 # Two layers, each a target, so that the build enforces the layering (docs/architecture.md):
@@ -91,9 +92,13 @@ set_target_properties(boomerang_simulation PROPERTIES EXPORT_NAME simulation)
 install(TARGETS boomerang_simulation boomerang EXPORT boomerangTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# Only the front door's headers (sources.cmake): the rest are the library's own.
-list(TRANSFORM boomerang_public_headers PREPEND boomerang/ OUTPUT_VARIABLE public_header_paths)
-install(FILES ${public_header_paths} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/boomerang)
+# Only the front door's headers (sources.cmake): the rest are the library's own. Each keeps its
+# folder (include/boomerang/<folder>/<name>.h), so that installed includes read as the sources'.
+foreach(header ${boomerang_public_headers})
+  get_filename_component(header_folder ${header} DIRECTORY)
+  install(FILES boomerang/${header}
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/boomerang/${header_folder})
+endforeach()
 install(TARGETS boomerang_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(BOOMERANG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/boomerang)
 install(EXPORT boomerangTargets NAMESPACE boomerang:: DESTINATION ${BOOMERANG_CMAKE_DIR})

@@ -11,16 +11,16 @@
 #include <sstream>
 #include <string_view>
 
-#include "boomerang/airfoil_polar.h"
-#include "boomerang/boomerang_dynamics.h"
-#include "boomerang/builtin_polars.h"
-#include "boomerang/energy_check.h"
-#include "boomerang/induced_inflow.h"
-#include "boomerang/simulation.h"
-#include "boomerang/state.h"
-#include "boomerang/throw_state.h"
-#include "boomerang/tip_loss.h"
-#include "boomerang/units.h"
+#include "boomerang/aero/airfoil_polar.h"
+#include "boomerang/aero/builtin_polars.h"
+#include "boomerang/aero/induced_inflow.h"
+#include "boomerang/aero/tip_loss.h"
+#include "boomerang/core/units.h"
+#include "boomerang/flight/boomerang_dynamics.h"
+#include "boomerang/flight/energy_check.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/model/state.h"
+#include "boomerang/model/throw_state.h"
 #include "test_problems.h"
 
 namespace boomerang {

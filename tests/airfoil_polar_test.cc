@@ -1,6 +1,6 @@
 // Section polars: the analytic ones against their formulas and continuity, tables against
 // interpolation and every malformed-file case.
-#include "boomerang/airfoil_polar.h"
+#include "boomerang/aero/airfoil_polar.h"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <random>
 #include <sstream>
 
-#include "boomerang/builtin_polars.h"
-#include "boomerang/fast_atan2.h"
-#include "boomerang/section_polars.h"
-#include "boomerang/units.h"
+#include "boomerang/aero/builtin_polars.h"
+#include "boomerang/aero/fast_atan2.h"
+#include "boomerang/aero/section_polars.h"
+#include "boomerang/core/units.h"
 
 namespace boomerang {
 namespace {

@@ -1,12 +1,12 @@
 // Quaternion, R_bi and ZXZ angles: round trips over many random attitudes, [7] against [8],
 // and the kinematics [4, 5] against dR_bi/dt = -[w×] R_bi.
-#include "boomerang/attitude.h"
+#include "boomerang/model/attitude.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
 
 namespace boomerang {
 namespace {

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <vector>
 
-#include "boomerang/blade_element_aerodynamics.h"
-#include "boomerang/boomerang_dynamics.h"
-#include "boomerang/flight_integrator.h"
-#include "boomerang/simulation.h"
-#include "boomerang/state.h"
-#include "boomerang/throw_state.h"
-#include "boomerang/two_wing_geometry.h"
+#include "boomerang/aero/blade_element_aerodynamics.h"
+#include "boomerang/body/two_wing_geometry.h"
+#include "boomerang/flight/boomerang_dynamics.h"
+#include "boomerang/flight/flight_integrator.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/model/state.h"
+#include "boomerang/model/throw_state.h"
 #include "test_problems.h"
 
 namespace boomerang {

@@ -1,15 +1,15 @@
 // Conservation laws and analytic cases of the equations of motion.
-#include "boomerang/boomerang_dynamics.h"
+#include "boomerang/flight/boomerang_dynamics.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "boomerang/flight_integrator.h"
-#include "boomerang/simulation.h"
-#include "boomerang/state.h"
-#include "boomerang/throw_state.h"
+#include "boomerang/flight/flight_integrator.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/model/state.h"
+#include "boomerang/model/throw_state.h"
 #include "test_problems.h"
 
 namespace boomerang {

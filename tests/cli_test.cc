@@ -12,8 +12,8 @@
 #include <sstream>
 #include <string>
 
-#include "boomerang/simulation.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/flight/simulation.h"
 #include "cli_runner.h"
 #include "test_problems.h"
 

@@ -1,6 +1,6 @@
 // Monte Carlo dispersion: the sampler, the statistics, determinism across threads, the match
 // with the linearised covariance, and the robust objective.
-#include "boomerang/dispersion.h"
+#include "boomerang/dispersion/dispersion.h"
 
 #include <gtest/gtest.h>
 
@@ -9,11 +9,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "boomerang/dispersion_sampler.h"
-#include "boomerang/optimizer.h"
-#include "boomerang/simulation.h"
-#include "boomerang/throw_objective.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/dispersion/dispersion_sampler.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/search/optimizer.h"
+#include "boomerang/search/throw_objective.h"
 #include "jacobian_check.h"
 #include "simulated_clock.h"
 #include "test_problems.h"

@@ -10,16 +10,16 @@
 #include <cmath>
 #include <limits>
 
-#include "boomerang/family_choice.h"
-#include "boomerang/local_polish.h"
-#include "boomerang/optimizer.h"
-#include "boomerang/return_conditions.h"
-#include "boomerang/return_family.h"
-#include "boomerang/simulation.h"
-#include "boomerang/throw_objective.h"
-#include "boomerang/throw_parameter_units.h"
-#include "boomerang/throw_state.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/family/family_choice.h"
+#include "boomerang/family/return_conditions.h"
+#include "boomerang/family/return_family.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/model/throw_parameter_units.h"
+#include "boomerang/model/throw_state.h"
+#include "boomerang/search/local_polish.h"
+#include "boomerang/search/optimizer.h"
+#include "boomerang/search/throw_objective.h"
 #include "simulated_clock.h"
 #include "test_problems.h"
 

@@ -1,5 +1,5 @@
 // Event and sample bookkeeping of the flight integrator.
-#include "boomerang/flight_integrator.h"
+#include "boomerang/flight/flight_integrator.h"
 
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 #include <cmath>
 #include <vector>
 
-#include "boomerang/dispersion_sampler.h"
-#include "boomerang/simulation.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/dispersion/dispersion_sampler.h"
+#include "boomerang/flight/simulation.h"
 #include "simulated_clock.h"
 #include "test_problems.h"
 

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "boomerang/problem_file.h"
-#include "boomerang/simulation.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/io/problem_file.h"
 
 namespace boomerang {
 namespace {

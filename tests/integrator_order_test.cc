@@ -7,12 +7,12 @@
 #include <array>
 #include <cmath>
 
-#include "boomerang/boomerang_dynamics.h"
-#include "boomerang/dormand_prince5.h"
-#include "boomerang/runge_kutta4.h"
-#include "boomerang/simulation.h"
-#include "boomerang/state.h"
-#include "boomerang/throw_state.h"
+#include "boomerang/flight/boomerang_dynamics.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/model/state.h"
+#include "boomerang/model/throw_state.h"
+#include "boomerang/ode/dormand_prince5.h"
+#include "boomerang/ode/runge_kutta4.h"
 #include "test_problems.h"
 
 namespace boomerang {

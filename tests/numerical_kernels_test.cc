@@ -9,10 +9,10 @@
 #include <limits>
 #include <vector>
 
-#include "boomerang/dormand_prince5.h"
-#include "boomerang/gauss_legendre.h"
-#include "boomerang/parallel_for.h"
-#include "boomerang/root_finding.h"
+#include "boomerang/core/gauss_legendre.h"
+#include "boomerang/core/parallel_for.h"
+#include "boomerang/core/root_finding.h"
+#include "boomerang/ode/dormand_prince5.h"
 
 namespace boomerang {
 namespace {

@@ -1,16 +1,16 @@
 // The launch-condition optimizer: it finds returning throws, says so honestly when there are
 // none, keeps fixed parameters fixed, is deterministic, and its Jacobians are exact.
-#include "boomerang/optimizer.h"
+#include "boomerang/search/optimizer.h"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
 
-#include "boomerang/local_polish.h"
-#include "boomerang/simulation.h"
-#include "boomerang/throw_objective.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/search/local_polish.h"
+#include "boomerang/search/throw_objective.h"
 #include "jacobian_check.h"
 #include "simulated_clock.h"
 #include "test_problems.h"

@@ -1,6 +1,6 @@
 // The closed forms of model.md [18]-[20] and the element-wise drag against a numerical
 // quadrature of the same span integrals, including zero spin and flow reversal on the span.
-#include "boomerang/paper_aerodynamics.h"
+#include "boomerang/aero/paper_aerodynamics.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // flight the way the paper reports.
 #include <gtest/gtest.h>
 
-#include "boomerang/simulation.h"
+#include "boomerang/flight/simulation.h"
 #include "test_problems.h"
 
 namespace boomerang {

@@ -1,14 +1,14 @@
 // Mass properties and strips of any planform: the exact two-wing figures, closed-form areas of
 // the mitred built-in shapes, polygon moments against textbook formulas, overrides, mirroring.
-#include "boomerang/planform.h"
+#include "boomerang/body/planform.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "boomerang/two_wing_geometry.h"
-#include "boomerang/units.h"
+#include "boomerang/body/two_wing_geometry.h"
+#include "boomerang/core/units.h"
 
 namespace boomerang {
 namespace {

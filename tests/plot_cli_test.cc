@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "boomerang/simulation.h"
+#include "boomerang/flight/simulation.h"
 #include "cli/html_report.h"
 #include "cli_runner.h"
 #include "plot/flight_figure.h"

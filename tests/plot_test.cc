@@ -17,9 +17,9 @@
 #include <string>
 #include <thread>
 
-#include "boomerang/simulation.h"
-#include "boomerang/state.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/model/state.h"
 #include "cli_runner.h"
 #include "plot/dispersion_figure.h"
 #include "plot/family_figure.h"

@@ -1,4 +1,4 @@
-#include "boomerang/problem_file.h"
+#include "boomerang/io/problem_file.h"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
 
 namespace boomerang {
 namespace {

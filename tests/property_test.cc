@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <random>
 
-#include "boomerang/simulation.h"
-#include "boomerang/throw_objective.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/search/throw_objective.h"
 
 namespace boomerang {
 namespace {

@@ -5,10 +5,10 @@
 
 #include <vector>
 
-#include "boomerang/global_search.h"
-#include "boomerang/local_polish.h"
-#include "boomerang/optimizer.h"
-#include "boomerang/throw_objective.h"
+#include "boomerang/search/global_search.h"
+#include "boomerang/search/local_polish.h"
+#include "boomerang/search/optimizer.h"
+#include "boomerang/search/throw_objective.h"
 #include "test_problems.h"
 
 namespace boomerang {

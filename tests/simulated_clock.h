@@ -6,7 +6,7 @@
 
 #include <atomic>
 
-#include "boomerang/clock.h"
+#include "boomerang/core/clock.h"
 
 namespace boomerang::testing {
 

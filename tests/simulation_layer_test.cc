@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "boomerang/problem_file.h"
-#include "boomerang/simulation.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/io/problem_file.h"
 
 namespace boomerang {
 namespace {

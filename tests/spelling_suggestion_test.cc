@@ -1,7 +1,7 @@
 // The did-you-mean search: the banded, two-row edit distance gives exactly the full table's
 // answer, and Closest the same suggestion as comparing with every candidate in full; a word of a
 // megabyte costs nothing, and a message quotes only its start.
-#include "boomerang/spelling_suggestion.h"
+#include "boomerang/core/spelling_suggestion.h"
 
 #include <gtest/gtest.h>
 

@@ -9,9 +9,9 @@
 
 #include <string>
 
-#include "boomerang/attitude.h"
-#include "boomerang/simulation.h"
-#include "boomerang/state.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/model/attitude.h"
+#include "boomerang/model/state.h"
 #include "test_problems.h"
 
 namespace boomerang {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/problem.h"
-#include "boomerang/problem_file.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/io/problem_file.h"
+#include "boomerang/model/problem.h"
 
 namespace boomerang::testing {
 

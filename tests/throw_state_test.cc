@@ -1,11 +1,11 @@
 // The throw parameters of model.md §7 give the initial state they promise.
-#include "boomerang/throw_state.h"
+#include "boomerang/model/throw_state.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
 
 namespace boomerang {
 namespace {

@@ -1,13 +1,13 @@
 // Mass properties of the paper's boomerang against the check figures of model.md §3 and against
 // an independent midpoint quadrature of the same integrals.
-#include "boomerang/two_wing_geometry.h"
+#include "boomerang/body/two_wing_geometry.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "boomerang/boomerang_dynamics.h"
+#include "boomerang/flight/boomerang_dynamics.h"
 
 namespace boomerang {
 namespace {

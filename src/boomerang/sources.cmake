@@ -2,84 +2,124 @@
 # exactly the reader and simulator the library has, without a second list that can fall behind.
 #   boomerang_simulation_sources: problem files, physics, integrators, simulation, its CSV (no
 #                                 Ceres, no NLopt): what the fuzz targets need.
-#   boomerang_search_sources:     dispersion and the optimizer.
-#   boomerang_public_headers:     the front door, the only headers installed: what a library
+#   boomerang_search_sources:     dispersion, the optimizer and the return family.
+#   boomerang_public_headers:     the front door, the only headers installed (each under
+#                                 include/boomerang/<folder>/, as it is included): what a library
 #                                 user includes, closed under their own includes (the install
 #                                 test builds an outside project against exactly these, and
-#                                 PublicHeaders.* compiles each on its own).
+#                                 compiles each on its own).
 # Paths are relative to this directory.
+#
+# The folders, one role each, bottom layer first, and the target their sources are compiled
+# into. A folder may include the headers of its own folder and of the folders boomerang_folders
+# (below) lists for it, nothing else: the layers of docs/architecture.md, checked by the test
+# LibraryLayering (cmake/CheckLibraryLayering.cmake). No folder of boomerang_simulation may
+# include dispersion/, search/ or family/; search/ and family/ use each other.
+#   folder       target                  role
+#   core/        boomerang_simulation    units, scalar, clock and stop condition, enum names, the
+#                                        parallel loop, root finding, quadrature, did-you-mean
+#   options/     boomerang_simulation*   how to answer: the optimizer's, the family's and the
+#                                        dispersion's settings (handed beside a Problem)
+#   model/       boomerang_simulation    the question: Problem, the throw and its units, the
+#                                        state and attitude, the search box's rules
+#   body/        boomerang_simulation    the boomerang's geometry and inertia
+#   aero/        boomerang_simulation    the loads: the paper's, the blade elements (polars, tip
+#                                        loss, inflow), the averaged table
+#   ode/         boomerang_simulation    the integrators' steps and dense output
+#   flight/      boomerang_simulation    the dynamics, the flight integrator, one flight
+#   io/          boomerang_simulation    the problem-file reader, the flight's CSV
+#   dispersion/  boomerang               scattered throws, their samples and CSV
+#   search/      boomerang               the objective, global search, polish, robust stage,
+#                                        the optimizer
+#   family/      boomerang               the family of returns, its choice and CSV
+# * options/dispersion_spec.cc (DispersionSpec's checks) is compiled into boomerang; its header
+#   is the simulation layer's too (the reader fills a DispersionSpec).
+# The same table for the check: "folder|target|folders it may include, comma-separated".
+set(boomerang_folders
+  "core|boomerang_simulation|"
+  "options|boomerang_simulation|core"
+  "model|boomerang_simulation|core,options"
+  "body|boomerang_simulation|core,options,model"
+  "aero|boomerang_simulation|core,options,model,body"
+  "ode|boomerang_simulation|core"
+  "flight|boomerang_simulation|core,options,model,body,aero,ode"
+  "io|boomerang_simulation|core,options,model,body,aero,ode,flight"
+  "dispersion|boomerang|core,options,model,body,aero,ode,flight,io"
+  "search|boomerang|core,options,model,body,aero,ode,flight,io,dispersion,family"
+  "family|boomerang|core,options,model,body,aero,ode,flight,io,dispersion,search"
+)
 set(boomerang_simulation_sources
-  airfoil_polar.cc
-  averaged_load_table.cc
-  blade_element_aerodynamics.cc
-  boomerang_dynamics.cc
-  builtin_polars.cc
-  clock.cc
-  energy_check.cc
-  family_options.cc
-  flight_result.cc
-  gauss_legendre.cc
-  optimizer_options.cc
-  planform.cc
-  problem.cc
-  problem_file.cc
-  problem_messages.cc
-  problem_rules.cc
-  problem_schema.cc
-  search_box_rules.cc
-  section_polars.cc
-  simulation.cc
-  spelling_suggestion.cc
-  throw_state.cc
-  tip_loss.cc
-  toml_walker.cc
-  trajectory_csv.cc
-  two_wing_geometry.cc
+  core/clock.cc
+  core/gauss_legendre.cc
+  core/spelling_suggestion.cc
+  options/family_options.cc
+  options/optimizer_options.cc
+  model/problem.cc
+  model/search_box_rules.cc
+  model/throw_state.cc
+  body/planform.cc
+  body/two_wing_geometry.cc
+  aero/airfoil_polar.cc
+  aero/averaged_load_table.cc
+  aero/blade_element_aerodynamics.cc
+  aero/builtin_polars.cc
+  aero/section_polars.cc
+  aero/tip_loss.cc
+  flight/boomerang_dynamics.cc
+  flight/energy_check.cc
+  flight/flight_result.cc
+  flight/simulation.cc
+  io/problem_file.cc
+  io/problem_messages.cc
+  io/problem_rules.cc
+  io/problem_schema.cc
+  io/toml_walker.cc
+  io/trajectory_csv.cc
 )
 set(boomerang_search_sources
-  curve_continuation.cc
-  dispersion.cc
-  dispersion_csv.cc
-  dispersion_sampler.cc
-  dispersion_spec.cc
-  family_choice.cc
-  family_csv.cc
-  family_stage.cc
-  family_summary.cc
-  global_search.cc
-  local_polish.cc
-  optimization_summary.cc
-  optimizer.cc
-  return_conditions.cc
-  return_family.cc
-  robust_stage.cc
-  throw_objective.cc
+  options/dispersion_spec.cc
+  dispersion/dispersion.cc
+  dispersion/dispersion_csv.cc
+  dispersion/dispersion_sampler.cc
+  search/global_search.cc
+  search/local_polish.cc
+  search/optimization_summary.cc
+  search/optimizer.cc
+  search/robust_stage.cc
+  search/throw_objective.cc
+  family/curve_continuation.cc
+  family/family_choice.cc
+  family/family_csv.cc
+  family/family_stage.cc
+  family/family_summary.cc
+  family/return_conditions.cc
+  family/return_family.cc
 )
 set(boomerang_public_headers
-  attitude.h
-  clock.h
-  dispersion.h
-  dispersion_csv.h
-  dispersion_sampler.h
-  dispersion_spec.h
-  integrator_tolerance.h
-  enum_names.h
-  family_csv.h
-  family_options.h
-  family_summary.h
-  flight_result.h
-  flight_run_options.h
-  optimization_summary.h
-  optimizer.h
-  optimizer_options.h
-  problem.h
-  problem_file.h
-  return_family.h
-  scalar.h
-  simulation.h
-  state.h
-  stop_condition.h
-  throw_state.h
-  trajectory_csv.h
-  units.h
+  core/clock.h
+  core/enum_names.h
+  core/integrator_tolerance.h
+  core/scalar.h
+  core/stop_condition.h
+  core/units.h
+  options/dispersion_spec.h
+  options/family_options.h
+  options/optimizer_options.h
+  model/attitude.h
+  model/problem.h
+  model/state.h
+  model/throw_state.h
+  flight/flight_result.h
+  flight/flight_run_options.h
+  flight/simulation.h
+  io/problem_file.h
+  io/trajectory_csv.h
+  dispersion/dispersion.h
+  dispersion/dispersion_csv.h
+  dispersion/dispersion_sampler.h
+  search/optimization_summary.h
+  search/optimizer.h
+  family/family_csv.h
+  family/family_summary.h
+  family/return_family.h
 )

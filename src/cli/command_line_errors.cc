@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "boomerang/spelling_suggestion.h"
+#include "boomerang/core/spelling_suggestion.h"
 
 namespace boomerang::cli {
 

@@ -6,10 +6,10 @@
 #include <iostream>
 #include <thread>
 
-#include "boomerang/dispersion.h"
-#include "boomerang/dispersion_csv.h"
-#include "boomerang/optimizer.h"
-#include "boomerang/problem_file.h"
+#include "boomerang/dispersion/dispersion.h"
+#include "boomerang/dispersion/dispersion_csv.h"
+#include "boomerang/io/problem_file.h"
+#include "boomerang/search/optimizer.h"
 #include "cli/dispersion_report.h"
 #include "cli/interrupt.h"
 #include "cli/optimize_command.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <utility>
 
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
 #include "cli/flight_json.h"
 
 namespace boomerang::cli {

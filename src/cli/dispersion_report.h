@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "boomerang/dispersion.h"
-#include "boomerang/optimization_summary.h"
+#include "boomerang/dispersion/dispersion.h"
+#include "boomerang/search/optimization_summary.h"
 
 namespace boomerang::cli {
 

@@ -4,13 +4,13 @@
 
 #include <iostream>
 
-#include "boomerang/family_csv.h"
-#include "boomerang/optimizer.h"
-#include "boomerang/problem_file.h"
-#include "boomerang/return_family.h"
-#include "boomerang/simulation.h"
-#include "boomerang/throw_objective.h"
-#include "boomerang/throw_state.h"
+#include "boomerang/family/family_csv.h"
+#include "boomerang/family/return_family.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/io/problem_file.h"
+#include "boomerang/model/throw_state.h"
+#include "boomerang/search/optimizer.h"
+#include "boomerang/search/throw_objective.h"
 #include "cli/family_report.h"
 #include "cli/interrupt.h"
 #include "cli/optimize_command.h"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/family_options.h"
+#include "boomerang/options/family_options.h"
 
 namespace boomerang::cli {
 

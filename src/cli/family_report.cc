@@ -6,11 +6,11 @@
 #include <cmath>
 #include <string_view>
 
-#include "boomerang/family_choice.h"
-#include "boomerang/return_family.h"
-#include "boomerang/throw_parameter_units.h"
-#include "boomerang/throw_state.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/family/family_choice.h"
+#include "boomerang/family/return_family.h"
+#include "boomerang/model/throw_parameter_units.h"
+#include "boomerang/model/throw_state.h"
 #include "cli/flight_json.h"
 #include "plot/flight_plot_data.h"
 

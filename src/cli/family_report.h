@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "boomerang/family_summary.h"
-#include "boomerang/optimization_summary.h"
+#include "boomerang/family/family_summary.h"
+#include "boomerang/search/optimization_summary.h"
 #include "plot/family_figure.h"
 
 namespace boomerang::cli {

@@ -1,9 +1,9 @@
 #include "cli/flight_json.h"
 
-#include "boomerang/energy_check.h"
-#include "boomerang/planform.h"
-#include "boomerang/two_wing_geometry.h"
-#include "boomerang/units.h"
+#include "boomerang/body/planform.h"
+#include "boomerang/body/two_wing_geometry.h"
+#include "boomerang/core/units.h"
+#include "boomerang/flight/energy_check.h"
 
 namespace boomerang::cli {
 namespace {

@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "boomerang/flight_result.h"
-#include "boomerang/optimization_summary.h"
-#include "boomerang/problem.h"
+#include "boomerang/flight/flight_result.h"
+#include "boomerang/model/problem.h"
+#include "boomerang/search/optimization_summary.h"
 
 namespace boomerang::cli {
 

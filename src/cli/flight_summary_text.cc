@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "boomerang/energy_check.h"
-#include "boomerang/planform.h"
-#include "boomerang/units.h"
+#include "boomerang/body/planform.h"
+#include "boomerang/core/units.h"
+#include "boomerang/flight/energy_check.h"
 
 namespace boomerang::cli {
 

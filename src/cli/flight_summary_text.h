@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "boomerang/flight_result.h"
-#include "boomerang/problem.h"
+#include "boomerang/flight/flight_result.h"
+#include "boomerang/model/problem.h"
 
 namespace boomerang::cli {
 

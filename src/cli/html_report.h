@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "boomerang/flight_result.h"
-#include "boomerang/optimization_summary.h"
-#include "boomerang/problem_file.h"
+#include "boomerang/flight/flight_result.h"
+#include "boomerang/io/problem_file.h"
+#include "boomerang/search/optimization_summary.h"
 
 namespace boomerang::cli {
 

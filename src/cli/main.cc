@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/optimizer_options.h"
-#include "boomerang/spelling_suggestion.h"
+#include "boomerang/core/spelling_suggestion.h"
+#include "boomerang/options/optimizer_options.h"
 #include "cli/command_line_errors.h"
 #include "cli/dispersion_command.h"
 #include "cli/family_command.h"

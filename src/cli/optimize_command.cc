@@ -5,9 +5,9 @@
 
 #include <iostream>
 
-#include "boomerang/optimizer.h"
-#include "boomerang/problem_file.h"
-#include "boomerang/trajectory_csv.h"
+#include "boomerang/io/problem_file.h"
+#include "boomerang/io/trajectory_csv.h"
+#include "boomerang/search/optimizer.h"
 #include "cli/dispersion_report.h"
 #include "cli/family_report.h"
 #include "cli/flight_json.h"

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/optimization_summary.h"
-#include "boomerang/optimizer_options.h"
-#include "boomerang/problem_file.h"
+#include "boomerang/io/problem_file.h"
+#include "boomerang/options/optimizer_options.h"
+#include "boomerang/search/optimization_summary.h"
 
 namespace boomerang::cli {
 

@@ -7,7 +7,7 @@
 #include <iostream>
 #include <string_view>
 
-#include "boomerang/problem_file.h"
+#include "boomerang/io/problem_file.h"
 #include "cli/file_identity.h"
 #include "cli/output_path.h"
 #include "cli/picture_output.h"

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/problem.h"
-#include "boomerang/problem_file.h"
+#include "boomerang/io/problem_file.h"
+#include "boomerang/model/problem.h"
 #include "plot/flight_figure.h"
 
 namespace boomerang::cli {

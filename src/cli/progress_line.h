@@ -9,7 +9,7 @@
 #include <ostream>
 #include <string>
 
-#include "boomerang/clock.h"
+#include "boomerang/core/clock.h"
 
 namespace boomerang::cli {
 

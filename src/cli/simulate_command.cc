@@ -4,9 +4,9 @@
 
 #include <iostream>
 
-#include "boomerang/problem_file.h"
-#include "boomerang/simulation.h"
-#include "boomerang/trajectory_csv.h"
+#include "boomerang/flight/simulation.h"
+#include "boomerang/io/problem_file.h"
+#include "boomerang/io/trajectory_csv.h"
 #include "cli/flight_json.h"
 #include "cli/flight_summary_text.h"
 #include "cli/html_report.h"

@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "boomerang/energy_check.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/flight/energy_check.h"
 
 namespace boomerang::cli {
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "boomerang/optimization_summary.h"
+#include "boomerang/search/optimization_summary.h"
 
 namespace boomerang::cli {
 

@@ -10,14 +10,15 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/dispersion.h"
+#include "boomerang/dispersion/dispersion.h"
 #include "plot/gnuplot_process.h"
 #include "plot/picture_format.h"
 #include "plot/rendered_picture.h"
 
 namespace boomerang::plot {
 
-// The library's n-sigma error ellipse (boomerang/dispersion.h): centre, semi-axes, orientation.
+// The library's n-sigma error ellipse (boomerang/dispersion/dispersion.h): centre, semi-axes,
+// orientation.
 using DispersionEllipse = ErrorEllipse;
 
 struct DispersionFigure {

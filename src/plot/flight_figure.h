@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/flight_result.h"
-#include "boomerang/optimization_summary.h"
-#include "boomerang/problem.h"
+#include "boomerang/flight/flight_result.h"
+#include "boomerang/model/problem.h"
+#include "boomerang/search/optimization_summary.h"
 #include "plot/flight_plot_data.h"
 #include "plot/gnuplot_process.h"
 #include "plot/picture_format.h"

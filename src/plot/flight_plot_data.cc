@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "boomerang/attitude.h"
-#include "boomerang/units.h"
+#include "boomerang/core/units.h"
+#include "boomerang/model/attitude.h"
 
 namespace boomerang::plot {
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "boomerang/flight_result.h"
+#include "boomerang/flight/flight_result.h"
 
 namespace boomerang::plot {
 

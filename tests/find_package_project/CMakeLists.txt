@@ -8,15 +8,18 @@ target_link_libraries(hello_optimize PRIVATE boomerang::boomerang)
 # Each installed header compiles on its own, against the installed tree only: the install holds
 # the public headers alone (src/boomerang/sources.cmake), so a public header that included one
 # of the library's own would fail here.
-file(GLOB installed_headers "${BOOMERANG_INCLUDE_DIR}/boomerang/*.h")
+# The headers keep their folders (boomerang/<folder>/<name>.h), as the sources include them.
+file(GLOB_RECURSE installed_headers RELATIVE "${BOOMERANG_INCLUDE_DIR}"
+     "${BOOMERANG_INCLUDE_DIR}/boomerang/*.h")
 list(LENGTH installed_headers header_count)
 if(header_count EQUAL 0)
   message(FATAL_ERROR "no headers under ${BOOMERANG_INCLUDE_DIR}/boomerang")
 endif()
 foreach(header ${installed_headers})
-  get_filename_component(stem ${header} NAME_WE)
+  string(REGEX REPLACE "\\.h$" "" stem ${header})
+  string(REPLACE "/" "_" stem ${stem})
   set(check_source ${CMAKE_CURRENT_BINARY_DIR}/header_check/${stem}.cc)
-  file(WRITE ${check_source} "#include <boomerang/${stem}.h>\n#include <boomerang/${stem}.h>\n")
+  file(WRITE ${check_source} "#include <${header}>\n#include <${header}>\n")
   list(APPEND header_check_sources ${check_source})
 endforeach()
 add_library(header_check OBJECT ${header_check_sources})

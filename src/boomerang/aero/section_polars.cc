@@ -1,0 +1,61 @@
+#include "boomerang/aero/section_polars.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "boomerang/core/units.h"
+
+namespace boomerang {
+namespace {
+
+// Rounding in the grid's position (alpha + pi) * scale is far below this [rad].
+constexpr double kBucketMargin = 1e-9;
+constexpr int kMaxBuckets = 1 << 16;
+
+// The grid for these rows, or an empty one when some bucket would hold two rows.
+std::vector<int> MakeBuckets(const std::vector<double>& alpha, int buckets) {
+  const int rows = static_cast<int>(alpha.size());
+  const double width = 2.0 * kPi / buckets;
+  std::vector<int> bucket(static_cast<std::size_t>(buckets));
+  for (int b = 0; b < buckets; ++b) {
+    const double low = -kPi + b * width - kBucketMargin;
+    const double high = -kPi + (b + 1) * width + kBucketMargin;
+    int i = static_cast<int>(std::upper_bound(alpha.begin(), alpha.end(), low) - alpha.begin());
+    i = std::clamp(i, 1, rows - 1);
+    // Every alpha in [low, high] is below row i + 1 (or row i is the last): one step suffices.
+    if (i + 1 <= rows - 1 && !(alpha[i + 1] > high)) return {};
+    bucket[static_cast<std::size_t>(b)] = i;
+  }
+  return bucket;
+}
+
+}  // namespace
+
+IndexedPolarTable::IndexedPolarTable(const PolarTable& table)
+    : rows(static_cast<int>(table.alpha.size())),
+      alpha(table.alpha),
+      lift(table.lift),
+      drag(table.drag),
+      moment(table.moment) {
+  for (int i = 0; i + 1 < rows; ++i) {
+    inverse_width.push_back(1.0 / (alpha[i + 1] - alpha[i]));
+    lift_step.push_back(lift[i + 1] - lift[i]);
+    drag_step.push_back(drag[i + 1] - drag[i]);
+    moment_step.push_back(moment[i + 1] - moment[i]);
+  }
+  compare = alpha;
+  compare.back() = std::numeric_limits<double>::infinity();
+  double closest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i + 1 < rows; ++i) closest = std::min(closest, alpha[i + 1] - alpha[i]);
+  // The fewest buckets (a power of two) narrower than the closest rows, margins included.
+  int buckets = 64;
+  while (buckets < kMaxBuckets && !(2.0 * kPi / buckets + 2.0 * kBucketMargin < closest)) {
+    buckets *= 2;
+  }
+  bucket = MakeBuckets(alpha, buckets);
+  bucket_scale = buckets / (2.0 * kPi);
+  last_bucket = buckets - 1;
+}
+
+}  // namespace boomerang

@@ -1,0 +1,161 @@
+#include "boomerang/flight/boomerang_dynamics.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/LU>  // inverse
+#include <mutex>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "boomerang/body/two_wing_geometry.h"
+
+namespace boomerang {
+namespace {
+
+// Everything the averaged load table depends on, as numbers: the stations (the planform, the
+// station count, the load line and the phases), the polar, the air density.
+std::vector<double> TableKey(const BladeElementAerodynamics& blades, const Planform& planform,
+                             const AerodynamicsConfig& a, double air_density) {
+  std::vector<double> key = {air_density,          planform.tip_radius(),
+                             planform.spin_sign(), static_cast<double>(a.polar.kind),
+                             a.polar.lift_at_zero, a.polar.lift_slope,
+                             a.polar.drag_minimum, a.polar.drag_factor,
+                             a.polar.stall_angle,  a.polar.stall_blend};
+  for (const std::vector<double>* column :
+       {&a.polar.table.alpha, &a.polar.table.lift, &a.polar.table.drag, &a.polar.table.moment}) {
+    key.push_back(static_cast<double>(column->size()));
+    key.insert(key.end(), column->begin(), column->end());
+  }
+  for (const BladeStation& s : blades.stations()) {
+    key.insert(key.end(), s.position_body.data(), s.position_body.data() + 3);
+    key.insert(key.end(), s.chord_body.data(), s.chord_body.data() + 3);
+    key.insert(key.end(), s.normal_body.data(), s.normal_body.data() + 3);
+    key.push_back(s.force_factor);
+    key.push_back(s.moment_factor);
+    key.push_back(s.lift_factor);
+  }
+  return key;
+}
+
+}  // namespace
+
+std::shared_ptr<const AveragedLoadTable> SharedAveragedLoadTable(
+    const BladeElementAerodynamics& averaged_blades, const Planform& planform,
+    const AerodynamicsConfig& aerodynamics, double air_density) {
+  // A few recent tables, so that a dispersion or a robust objective builds one table, not one per
+  // sample; keys compare exactly, so a table is only ever reused for identical inputs.
+  static std::mutex mutex;
+  static std::vector<std::pair<std::vector<double>, std::shared_ptr<const AveragedLoadTable>>>
+      cache;
+  constexpr std::size_t kCachedTables = 4;
+  std::vector<double> key = TableKey(averaged_blades, planform, aerodynamics, air_density);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& [cached_key, table] : cache) {
+      if (cached_key == key) return table;
+    }
+  }
+  // Built outside the lock: two threads may build the same table once each, never wait long.
+  auto table = std::make_shared<const AveragedLoadTable>(averaged_blades, planform.tip_radius(),
+                                                         planform.spin_sign());
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() >= kCachedTables) cache.erase(cache.begin());
+  cache.emplace_back(std::move(key), table);
+  return table;
+}
+
+bool BoomerangDynamics::IsValid(const BoomerangShape& shape, const AerodynamicsConfig& a,
+                                std::string* error) {
+  auto fail = [&](const std::string& why) {
+    if (error != nullptr) *error = why;
+    return false;
+  };
+  if (!Planform::IsValid(shape, error)) return false;
+  if (a.model == AerodynamicModel::kPaper) {
+    if (shape.planform != PlanformKind::kTwoWing) {
+      return fail(
+          "the paper model describes the two-wing boomerang only; use model = \"blade_element\" "
+          "or \"averaged\" for other planforms");
+    }
+    if (shape.handedness != Handedness::kRight) {
+      return fail(
+          "the paper model is written for a right-handed boomerang; use model = "
+          "\"blade_element\" or \"averaged\" for a left-handed one");
+    }
+    if (!std::isfinite(a.lift_coefficient) || !std::isfinite(a.drag_coefficient)) {
+      return fail("aerodynamic coefficients must be finite");
+    }
+    // Only the paper's drag reference area l e uses the thickness: a blade-element boomerang
+    // may have a chord of a few millimetres whatever the (unused) thickness.
+    if (shape.thickness >= shape.arm_width) {
+      return fail(fmt::format("thickness {} m must be smaller than arm_width {} m", shape.thickness,
+                              shape.arm_width));
+    }
+    return true;
+  }
+  if (!boomerang::IsValid(a.polar, error)) return false;
+  if (a.stations_per_arm < 1 || a.stations_per_arm > 256) {
+    return fail("stations_per_arm must be in [1, 256]");
+  }
+  // Fewer than 3 phases is no average of a boomerang's loads (they have every harmonic).
+  if (a.averaged_phases < 3 || a.averaged_phases > 256) {
+    return fail("averaged_phases must be in [3, 256]");
+  }
+  if (!(a.load_line_chord_fraction >= 0.0 && a.load_line_chord_fraction <= 1.0)) {
+    return fail("load_line_chord_fraction must be in [0, 1]");
+  }
+  return true;
+}
+
+BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
+                                     const AerodynamicsConfig& aerodynamics,
+                                     const Environment& environment)
+    : model_(aerodynamics.model),
+      inflow_model_(aerodynamics.inflow),
+      planform_(shape),
+      environment_(environment),
+      gravity_inertial_(0.0, 0.0, -environment.gravity),
+      wind_varies_with_height_(environment.wind_profile != WindProfile::kUniform &&
+                               environment.wind_speed != 0.0),
+      mean_wind_(environment.MeanWindInertial()),
+      wind_at_reference_(environment.WindVelocityInertial()),
+      inverse_mass_(1.0 / planform_.mass()),
+      inertia_(planform_.inertia_body()),
+      inverse_inertia_(inertia_.inverse()) {
+  std::string error;
+  if (!IsValid(shape, aerodynamics, &error)) {
+    throw std::invalid_argument("BoomerangDynamics: " + error);
+  }
+  if (model_ == AerodynamicModel::kPaper) {
+    paper_.emplace(TwoWingGeometry(shape), aerodynamics, environment.air_density);
+  } else {
+    blade_.emplace(planform_.strips(), AirfoilPolar(aerodynamics.polar), environment.air_density,
+                   aerodynamics.stations_per_arm, aerodynamics.load_line_chord_fraction,
+                   model_ == AerodynamicModel::kAveraged ? aerodynamics.averaged_phases : 1,
+                   aerodynamics.tip_loss);
+    if (model_ == AerodynamicModel::kAveraged) {
+      averaged_table_ =
+          SharedAveragedLoadTable(*blade_, planform_, aerodynamics, environment.air_density);
+    }
+  }
+}
+
+double BoomerangDynamics::KineticEnergy(const StateVector<double>& x) const {
+  const Eigen::Vector3d v = VelocityInertial(x);
+  const Eigen::Vector3d w = OmegaBody(x);
+  return 0.5 * mass() * v.squaredNorm() + 0.5 * w.dot(inertia_ * w);
+}
+
+double BoomerangDynamics::MechanicalEnergy(const StateVector<double>& x) const {
+  return KineticEnergy(x) + mass() * environment_.gravity * PositionInertial(x)(2);
+}
+
+Eigen::Vector3d BoomerangDynamics::AngularMomentumInertial(const StateVector<double>& x) const {
+  const Quaternion4<double> q = AttitudeQuaternion(x);
+  const Eigen::Matrix3d r_bi = RotationBodyFromInertial<double>(q / q.norm());
+  const Eigen::Vector3d w = OmegaBody(x);
+  return r_bi.transpose() * (inertia_ * w);
+}
+
+}  // namespace boomerang

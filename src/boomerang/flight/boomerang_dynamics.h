@@ -1,0 +1,321 @@
+// The equations of motion (model.md §2): Newton's law for G in the inertial frame, Euler's
+// equations in the body frame, quaternion kinematics, with the aerodynamics of the chosen model.
+// One templated right-hand side serves double (simulation, global search) and ceres::Jet (exact
+// Jacobians for the local stage).
+//
+// The averaged model integrates a different frame: the quaternion is the attitude of the
+// non-spinning "disc" frame (z the boomerang's normal, x and y not turning with the spin), the
+// loads are the blade-element loads averaged over one revolution, and the disc's normal
+// precesses as a gyroscope, d(I_zz r z)/dt = torque (docs/physics.md §10). omega_1 and omega_2
+// of its state stay zero: the precession rate follows from the torque and is not a state.
+#ifndef BOOMERANG_FLIGHT_BOOMERANG_DYNAMICS_H_
+#define BOOMERANG_FLIGHT_BOOMERANG_DYNAMICS_H_
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <type_traits>
+
+#include "boomerang/aero/averaged_load_table.h"
+#include "boomerang/aero/blade_element_aerodynamics.h"
+#include "boomerang/aero/induced_inflow.h"
+#include "boomerang/aero/paper_aerodynamics.h"
+#include "boomerang/body/planform.h"
+#include "boomerang/model/attitude.h"
+#include "boomerang/model/problem.h"
+#include "boomerang/model/state.h"
+
+namespace boomerang {
+
+// The averaged model's table for these phase-replicated blade elements: built once and shared by
+// every BoomerangDynamics of the same boomerang, polar and air density (thread-safe).
+std::shared_ptr<const AveragedLoadTable> SharedAveragedLoadTable(
+    const BladeElementAerodynamics& averaged_blades, const Planform& planform,
+    const AerodynamicsConfig& aerodynamics, double air_density);
+
+class BoomerangDynamics {
+ public:
+  // Precondition: IsValid(shape, aerodynamics, &error); throws std::invalid_argument otherwise.
+  BoomerangDynamics(const BoomerangShape& shape, const AerodynamicsConfig& aerodynamics,
+                    const Environment& environment);
+
+  // Why this boomerang cannot fly with this model: an invalid shape or polar, the paper model
+  // with another planform or a left-handed boomerang.
+  static bool IsValid(const BoomerangShape& shape, const AerodynamicsConfig& aerodynamics,
+                      std::string* error);
+
+  AerodynamicModel model() const { return model_; }
+  const Planform& planform() const { return planform_; }
+  double mass() const { return planform_.mass(); }
+  const Eigen::Matrix3d& inertia_body() const { return inertia_; }
+  const Environment& environment() const { return environment_; }
+  // The blade elements (blade_element and averaged models; null for the paper model).
+  const BladeElementAerodynamics* blade_elements() const { return blade_ ? &*blade_ : nullptr; }
+
+  // The air's velocity at height z, inertial frame [m/s]: Environment::WindVelocityAt, with the
+  // wind's direction resolved once (it costs a sine and a cosine) instead of on every call.
+  template <typename T>
+  Vector3<T> WindAt(const T& z) const {
+    if (!wind_varies_with_height_) return wind_at_reference_.cast<T>();
+    using std::pow;
+    const T clamped =
+        ScalarPart(z) > Environment::kMinWindHeight ? z : T(Environment::kMinWindHeight);
+    return mean_wind_.cast<T>() *
+               pow(clamped / T(environment_.wind_reference_height), T(environment_.wind_exponent)) +
+           environment_.gust_inertial.cast<T>();
+  }
+
+  // The loads at a state, body frame (for the averaged model: disc frame, averaged, at zero
+  // precession rate).
+  template <typename T>
+  AerodynamicLoads<T> Loads(const StateVector<T>& x) const {
+    const Matrix3<T> r_bi = RotationBodyFromInertial<T>(AttitudeQuaternion(x));
+    return LoadsGivenRotation<T>(x, r_bi);
+  }
+
+  // dx/dt at state x. Time does not appear: the air is steady.
+  template <typename T>
+  void operator()(const StateVector<T>& x, StateVector<T>* dxdt) const {
+    const Quaternion4<T> q = AttitudeQuaternion(x);
+    // [7] is used on Q as it stands, without dividing by |Q|^2. The exact flow keeps |Q| = 1
+    // (dQ/dt = 1/2 Omega Q is norm-preserving), and there [7] is exact; the integrator
+    // renormalises Q after every step, so only its intermediate stages see |Q|^2 - 1 of order
+    // (omega h / 2)^2. Any smooth extension off the unit sphere keeps the methods' orders (the
+    // order and conservation tests check it), and this one saves a division on the critical
+    // path of every stage: 45 -> 27 ns per evaluation, 1.16 -> 1.00 ms per 5 s flight.
+    const Matrix3<T> r_bi = RotationBodyFromInertial<T>(q);
+    const Vector3<T> v_inertial = VelocityInertial(x);
+    const Vector3<T> omega_body = OmegaBody(x);
+    PositionInertial(*dxdt) = v_inertial;
+    InflowStates(*dxdt).setZero();
+    if (model_ == AerodynamicModel::kAveraged) {
+      AveragedRates<T>(x, r_bi, dxdt);
+      return;
+    }
+    InducedInflow<T> inflow;
+    DiscAir<T> air;
+    const AerodynamicLoads<T> loads = LoadsGivenRotation<T>(x, r_bi, &inflow, &air);
+    VelocityInertial(*dxdt) =
+        r_bi.transpose() * (loads.force_body * T(inverse_mass_)) + gravity_inertial_.cast<T>();
+    AttitudeQuaternion(*dxdt) = QuaternionRate<T>(q, omega_body);
+    const Vector3<T> angular_momentum_body = inertia_.cast<T>() * omega_body;
+    OmegaBody(*dxdt) =
+        inverse_inertia_.cast<T>() * (loads.torque_body - omega_body.cross(angular_momentum_body));
+    if (model_ == AerodynamicModel::kBladeElement && inflow_model_ == InflowModel::kDynamic) {
+      DynamicInflowRates<T>(x, air, loads, dxdt);
+    }
+  }
+
+  // The induced inflow the arms meet at state x (zero for the paper and averaged models and
+  // inflow = "none"; the states of x for "dynamic"; the momentum solution for "uniform").
+  template <typename T>
+  InducedInflow<T> InflowAt(const StateVector<T>& x) const {
+    InducedInflow<T> inflow;
+    LoadsGivenRotation<T>(x, RotationBodyFromInertial<T>(AttitudeQuaternion(x)), &inflow);
+    return inflow;
+  }
+
+  // The disc the arms sweep: its radius (the farthest tip from G) [m] and area pi R^2 [m^2].
+  double disc_radius() const { return planform_.tip_radius(); }
+  double disc_area() const { return kPi * disc_radius() * disc_radius(); }
+
+  // Kinetic energy [J] and angular momentum about G in the inertial frame [kg m^2/s]: conserved
+  // by the torque-free, force-free body, which the tests use.
+  double KineticEnergy(const StateVector<double>& x) const;
+  // KineticEnergy plus m g Z [J] (flight_result.h's MechanicalEnergy).
+  double MechanicalEnergy(const StateVector<double>& x) const;
+  Eigen::Vector3d AngularMomentumInertial(const StateVector<double>& x) const;
+
+  // Below this spin rate [rad/s] (1 rev/s) the averaged model's gyroscope has lost its meaning;
+  // the precession rate is computed with this spin instead of dividing by a vanishing one.
+  static constexpr double kMinAveragedSpin = 6.283185307179586;
+
+ private:
+  // The averaged model's rates (docs/physics.md §10.4). The disc precesses as a gyroscope,
+  // I_zz r (q, -p) = (M_x, M_y), and the torque itself depends on the precession rate (p, q):
+  // the arms sweep up and down through the air as the disc turns, which damps the precession and
+  // makes the boomerang lie down. The table gives the loads at (p, q) = 0 and their derivatives
+  // in (p, q); the 2 x 2 linear system then gives the consistent (p, q).
+  template <typename T>
+  void AveragedRates(const StateVector<T>& x, const Matrix3<T>& r_bi, StateVector<T>* dxdt) const {
+    const Vector3<T> wind = WindAt<T>(PositionInertial(x)(2));
+    const Vector3<T> v_air_disc = r_bi * (VelocityInertial(x) - wind);
+    const T& spin = OmegaBody(x)(2);
+    const LinearizedAveragedLoads<T> l = averaged_table_->Lookup<T>(v_air_disc, spin);
+    // Held at kMinAveragedSpin in the boomerang's own spin direction, so that the rates stay
+    // continuous even if the spin runs down to zero.
+    const double sign = planform_.spin_sign();
+    const T limited =
+        sign * ScalarPart(spin) >= kMinAveragedSpin ? spin : T(sign * kMinAveragedSpin);
+    // The spin angular momentum I_zz r. Exact for a rotor whose in-plane moments are equal
+    // (tri_blade, cross); a two-blade boomerang with I_1 != I_2 also wobbles at twice the spin,
+    // which an average over the spin cannot represent (docs/physics.md §10.4, validation.md).
+    const T h = T(inertia_(2, 2)) * limited;
+    // h p = -M_y(p, q), h q = M_x(p, q) with M = M0 + M_p p + M_q q.
+    const T a11 = h + l.torque_p(1), a12 = l.torque_q(1), b1 = -l.at_rest.torque_body(1);
+    const T a21 = -l.torque_p(0), a22 = h - l.torque_q(0), b2 = l.at_rest.torque_body(0);
+    const T inverse_determinant = T(1) / (a11 * a22 - a12 * a21);
+    const T p = (b1 * a22 - a12 * b2) * inverse_determinant;
+    const T q = (a11 * b2 - a21 * b1) * inverse_determinant;
+    const Vector3<T> force = l.at_rest.force_body + l.force_p * p + l.force_q * q;
+    const Vector3<T> torque = l.at_rest.torque_body + l.torque_p * p + l.torque_q * q;
+
+    VelocityInertial(*dxdt) =
+        r_bi.transpose() * (force * T(inverse_mass_)) + gravity_inertial_.cast<T>();
+    AttitudeQuaternion(*dxdt) = QuaternionRate<T>(AttitudeQuaternion(x), Vector3<T>(p, q, T(0)));
+    OmegaBody(*dxdt) = Vector3<T>(T(0), T(0), torque(2) * T(1.0 / inertia_(2, 2)));
+  }
+
+  // The air at the disc, as the loads met it: computed once per right-hand side.
+  template <typename T>
+  struct DiscAir {
+    Vector3<T> v_air_body;         // G's velocity relative to the air, body axes
+    Vector3<T> downwind, lateral;  // DiscAxes of v_air_body (dynamic inflow only)
+  };
+
+  // Pitt-Peters' rates of the inflow states (induced_inflow.h) from the loads they gave.
+  template <typename T>
+  void DynamicInflowRates(const StateVector<T>& x, const DiscAir<T>& air,
+                          const AerodynamicLoads<T>& loads, StateVector<T>* dxdt) const {
+    const Vector3<T>& u = air.v_air_body;
+    const T u_in_squared = u(0) * u(0) + u(1) * u(1);
+    const Vector3<T>& downwind = air.downwind;
+    const Vector3<T>& lateral = air.lateral;
+    // The thrust's first moment about G, over R: Q = (-tau_y, tau_x) for in-plane stations.
+    const T inverse_radius = T(1.0 / disc_radius());
+    const T q_x = -loads.torque_body(1) * inverse_radius;
+    const T q_y = loads.torque_body(0) * inverse_radius;
+    const T f_fa = q_x * downwind(0) + q_y * downwind(1);
+    const T f_lat = q_x * lateral(0) + q_y * lateral(1);
+    const auto y = InflowStates(x);
+    T dv0, dv_fa, dv_lat;
+    PittPetersRates<T>({disc_radius(), environment_.air_density}, loads.force_body(2), f_fa, f_lat,
+                       u_in_squared, u(2), y(0), y(1), y(2), &dv0, &dv_fa, &dv_lat);
+    InflowStates(*dxdt) = Vector3<T>(dv0, dv_fa, dv_lat);
+  }
+
+  // The downwind direction x' in the disc (-U_in / |U_in|) and y' = z x x', both shrinking to zero
+  // as U_in does (below kDiscAxesAirspeed), so that the gradients' directions, undefined in pure
+  // axial flow, fade out there instead of jumping.
+  static constexpr double kDiscAxesAirspeed = 0.1;  // [m/s]
+  template <typename T>
+  static void DiscAxes(const Vector3<T>& u, Vector3<T>* downwind, Vector3<T>* lateral) {
+    using std::sqrt;
+    const T scale =
+        T(1) / sqrt(u(0) * u(0) + u(1) * u(1) + T(kDiscAxesAirspeed * kDiscAxesAirspeed));
+    *downwind = Vector3<T>(-u(0) * scale, -u(1) * scale, T(0));
+    *lateral = Vector3<T>(-(*downwind)(1), (*downwind)(0), T(0));
+  }
+
+  // The uniform induced velocity of momentum theory: v = G(v) = Glauert(T(v)), T(v) the thrust
+  // of the loads with v. Solved on the scalar parts by the secant method to rounding; for a Jet
+  // the root's derivative then comes from the implicit function theorem, v' = G_p / (1 - G_v):
+  // one more evaluation of G in T at the root, and the secant's slope for G_v.
+  template <typename T>
+  T UniformInducedVelocity(const Vector3<T>& u, const Vector3<T>& omega_body) const {
+    const double k_per_thrust = 1.0 / (2.0 * environment_.air_density * disc_area());
+    const auto scalar_u = Vector3<double>(ScalarPart(u(0)), ScalarPart(u(1)), ScalarPart(u(2)));
+    const auto scalar_omega = Vector3<double>(ScalarPart(omega_body(0)), ScalarPart(omega_body(1)),
+                                              ScalarPart(omega_body(2)));
+    const double u_in_squared = scalar_u(0) * scalar_u(0) + scalar_u(1) * scalar_u(1);
+    const auto g = [&](double v) {
+      InducedInflow<double> inflow;
+      inflow.uniform = v;
+      const double thrust = blade_->Loads<double>(scalar_u, scalar_omega, inflow).force_body(2);
+      return GlauertInducedVelocity<double>(k_per_thrust * thrust, u_in_squared, scalar_u(2));
+    };
+    double v0 = 0.0, g0 = g(v0);
+    double v1 = g0, g1 = g(v1);
+    double slope = 0.0;  // dG/dv
+    for (int i = 0; i < 12 && std::abs(g1 - v1) > 1e-13 * (std::abs(v1) + 1e-9); ++i) {
+      slope = v1 != v0 ? (g1 - g0) / (v1 - v0) : 0.0;
+      // The root of v - G(v) on the secant; G falls with v (more downwash, less thrust), so
+      // 1 - slope >= 1 and the step is well posed.
+      const double v2 = slope < 1.0 - 1e-12 ? v1 + (g1 - v1) / (1.0 - slope) : g1;
+      v0 = v1;
+      g0 = g1;
+      v1 = v2;
+      g1 = g(v1);
+    }
+    if constexpr (std::is_same_v<T, double>) {
+      return v1;
+    } else {
+      InducedInflow<T> inflow;
+      inflow.uniform = T(v1);
+      const T thrust = blade_->Loads<T>(u, omega_body, inflow).force_body(2);
+      const T g_t =
+          GlauertInducedVelocity<T>(T(k_per_thrust) * thrust, u(0) * u(0) + u(1) * u(1), u(2));
+      return T(v1) + (g_t - T(ScalarPart(g_t))) / T(1.0 - std::min(slope, 0.0));
+    }
+  }
+
+  // The loads; *inflow (may be null) receives the induced inflow they were computed with, and
+  // *air (may be null) the air they met.
+  template <typename T>
+  AerodynamicLoads<T> LoadsGivenRotation(const StateVector<T>& x, const Matrix3<T>& r_bi,
+                                         InducedInflow<T>* inflow_used = nullptr,
+                                         DiscAir<T>* air = nullptr) const {
+    const Vector3<T> wind = WindAt<T>(PositionInertial(x)(2));
+    const Vector3<T> v_air_body = r_bi * (VelocityInertial(x) - wind);
+    if (air != nullptr) air->v_air_body = v_air_body;
+    const Vector3<T> omega_body = OmegaBody(x);
+    switch (model_) {
+      case AerodynamicModel::kPaper:
+        return paper_->Loads<T>(v_air_body, omega_body);
+      case AerodynamicModel::kBladeElement: {
+        InducedInflow<T> inflow;
+        switch (inflow_model_) {
+          case InflowModel::kNone:
+            break;
+          case InflowModel::kUniform:
+            inflow.uniform = UniformInducedVelocity<T>(v_air_body, omega_body);
+            break;
+          case InflowModel::kDynamic: {
+            Vector3<T> downwind, lateral;
+            DiscAxes<T>(v_air_body, &downwind, &lateral);
+            if (air != nullptr) {
+              air->downwind = downwind;
+              air->lateral = lateral;
+            }
+            const auto y = InflowStates(x);
+            inflow.uniform = y(0);
+            inflow.gradient_body = (downwind * y(1) + lateral * y(2)) * T(1.0 / disc_radius());
+            break;
+          }
+        }
+        if (inflow_used != nullptr) *inflow_used = inflow;
+        return blade_->Loads<T>(v_air_body, omega_body, inflow);
+      }
+      case AerodynamicModel::kAveraged:
+        // The disc frame does not spin; the arms sweep past at omega_3 alone. (The flight
+        // integrates these plus their change with the precession rate, AveragedRates.)
+        return averaged_table_->Lookup<T>(v_air_body, omega_body(2)).at_rest;
+    }
+    return {Vector3<T>::Zero(), Vector3<T>::Zero()};
+  }
+
+  AerodynamicModel model_;
+  InflowModel inflow_model_;
+  Planform planform_;
+  Environment environment_;
+  std::optional<PaperAerodynamics> paper_;
+  std::optional<BladeElementAerodynamics> blade_;  // averaged: the phase copies
+  // Shared between the dynamics of one boomerang in one air (a dispersion's samples, a robust
+  // objective's): the table depends on neither the wind nor the throw (docs/physics.md §10.4).
+  std::shared_ptr<const AveragedLoadTable> averaged_table_;
+  Eigen::Vector3d gravity_inertial_;
+  // WindAt's: the environment's mean wind and its velocity at the reference height.
+  bool wind_varies_with_height_;
+  Eigen::Vector3d mean_wind_;
+  Eigen::Vector3d wind_at_reference_;
+  double inverse_mass_;
+  Eigen::Matrix3d inertia_;
+  Eigen::Matrix3d inverse_inertia_;
+};
+
+}  // namespace boomerang
+
+#endif  // BOOMERANG_FLIGHT_BOOMERANG_DYNAMICS_H_

@@ -1,0 +1,309 @@
+#include "boomerang/io/problem_rules.h"
+
+#include <fmt/format.h>
+
+#include <string_view>
+#include <vector>
+
+#include "boomerang/body/planform.h"
+#include "boomerang/core/units.h"
+#include "boomerang/io/problem_schema.h"
+#include "boomerang/model/search_box_rules.h"
+#include "boomerang/model/throw_state.h"
+
+namespace boomerang::internal {
+namespace {
+
+// Keys that describe the same thing in two ways: giving both would leave one silently ignored.
+struct Conflict {
+  std::string_view key;
+  std::vector<std::string_view> others;
+  std::string_view reason;
+};
+
+const std::vector<Conflict>& Conflicts() {
+  static const std::vector<Conflict> conflicts = {
+      {"boomerang.mass",
+       {"boomerang.areal_density"},
+       "a measured mass replaces the areal density (it is spread uniformly over the planform); "
+       "give one of them"},
+      {"throw.attitude_zxz_deg",
+       {"throw.layover_deg", "throw.spin_phase_deg", "throw.pitch_deg"},
+       "both give the attitude at release; use either attitude_zxz_deg or layover_deg, "
+       "spin_phase_deg and pitch_deg"},
+      {"throw.attitude_zxz_deg",
+       {"dispersion.layover_sd_deg", "dispersion.pitch_sd_deg"},
+       "with attitude_zxz_deg the layover and pitch have no effect, so they cannot scatter; give "
+       "the attitude by layover_deg and pitch_deg to disperse them"},
+  };
+  return conflicts;
+}
+
+// Keys that some settings of other keys make pointless: a file that gives one of them expects it
+// to matter, so it is refused with the reason rather than silently ignored.
+struct IneffectiveKey {
+  std::string_view key;
+  bool (*ineffective)(const Problem&);
+  std::string_view reason;
+};
+
+bool IsPaperModel(const Problem& p) { return p.aerodynamics.model == AerodynamicModel::kPaper; }
+
+const std::vector<IneffectiveKey>& IneffectiveKeys() {
+  using P = Problem;
+  static const auto not_paper = [](const P& p) { return !IsPaperModel(p); };
+  static const auto not_hess = [](const P& p) {
+    return !IsPaperModel(p) && p.aerodynamics.polar.kind != PolarKind::kHess;
+  };
+  // C_L0 belongs to the analytic polars that have one, C_D0 to those that have a minimum drag;
+  // a table (built in or a file) has its own.
+  static const auto no_cl0 = [](const P& p) {
+    const PolarKind k = p.aerodynamics.polar.kind;
+    return k != PolarKind::kHess && k != PolarKind::kConstant;
+  };
+  static const auto no_cd0 = [](const P& p) {
+    const PolarKind k = p.aerodynamics.polar.kind;
+    return k == PolarKind::kTable || k == PolarKind::kAzuma2004;
+  };
+  static const auto built_in_tapered = [](const P& p) {
+    return p.boomerang.planform == PlanformKind::kTwoWing ||
+           p.boomerang.planform == PlanformKind::kArms;
+  };
+  static const std::string_view kPaperOnly =
+      "with a blade-element model (the paper model's coefficient; the blade elements take the "
+      "polar_ keys)";
+  static const std::string_view kBladeOnly =
+      "with the paper model (it applies to aerodynamics.model = \"blade_element\" or "
+      "\"averaged\")";
+  static const std::string_view kHessOnly = "unless aerodynamics.polar = \"hess\"";
+  static const std::vector<IneffectiveKey> keys = {
+      {"aerodynamics.lift_coefficient", not_paper, kPaperOnly},
+      {"aerodynamics.drag_coefficient", not_paper, kPaperOnly},
+      {"aerodynamics.lift_curve", not_paper, kPaperOnly},
+      {"boomerang.thickness", not_paper,
+       "with a blade-element model (only the paper model's drag uses it)"},
+      {"aerodynamics.polar", IsPaperModel, kBladeOnly},
+      {"aerodynamics.polar_cl0", IsPaperModel, kBladeOnly},
+      {"aerodynamics.polar_cl0", no_cl0,
+       "unless aerodynamics.polar = \"hess\" or \"constant\" (a table has its own lift)"},
+      {"aerodynamics.polar_cd0", IsPaperModel, kBladeOnly},
+      {"aerodynamics.polar_cd0", no_cd0,
+       "unless aerodynamics.polar = \"hess\", \"flat_plate\" or \"constant\" (a table has its "
+       "own drag)"},
+      {"aerodynamics.stations_per_arm", IsPaperModel, kBladeOnly},
+      {"aerodynamics.tip_loss", IsPaperModel, kBladeOnly},
+      {"aerodynamics.inflow",
+       [](const P& p) { return p.aerodynamics.model != AerodynamicModel::kBladeElement; },
+       "unless aerodynamics.model = \"blade_element\" (the paper model has no wake; the averaged "
+       "model's table is of the undisturbed air)"},
+      {"aerodynamics.load_line_chord_fraction", IsPaperModel, kBladeOnly},
+      {"aerodynamics.averaged_phases",
+       [](const P& p) { return p.aerodynamics.model != AerodynamicModel::kAveraged; },
+       "unless aerodynamics.model = \"averaged\""},
+      {"aerodynamics.polar_lift_slope_per_rad", not_hess, kHessOnly},
+      {"aerodynamics.polar_drag_factor", not_hess, kHessOnly},
+      {"aerodynamics.polar_stall_deg", not_hess, kHessOnly},
+      {"aerodynamics.polar_stall_blend_deg", not_hess, kHessOnly},
+      {"boomerang.fold_angle_deg",
+       [](const P& p) { return p.boomerang.planform != PlanformKind::kVShape; },
+       "unless boomerang.shape = \"v_shape\""},
+      {"boomerang.tip_chord", built_in_tapered,
+       "with this shape (two_wing is untapered; the arms of \"arms\" have their own)"},
+      {"boomerang.coning_deg", built_in_tapered,
+       "with this shape (two_wing is flat; the arms of \"arms\" have their own)"},
+      {"boomerang.arm_pitch_deg", built_in_tapered,
+       "with this shape (two_wing is flat; the arms of \"arms\" have their own)"},
+      {"boomerang.arm_length",
+       [](const P& p) { return p.boomerang.planform == PlanformKind::kArms; },
+       "with boomerang.shape = \"arms\" (each arm has its length)"},
+      {"boomerang.arm_width",
+       [](const P& p) { return p.boomerang.planform == PlanformKind::kArms; },
+       "with boomerang.shape = \"arms\" (each arm has its chords)"},
+      {"environment.wind_reference_height",
+       [](const P& p) { return p.environment.wind_profile != WindProfile::kPowerLaw; },
+       "unless environment.wind_profile = \"power_law\""},
+      {"environment.wind_exponent",
+       [](const P& p) { return p.environment.wind_profile != WindProfile::kPowerLaw; },
+       "unless environment.wind_profile = \"power_law\""},
+  };
+  return keys;
+}
+
+// smaller < larger must hold between two numbers of the same unit once every key is known.
+struct Ordering {
+  std::string_view smaller;
+  std::string_view larger;
+};
+
+const std::vector<Ordering>& Orderings() {
+  static const std::vector<Ordering> orderings = {
+      {"boomerang.arm_width", "boomerang.arm_length"},
+      {"boomerang.tip_chord", "boomerang.arm_length"},
+      {"boomerang.thickness", "boomerang.arm_width"},
+  };
+  return orderings;
+}
+
+}  // namespace
+
+std::optional<std::string> CheckConflicts(const TomlWalker& given) {
+  for (const Conflict& conflict : Conflicts()) {
+    const Given* key = given.GivenFor(conflict.key);
+    if (key == nullptr) {
+      continue;
+    }
+    for (std::string_view other_key : conflict.others) {
+      if (const Given* other = given.GivenFor(other_key)) {
+        return fmt::format("{}: {} conflicts with {} ({}): {}", key->where.label, conflict.key,
+                           other_key, other->where.label, conflict.reason);
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> CheckModelRules(const TomlWalker& given, const ProblemFile& file) {
+  const Problem* problem = &file.problem;
+  // The search box's rules are the library's (search_box_rules.h), worded there; the reader adds
+  // where the bound, and the attitude that makes it pointless, were given.
+  if (const std::optional<SearchBoxViolation> v = CheckSearchBox(*problem)) {
+    const std::string key = fmt::format("optimize.bounds.{}", ThrowParameterKey(v->parameter));
+    const bool zxz =
+        problem->throw_parameters.attitude_zxz && IsReplacedByZxzAttitude(v->parameter);
+    return fmt::format("{}: {}{}", given.LabelOf(key), v->message,
+                       zxz ? fmt::format(" (throw.attitude_zxz_deg at {})",
+                                         given.LabelOf("throw.attitude_zxz_deg"))
+                           : std::string());
+  }
+  const BoomerangShape& shape = problem->boomerang;
+  const AerodynamicsConfig& aero = problem->aerodynamics;
+  for (const IneffectiveKey& k : IneffectiveKeys()) {
+    if (given.GivenFor(k.key) != nullptr && k.ineffective(*problem)) {
+      return fmt::format("{}: {} has no effect {}; remove it", given.LabelOf(k.key), k.key,
+                         k.reason);
+    }
+  }
+  if (given.GivenFor("boomerang.inertia_products") != nullptr &&
+      given.GivenFor("boomerang.inertia_diagonal") == nullptr) {
+    return fmt::format(
+        "{}: boomerang.inertia_products needs boomerang.inertia_diagonal: a "
+        "measured inertia is given whole",
+        given.LabelOf("boomerang.inertia_products"));
+  }
+  if (std::string why; shape.inertia && !Planform::IsRigidBodyInertia(*shape.inertia, &why)) {
+    // Blame where the moments were written (the file's line or the --set).
+    return fmt::format("{}: boomerang.inertia_diagonal{}: {}",
+                       given.LabelOf("boomerang.inertia_diagonal"),
+                       given.GivenFor("boomerang.inertia_products") != nullptr
+                           ? fmt::format(" with boomerang.inertia_products ({})",
+                                         given.LabelOf("boomerang.inertia_products"))
+                           : std::string(),
+                       why);
+  }
+  const AirfoilPolarSpec& polar = aero.polar;
+  if (!IsPaperModel(*problem) && polar.kind == PolarKind::kHess &&
+      !(polar.stall_angle + polar.stall_blend < DegreesToRadians(90.0))) {
+    return fmt::format(
+        "{}: aerodynamics.polar_stall_deg + polar_stall_blend_deg = {} deg must "
+        "stay below 90 deg (the attached polar must hand over before the flow "
+        "turns edgewise)",
+        given.LabelOf("aerodynamics.polar_stall_deg"),
+        RadiansToDegrees(polar.stall_angle + polar.stall_blend));
+  }
+  if (aero.model == AerodynamicModel::kPaper && shape.planform != PlanformKind::kTwoWing) {
+    return fmt::format(
+        "{}: boomerang.shape = \"{}\" needs aerodynamics.model = \"blade_element\" or "
+        "\"averaged\": the paper model (the default) describes the two-wing boomerang only",
+        given.LabelOf("boomerang.shape"), ToString(shape.planform));
+  }
+  if (aero.model == AerodynamicModel::kPaper && shape.handedness == Handedness::kLeft) {
+    return fmt::format(
+        "{}: boomerang.handedness = \"left\" needs aerodynamics.model = \"blade_element\" or "
+        "\"averaged\": the paper model is written for a right-handed boomerang",
+        given.LabelOf("boomerang.handedness"));
+  }
+  if (shape.planform == PlanformKind::kArms && shape.arms.empty()) {
+    return fmt::format(
+        "{}: boomerang.shape = \"arms\" needs at least one [[boomerang.arms]] "
+        "table",
+        given.LabelOf("boomerang.shape"));
+  }
+  if (shape.planform != PlanformKind::kArms && !shape.arms.empty()) {
+    return fmt::format("{}: [[boomerang.arms]] is read only with boomerang.shape = \"arms\"",
+                       given.LabelOf("boomerang.arms"));
+  }
+  // The arms' own rules (overlaps among them) are the planform's; the file adds where they are.
+  if (std::string why; shape.planform == PlanformKind::kArms && !Planform::IsValid(shape, &why)) {
+    return fmt::format("{}: boomerang.arms: {}", given.LabelOf("boomerang.arms"), why);
+  }
+  if (file.optimizer.averaged_global_stage && aero.model != AerodynamicModel::kBladeElement) {
+    return fmt::format(
+        "{}: optimize.averaged_global_stage needs aerodynamics.model = "
+        "\"blade_element\" (it flies the global stage with the averaged "
+        "blade elements)",
+        given.LabelOf("optimize.averaged_global_stage"));
+  }
+  const FamilyOptions& family = file.family;
+  if (!(family.min_step <= family.initial_step && family.initial_step <= family.max_step)) {
+    return fmt::format(
+        "{}: the family's steps must satisfy family.min_step <= family.step <= "
+        "family.max_step, not {:g} <= {:g} <= {:g}",
+        given.LabelOf("family.step"), family.min_step, family.initial_step, family.max_step);
+  }
+  const bool table = aero.polar.kind == PolarKind::kTable;
+  const std::string polar_file = aero.polar.table.source;
+  if (table && polar_file.empty()) {
+    return fmt::format(
+        "{}: aerodynamics.polar = \"table\" needs aerodynamics.polar_file, the "
+        "path of the table (alpha_deg, C_L, C_D[, C_M])",
+        given.LabelOf("aerodynamics.polar"));
+  }
+  if (!table && !polar_file.empty()) {
+    return fmt::format(
+        "{}: aerodynamics.polar_file is read only with aerodynamics.polar = "
+        "\"table\"",
+        given.LabelOf("aerodynamics.polar_file"));
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> CheckOrderings(const TomlWalker& given, const Problem& problem) {
+  const auto ineffective = [&](std::string_view key) {
+    for (const IneffectiveKey& k : IneffectiveKeys()) {
+      if (k.key == key && k.ineffective(problem)) return true;
+    }
+    return false;
+  };
+  for (const Ordering& ordering : Orderings()) {
+    if (ineffective(ordering.smaller) || ineffective(ordering.larger)) continue;
+    const KeySpec& smaller_spec = Schema()[*FindSpec(ordering.smaller)];
+    const KeySpec& larger_spec = Schema()[*FindSpec(ordering.larger)];
+    const Given* smaller = given.GivenFor(ordering.smaller);
+    const Given* larger = given.GivenFor(ordering.larger);
+    // An optional key (no default) that was not given has nothing to compare.
+    if ((smaller == nullptr && !smaller_spec.default_value) ||
+        (larger == nullptr && !larger_spec.default_value)) {
+      continue;
+    }
+    const double smaller_value =
+        smaller ? smaller->value.number : smaller_spec.default_value->number;
+    const double larger_value = larger ? larger->value.number : larger_spec.default_value->number;
+    if (smaller_value < larger_value) {
+      continue;
+    }
+    // Point at a key the user wrote (defaults are consistent), and say where the other is from.
+    const bool at_smaller = smaller != nullptr;
+    const std::string_view other_key = at_smaller ? ordering.larger : ordering.smaller;
+    const Given* other = at_smaller ? larger : smaller;
+    const std::string label = at_smaller ? smaller->where.label
+                              : larger   ? larger->where.label
+                                         : given.source_name();
+    return fmt::format("{}: {} = {} {} must be less than {} = {} {} ({} {})", label,
+                       ordering.smaller, smaller_value, smaller_spec.unit, ordering.larger,
+                       larger_value, larger_spec.unit, other_key,
+                       other ? "at " + other->where.label : std::string("by default"));
+  }
+  return std::nullopt;
+}
+
+}  // namespace boomerang::internal

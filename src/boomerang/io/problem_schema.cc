@@ -1,0 +1,557 @@
+#include "boomerang/io/problem_schema.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <utility>
+
+#include "boomerang/core/integrator_tolerance.h"
+#include "boomerang/core/units.h"
+#include "boomerang/model/throw_parameter_units.h"
+#include "boomerang/model/throw_state.h"
+#include "boomerang/options/dispersion_spec.h"
+#include "boomerang/options/family_options.h"
+#include "boomerang/options/optimizer_options.h"
+
+namespace boomerang::internal {
+namespace {
+
+KeySpec Number(std::string_view section, std::string_view name, std::string_view unit, Range range,
+               double default_value, Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kNumber;
+  spec.unit = unit;
+  spec.ranges = {range, range, range};
+  spec.default_value = Value{};
+  spec.default_value->number = default_value;
+  spec.set = set;
+  return spec;
+}
+
+KeySpec Integer(std::string_view section, std::string_view name, Range range,
+                std::int64_t default_value, Setter set) {
+  KeySpec spec = Number(section, name, "", range, 0.0, set);
+  spec.kind = Kind::kInteger;
+  spec.default_value->integer = default_value;
+  return spec;
+}
+
+KeySpec Choice(std::string_view section, std::string_view name,
+               std::vector<std::string_view> choices, std::string_view default_value, Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kChoice;
+  spec.choices = std::move(choices);
+  spec.default_value = Value{};
+  spec.default_value->text = default_value;
+  spec.set = set;
+  return spec;
+}
+
+KeySpec Boolean(std::string_view section, std::string_view name, bool default_value, Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kBoolean;
+  spec.default_value = Value{};
+  spec.default_value->boolean = default_value;
+  spec.set = set;
+  return spec;
+}
+
+KeySpec Text(std::string_view section, std::string_view name, Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kText;
+  spec.set = set;
+  return spec;
+}
+
+// A number whose absence means "not set" (an optional constraint): no default.
+KeySpec OptionalNumber(std::string_view section, std::string_view name, std::string_view unit,
+                       Range range, Setter set) {
+  KeySpec spec = Number(section, name, unit, range, 0.0, set);
+  spec.default_value.reset();
+  return spec;
+}
+
+// A free parameter's bounds: absent means the parameter is fixed.
+KeySpec Interval(std::string_view section, std::string_view name, std::string_view unit,
+                 Range range, Setter set) {
+  KeySpec spec = OptionalNumber(section, name, unit, range, set);
+  spec.kind = Kind::kInterval;
+  return spec;
+}
+
+// Vectors have no default: the Problem field is an optional whose absence means something.
+KeySpec Vector3(std::string_view section, std::string_view name, std::string_view unit,
+                std::array<std::string_view, 3> element_names, std::array<Range, 3> ranges,
+                Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kVector3;
+  spec.unit = unit;
+  spec.ranges = ranges;
+  spec.element_names = element_names;
+  spec.set = set;
+  return spec;
+}
+KeySpec ArmList(std::string_view section, std::string_view name, Setter set) {
+  KeySpec spec;
+  spec.section = section;
+  spec.name = name;
+  spec.kind = Kind::kArmList;
+  spec.set = set;
+  return spec;
+}
+
+void SetBounds(ProblemFile& p, ThrowParameter parameter, const Value& v, double to_si) {
+  p.problem.optimization.bounds[static_cast<int>(parameter)] =
+      ParameterBounds{v.vector.x() * to_si, v.vector.y() * to_si};
+}
+
+// The keys of the throw parameters, in [throw] and in [optimize.bounds], from the one table of
+// their names and units (throw_parameter_units.h): the range a file may give (the same for a
+// throw and for its bounds) and the [throw] defaults, in file units, in ThrowParameter's order.
+constexpr std::array<Range, kThrowParameterCount> kThrowParameterRanges = {
+    AboveZero(1000),  // release height: a release at or below the ground has nothing to fly
+    Closed(0, 200),    Closed(-90, 90),   Closed(-360, 360), Closed(-180, 180),
+    Closed(-100, 100), Closed(-360, 360), Closed(-90, 90),
+};
+constexpr std::array<double, kThrowParameterCount> kThrowParameterDefaults = {1.5, 25.0, 0.0, 0.0,
+                                                                              0.0, 10.0, 0.0, 0.0};
+
+template <std::size_t I>
+void SetThrowParameter(ProblemFile& p, const Value& v) {
+  ThrowVector<double> t = ToThrowVector(p.problem.throw_parameters);
+  t[I] = v.number * kThrowParameterNames[I].unit.si_per_unit;
+  SetFromThrowVector(t, &p.problem.throw_parameters);
+}
+
+template <std::size_t I>
+void SetThrowParameterBounds(ProblemFile& p, const Value& v) {
+  SetBounds(p, kThrowParameterNames[I].parameter, v, kThrowParameterNames[I].unit.si_per_unit);
+}
+
+template <std::size_t... I>
+void AppendThrowParameterKeys(std::string_view section, bool bounds, std::vector<KeySpec>* schema,
+                              std::index_sequence<I...>) {
+  (schema->push_back(
+       bounds
+           ? Interval(section, kThrowParameterNames[I].key, kThrowParameterNames[I].unit.name,
+                      kThrowParameterRanges[I], &SetThrowParameterBounds<I>)
+           : Number(section, kThrowParameterNames[I].key, kThrowParameterNames[I].unit.name,
+                    kThrowParameterRanges[I], kThrowParameterDefaults[I], &SetThrowParameter<I>)),
+   ...);
+}
+
+// The schema: one line per key, in the order the documentation and the messages list them.
+// Sections, "valid keys" lists, defaults and --set all follow from this table, so adding a
+// section (e.g. [optimize] and [optimize.bounds]) is one line per key here, with section
+// "optimize" or "optimize.bounds", and nothing else. Ranges and defaults are in file units (the
+// unit column); the setters convert to the Problem's SI units and radians. The defaults must
+// equal a default-constructed Problem's (a test checks).
+std::vector<KeySpec> MakeSchema() {
+  using P = ProblemFile;
+  using V = Value;
+  std::vector<KeySpec> schema = {
+      Text("", "description", [](P& p, const V& v) { p.problem.description = v.text; }),
+
+      Choice("boomerang", "shape", {"two_wing", "v_shape", "tri_blade", "cross", "arms"},
+             "two_wing",
+             [](P& p, const V& v) {
+               const std::pair<std::string_view, PlanformKind> kinds[] = {
+                   {"two_wing", PlanformKind::kTwoWing},
+                   {"v_shape", PlanformKind::kVShape},
+                   {"tri_blade", PlanformKind::kTriBlade},
+                   {"cross", PlanformKind::kCross},
+                   {"arms", PlanformKind::kArms}};
+               for (const auto& [name, kind] : kinds) {
+                 if (v.text == name) p.problem.boomerang.planform = kind;
+               }
+             }),
+      Choice("boomerang", "handedness", {"right", "left"}, "right",
+             [](P& p, const V& v) {
+               p.problem.boomerang.handedness =
+                   v.text == "left" ? Handedness::kLeft : Handedness::kRight;
+             }),
+      Number("boomerang", "arm_length", "m", Closed(0.001, 10), 0.40,
+             [](P& p, const V& v) { p.problem.boomerang.arm_length = v.number; }),
+      Number("boomerang", "arm_width", "m", Closed(0.0005, 2), 0.05,
+             [](P& p, const V& v) { p.problem.boomerang.arm_width = v.number; }),
+      OptionalNumber("boomerang", "tip_chord", "m", Closed(0.0005, 2),
+                     [](P& p, const V& v) { p.problem.boomerang.tip_chord = v.number; }),
+      Number("boomerang", "thickness", "m", Closed(0.0001, 0.2), 0.004,
+             [](P& p, const V& v) { p.problem.boomerang.thickness = v.number; }),
+      Number("boomerang", "areal_density", "kg/m^2", AboveZero(100), 2.56,
+             [](P& p, const V& v) { p.problem.boomerang.areal_density = v.number; }),
+      Number("boomerang", "fold_angle_deg", "deg", Closed(45, 170), 120.0,
+             [](P& p, const V& v) { p.problem.boomerang.fold_angle = DegreesToRadians(v.number); }),
+      Number("boomerang", "coning_deg", "deg", Closed(-45, 45), 0.0,
+             [](P& p, const V& v) { p.problem.boomerang.coning = DegreesToRadians(v.number); }),
+      Number("boomerang", "arm_pitch_deg", "deg", Closed(-45, 45), 0.0,
+             [](P& p, const V& v) { p.problem.boomerang.arm_pitch = DegreesToRadians(v.number); }),
+      ArmList("boomerang", "arms", [](P& p, const V& v) { p.problem.boomerang.arms = v.arms; }),
+      OptionalNumber("boomerang", "mass", "kg", AboveZero(100),
+                     [](P& p, const V& v) { p.problem.boomerang.mass = v.number; }),
+      Vector3("boomerang", "inertia_diagonal", "kg m^2", {"Ixx", "Iyy", "Izz"},
+              {AboveZero(100), AboveZero(100), AboveZero(100)},
+              [](P& p, const V& v) {
+                Eigen::Matrix3d inertia =
+                    p.problem.boomerang.inertia.value_or(Eigen::Matrix3d::Zero());
+                inertia.diagonal() = v.vector;
+                p.problem.boomerang.inertia = inertia;
+              }),
+      Vector3("boomerang", "inertia_products", "kg m^2", {"Ixy", "Ixz", "Iyz"},
+              {Closed(-100, 100), Closed(-100, 100), Closed(-100, 100)},
+              [](P& p, const V& v) {
+                Eigen::Matrix3d inertia =
+                    p.problem.boomerang.inertia.value_or(Eigen::Matrix3d::Zero());
+                inertia(0, 1) = inertia(1, 0) = v.vector.x();
+                inertia(0, 2) = inertia(2, 0) = v.vector.y();
+                inertia(1, 2) = inertia(2, 1) = v.vector.z();
+                p.problem.boomerang.inertia = inertia;
+              }),
+
+      Choice("aerodynamics", "model", {"paper", "blade_element", "averaged"}, "paper",
+             [](P& p, const V& v) {
+               p.problem.aerodynamics.model = v.text == "blade_element"
+                                                  ? AerodynamicModel::kBladeElement
+                                              : v.text == "averaged" ? AerodynamicModel::kAveraged
+                                                                     : AerodynamicModel::kPaper;
+             }),
+      Number("aerodynamics", "lift_coefficient", "", Closed(-3, 3), 0.4,
+             [](P& p, const V& v) { p.problem.aerodynamics.lift_coefficient = v.number; }),
+      Number("aerodynamics", "drag_coefficient", "", Closed(0, 10), 0.1,
+             [](P& p, const V& v) { p.problem.aerodynamics.drag_coefficient = v.number; }),
+      Choice("aerodynamics", "lift_curve", {"constant", "hess"}, "constant",
+             [](P& p, const V& v) {
+               p.problem.aerodynamics.lift_curve =
+                   v.text == "hess" ? LiftCurve::kHess : LiftCurve::kConstant;
+             }),
+      Choice(
+          "aerodynamics", "polar", PolarKindNames(), ToString(PolarKind::kAzuma2004),
+          [](P& p, const V& v) { StringToPolarKind(v.text, &p.problem.aerodynamics.polar.kind); }),
+      // Read after the file is validated, relative to the problem file's directory.
+      Text("aerodynamics", "polar_file",
+           [](P& p, const V& v) { p.problem.aerodynamics.polar.table.source = v.text; }),
+      Number("aerodynamics", "polar_cl0", "", Closed(-3, 3), 0.40,
+             [](P& p, const V& v) { p.problem.aerodynamics.polar.lift_at_zero = v.number; }),
+      Number("aerodynamics", "polar_lift_slope_per_rad", "1/rad", Closed(0, 20), 5.74,
+             [](P& p, const V& v) { p.problem.aerodynamics.polar.lift_slope = v.number; }),
+      Number("aerodynamics", "polar_cd0", "", Closed(0, 5), 0.028,
+             [](P& p, const V& v) { p.problem.aerodynamics.polar.drag_minimum = v.number; }),
+      Number("aerodynamics", "polar_drag_factor", "", Closed(0, 10), 0.0,
+             [](P& p, const V& v) { p.problem.aerodynamics.polar.drag_factor = v.number; }),
+      Number("aerodynamics", "polar_stall_deg", "deg", Closed(1, 60), 5.0,
+             [](P& p, const V& v) {
+               p.problem.aerodynamics.polar.stall_angle = DegreesToRadians(v.number);
+             }),
+      Number("aerodynamics", "polar_stall_blend_deg", "deg", Closed(1, 45), 1.0,
+             [](P& p, const V& v) {
+               p.problem.aerodynamics.polar.stall_blend = DegreesToRadians(v.number);
+             }),
+      Integer("aerodynamics", "stations_per_arm", Closed(1, 64), 8,
+              [](P& p, const V& v) {
+                p.problem.aerodynamics.stations_per_arm = static_cast<int>(v.integer);
+              }),
+      Boolean("aerodynamics", "tip_loss", true,
+              [](P& p, const V& v) { p.problem.aerodynamics.tip_loss = v.boolean; }),
+      Choice("aerodynamics", "inflow", InflowModelNames(), ToString(InflowModel::kDynamic),
+             [](P& p, const V& v) { StringToInflowModel(v.text, &p.problem.aerodynamics.inflow); }),
+      Number("aerodynamics", "load_line_chord_fraction", "", Closed(0, 1), 0.25,
+             [](P& p, const V& v) { p.problem.aerodynamics.load_line_chord_fraction = v.number; }),
+      Integer("aerodynamics", "averaged_phases", Closed(3, 64), 8,
+              [](P& p, const V& v) {
+                p.problem.aerodynamics.averaged_phases = static_cast<int>(v.integer);
+              }),
+
+      Number("environment", "air_density", "kg/m^3", Closed(0, 10), 1.225,
+             [](P& p, const V& v) { p.problem.environment.air_density = v.number; }),
+      Number("environment", "gravity", "m/s^2", Closed(0, 100), 9.81,
+             [](P& p, const V& v) { p.problem.environment.gravity = v.number; }),
+      Number("environment", "wind_speed", "m/s", Closed(0, 50), 0.0,
+             [](P& p, const V& v) { p.problem.environment.wind_speed = v.number; }),
+      Number(
+          "environment", "wind_from_deg", "deg", Closed(-360, 360), 0.0,
+          [](P& p, const V& v) { p.problem.environment.wind_from = DegreesToRadians(v.number); }),
+      Choice("environment", "wind_profile", {"uniform", "power_law"}, "uniform",
+             [](P& p, const V& v) {
+               p.problem.environment.wind_profile =
+                   v.text == "power_law" ? WindProfile::kPowerLaw : WindProfile::kUniform;
+             }),
+      Number("environment", "wind_reference_height", "m", AboveZero(1000), 10.0,
+             [](P& p, const V& v) { p.problem.environment.wind_reference_height = v.number; }),
+      Number("environment", "wind_exponent", "", Closed(0, 1), 0.14,
+             [](P& p, const V& v) { p.problem.environment.wind_exponent = v.number; }),
+
+  };
+  // [throw]: one key per throw parameter (kThrowParameterNames).
+  AppendThrowParameterKeys("throw", false, &schema,
+                           std::make_index_sequence<kThrowParameterCount>());
+  schema.insert(
+      schema.end(),
+      {
+          Vector3("throw", "attitude_zxz_deg", "deg", {"beta", "i", "theta"},
+                  {Closed(-360, 360), Closed(0, 180), Closed(-360, 360)},
+                  [](P& p, const V& v) {
+                    p.problem.throw_parameters.attitude_zxz = Eigen::Vector3d(
+                        DegreesToRadians(v.vector.x()), DegreesToRadians(v.vector.y()),
+                        DegreesToRadians(v.vector.z()));
+                  }),
+
+          Choice("simulation", "integrator", {"rk4", "dopri5"}, "dopri5",
+                 [](P& p, const V& v) {
+                   p.problem.simulation.integrator =
+                       v.text == "rk4" ? IntegratorType::kRk4 : IntegratorType::kDormandPrince5;
+                 }),
+          Number("simulation", "time_step", "s", AboveZero(1), 0.001,
+                 [](P& p, const V& v) { p.problem.simulation.time_step = v.number; }),
+          Number("simulation", "tolerance", "",
+                 Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 1e-8,
+                 [](P& p, const V& v) { p.problem.simulation.tolerance = v.number; }),
+          Number("simulation", "max_time", "s", AboveZero(3600), 20.0,
+                 [](P& p, const V& v) { p.problem.simulation.max_time = v.number; }),
+          Number("simulation", "output_interval", "s", AboveZero(60), 0.01,
+                 [](P& p, const V& v) { p.problem.simulation.output_interval = v.number; }),
+          Integer("simulation", "max_steps", Closed(1, 1'000'000'000), 2'000'000,
+                  [](P& p, const V& v) {
+                    p.problem.simulation.max_steps = static_cast<long>(v.integer);
+                  }),
+          OptionalNumber("simulation", "max_wall_time_s", "s", AboveZero(86400),
+                         [](P& p, const V& v) { p.problem.simulation.max_wall_time = v.number; }),
+
+          Vector3("objective", "catch_point", "m", {"x", "y", "z"},
+                  {Closed(-10000, 10000), Closed(-10000, 10000), Closed(-10000, 10000)},
+                  [](P& p, const V& v) { p.problem.objective.catch_point = v.vector; }),
+          Number("objective", "catch_speed_weight", "s", Closed(0, 100), 0.0,
+                 [](P& p, const V& v) { p.problem.objective.catch_speed_weight = v.number; }),
+          Boolean("objective", "robust", false,
+                  [](P& p, const V& v) { p.problem.objective.robust = v.boolean; }),
+          // The library's range (kMaxRobustSamples, problem.h; search_box_rules.h checks it).
+          Integer("objective", "robust_samples", Closed(1, kMaxRobustSamples), 16,
+                  [](P& p, const V& v) {
+                    p.problem.objective.robust_samples = static_cast<int>(v.integer);
+                  }),
+          Choice("objective", "robust_measure",
+                 {ToString(RobustMeasure::kMeanSquaredMiss),
+                  ToString(RobustMeasure::kCatchProbability)},
+                 ToString(RobustMeasure::kMeanSquaredMiss),
+                 [](P& p, const V& v) {
+                   p.problem.objective.robust_measure =
+                       v.text == ToString(RobustMeasure::kCatchProbability)
+                           ? RobustMeasure::kCatchProbability
+                           : RobustMeasure::kMeanSquaredMiss;
+                 }),
+          Choice("objective", "prefer", FamilyPreferenceNames(),
+                 ToString(FamilyPreference::kFirstFound),
+                 [](P& p, const V& v) {
+                   StringToFamilyPreference(v.text, &p.problem.objective.prefer);
+                 }),
+
+          // [optimize]: constraints (into Problem::optimization) and solver settings (into
+          // ProblemFile::optimizer, the OptimizerOptions for Optimize).
+          Number("optimize", "min_range", "m", Closed(0, 1000), 10.0,
+                 [](P& p, const V& v) { p.problem.optimization.min_range = v.number; }),
+          OptionalNumber("optimize", "max_height", "m", AboveZero(1000),
+                         [](P& p, const V& v) { p.problem.optimization.max_height = v.number; }),
+          OptionalNumber(
+              "optimize", "min_flight_time", "s", Closed(0, 3600),
+              [](P& p, const V& v) { p.problem.optimization.min_flight_time = v.number; }),
+          OptionalNumber(
+              "optimize", "max_catch_speed", "m/s", Closed(0, 200),
+              [](P& p, const V& v) { p.problem.optimization.max_catch_speed = v.number; }),
+          Choice("optimize", "global_algorithm", GlobalAlgorithmNames(), "GN_DIRECT_L",
+                 [](P& p, const V& v) {
+                   StringToGlobalAlgorithm(v.text, &p.optimizer.global_algorithm);
+                 }),
+          Choice("optimize", "mlsl_local_algorithm", MlslLocalAlgorithmNames(), "LN_BOBYQA",
+                 [](P& p, const V& v) {
+                   StringToMlslLocalAlgorithm(v.text, &p.optimizer.mlsl_local_algorithm);
+                 }),
+          Integer(
+              "optimize", "max_evaluations", Closed(1, 100'000'000), 1500,
+              [](P& p, const V& v) { p.optimizer.max_evaluations = static_cast<long>(v.integer); }),
+          OptionalNumber("optimize", "global_stage_tolerance", "",
+                         Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance),
+                         [](P& p, const V& v) { p.optimizer.global_stage_tolerance = v.number; }),
+          Number("optimize", "local_stage_tolerance", "",
+                 Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 3e-6,
+                 [](P& p, const V& v) { p.optimizer.local_stage_tolerance = v.number; }),
+          Number("optimize", "max_time_s", "s", AboveZero(86400), 60.0,
+                 [](P& p, const V& v) { p.optimizer.max_time_s = v.number; }),
+          Integer(
+              "optimize", "seed", Closed(0, kLargestSeed), 1,
+              [](P& p, const V& v) { p.optimizer.seed = static_cast<std::uint64_t>(v.integer); }),
+          Choice("optimize", "local", {"ceres", "none"}, "ceres",
+                 [](P& p, const V& v) { StringToLocalStage(v.text, &p.optimizer.local); }),
+          Integer("optimize", "max_local_iterations", Closed(1, 10000), 50,
+                  [](P& p, const V& v) {
+                    p.optimizer.max_local_iterations = static_cast<int>(v.integer);
+                  }),
+          Number("optimize", "tolerance", "m", AboveZero(100), 0.01,
+                 [](P& p, const V& v) { p.optimizer.tolerance = v.number; }),
+          Boolean("optimize", "averaged_global_stage", false,
+                  [](P& p, const V& v) { p.optimizer.averaged_global_stage = v.boolean; }),
+          Integer("optimize", "num_starts", Closed(1, 64), 2,
+                  [](P& p, const V& v) { p.optimizer.num_starts = static_cast<int>(v.integer); }),
+          Integer("optimize", "num_threads", Closed(1, 256), 2,
+                  [](P& p, const V& v) { p.optimizer.num_threads = static_cast<int>(v.integer); }),
+
+      });
+  // [optimize.bounds]: [lower, upper] in the units of the [throw] key of the same name.
+  AppendThrowParameterKeys("optimize.bounds", true, &schema,
+                           std::make_index_sequence<kThrowParameterCount>());
+  schema.insert(
+      schema.end(),
+      {
+
+          // [dispersion]: standard deviations of the throw-to-throw scatter (docs/dispersion.md),
+          // in the unit their name ends with.
+          Number("dispersion", "release_height_sd_m", "m", Closed(0, 10), 0.0,
+                 [](P& p, const V& v) { p.dispersion.release_height_sd = v.number; }),
+          Number("dispersion", "speed_sd_m_per_s", "m/s", Closed(0, 50), 0.0,
+                 [](P& p, const V& v) { p.dispersion.speed_sd = v.number; }),
+          Number("dispersion", "elevation_sd_deg", "deg", Closed(0, 45), 0.0,
+                 [](P& p, const V& v) { p.dispersion.elevation_sd = DegreesToRadians(v.number); }),
+          Number("dispersion", "azimuth_sd_deg", "deg", Closed(0, 45), 0.0,
+                 [](P& p, const V& v) { p.dispersion.azimuth_sd = DegreesToRadians(v.number); }),
+          Number("dispersion", "layover_sd_deg", "deg", Closed(0, 45), 0.0,
+                 [](P& p, const V& v) { p.dispersion.layover_sd = DegreesToRadians(v.number); }),
+          Number("dispersion", "pitch_sd_deg", "deg", Closed(0, 45), 0.0,
+                 [](P& p, const V& v) { p.dispersion.pitch_sd = DegreesToRadians(v.number); }),
+          Number("dispersion", "spin_sd_rev_per_s", "rev/s", Closed(0, 50), 0.0,
+                 [](P& p, const V& v) {
+                   p.dispersion.spin_rate_sd = RevPerSecondToRadPerSecond(v.number);
+                 }),
+          Number("dispersion", "wind_speed_sd_m_per_s", "m/s", Closed(0, 20), 0.0,
+                 [](P& p, const V& v) { p.dispersion.wind_speed_sd = v.number; }),
+          Number("dispersion", "wind_direction_sd_deg", "deg", Closed(0, 180), 0.0,
+                 [](P& p, const V& v) {
+                   p.dispersion.wind_direction_sd = DegreesToRadians(v.number);
+                 }),
+          Number("dispersion", "gust_horizontal_sd_m_per_s", "m/s", Closed(0, 20), 0.0,
+                 [](P& p, const V& v) { p.dispersion.gust_horizontal_sd = v.number; }),
+          Number("dispersion", "gust_vertical_sd_m_per_s", "m/s", Closed(0, 20), 0.0,
+                 [](P& p, const V& v) { p.dispersion.gust_vertical_sd = v.number; }),
+          Integer("dispersion", "samples", Closed(1, kMaxDispersionSamples), 1000,
+                  [](P& p, const V& v) { p.dispersion.samples = static_cast<int>(v.integer); }),
+          Integer(
+              "dispersion", "seed", Closed(0, kLargestSeed), 1,
+              [](P& p, const V& v) { p.dispersion.seed = static_cast<std::uint64_t>(v.integer); }),
+          Number("dispersion", "catch_radius_m", "m", AboveZero(100), 2.0,
+                 [](P& p, const V& v) { p.dispersion.catch_radius = v.number; }),
+          Number("dispersion", "integrator_tolerance", "",
+                 Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 3e-6,
+                 [](P& p, const V& v) { p.dispersion.integrator_tolerance = v.number; }),
+
+          // [family]: how `boomerang family` and objective.prefer trace the family of returns
+          // (docs/optimizer.md). Steps in box units: each free parameter scaled to [0, 1] over its
+          // bounds.
+          Number("family", "step", "", AboveZero(1), 0.02,
+                 [](P& p, const V& v) { p.family.initial_step = v.number; }),
+          Number("family", "min_step", "", AboveZero(1), 1e-4,
+                 [](P& p, const V& v) { p.family.min_step = v.number; }),
+          Number("family", "max_step", "", AboveZero(1), 0.05,
+                 [](P& p, const V& v) { p.family.max_step = v.number; }),
+          Number("family", "max_turn_deg", "deg", AboveZero(45), 15.0,
+                 [](P& p, const V& v) { p.family.max_turn = DegreesToRadians(v.number); }),
+          Integer("family", "max_members", Closed(1, 100'000), 200,
+                  [](P& p, const V& v) { p.family.max_members = static_cast<int>(v.integer); }),
+          Integer("family", "mesh_values", Closed(1, 20), 3,
+                  [](P& p, const V& v) { p.family.mesh_values = static_cast<int>(v.integer); }),
+          Number("family", "mesh_spacing", "", AboveZero(1), 0.1,
+                 [](P& p, const V& v) { p.family.mesh_spacing = v.number; }),
+          Integer(
+              "family", "dispersion_samples", Closed(0, 100'000), 200,
+              [](P& p, const V& v) { p.family.dispersion_samples = static_cast<int>(v.integer); }),
+          Number("family", "max_time_s", "s", AboveZero(86400), 300.0,
+                 [](P& p, const V& v) { p.family.max_time_s = v.number; }),
+      });
+  return schema;
+}
+}  // namespace
+
+const std::vector<ArmKey>& ArmKeys() {
+  static const std::vector<ArmKey> keys = {
+      {"root_x", "m", Closed(-10, 10), 0.0, [](ArmSpec& a, double v) { a.root.x() = v; }},
+      {"root_y", "m", Closed(-10, 10), 0.0, [](ArmSpec& a, double v) { a.root.y() = v; }},
+      {"direction_deg", "deg", Closed(-360, 360), 0.0,
+       [](ArmSpec& a, double v) { a.direction = DegreesToRadians(v); }},
+      {"length", "m", Closed(0.001, 10), std::nullopt, [](ArmSpec& a, double v) { a.length = v; }},
+      {"root_chord", "m", Closed(0.0005, 2), std::nullopt,
+       [](ArmSpec& a, double v) { a.root_chord = a.tip_chord = v; }},
+      // After root_chord, which sets both chords of an untapered arm.
+      {"tip_chord", "m", Closed(0.0005, 2), std::nullopt,
+       [](ArmSpec& a, double v) { a.tip_chord = v; }},
+      {"coning_deg", "deg", Closed(-45, 45), 0.0,
+       [](ArmSpec& a, double v) { a.coning = DegreesToRadians(v); }},
+      {"pitch_deg", "deg", Closed(-45, 45), 0.0,
+       [](ArmSpec& a, double v) { a.pitch = DegreesToRadians(v); }},
+  };
+  return keys;
+}
+
+const std::vector<KeySpec>& Schema() {
+  static const std::vector<KeySpec> schema = MakeSchema();
+  return schema;
+}
+
+std::string FullKey(const KeySpec& spec) {
+  return spec.section.empty() ? std::string(spec.name)
+                              : fmt::format("{}.{}", spec.section, spec.name);
+}
+
+std::optional<std::size_t> FindSpec(std::string_view full_key) {
+  const std::vector<KeySpec>& schema = Schema();
+  for (std::size_t i = 0; i < schema.size(); ++i) {
+    if (FullKey(schema[i]) == full_key) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+bool IsSection(std::string_view path) {
+  if (path.empty()) {
+    return false;
+  }
+  for (const KeySpec& spec : Schema()) {
+    if (spec.section == path) {
+      return true;
+    }
+    if (spec.section.size() > path.size() && spec.section.starts_with(path) &&
+        spec.section[path.size()] == '.') {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<std::string_view> SectionNames() {
+  std::vector<std::string_view> names;
+  for (const KeySpec& spec : Schema()) {
+    if (!spec.section.empty() &&
+        std::find(names.begin(), names.end(), spec.section) == names.end()) {
+      names.push_back(spec.section);
+    }
+  }
+  return names;
+}
+
+std::vector<std::string_view> KeyNames(std::string_view section) {
+  std::vector<std::string_view> names;
+  for (const KeySpec& spec : Schema()) {
+    if (spec.section == section) {
+      names.push_back(spec.name);
+    }
+  }
+  return names;
+}
+
+}  // namespace boomerang::internal

@@ -1,0 +1,57 @@
+#include "boomerang/model/search_box_rules.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "boomerang/model/throw_state.h"
+
+namespace boomerang::internal {
+
+bool AreValidBounds(double lower, double upper, std::string* why) {
+  if (std::isfinite(lower) && std::isfinite(upper) && lower < upper) return true;
+  if (why != nullptr) {
+    *why =
+        "must have lower < upper, both finite (to keep a parameter fixed, leave it out of "
+        "[optimize.bounds])";
+  }
+  return false;
+}
+
+bool IsReplacedByZxzAttitude(ThrowParameter parameter) {
+  return parameter == ThrowParameter::kLayover || parameter == ThrowParameter::kSpinPhase ||
+         parameter == ThrowParameter::kPitch;
+}
+
+std::optional<SearchBoxViolation> CheckSearchBox(const Problem& problem) {
+  const bool zxz = problem.throw_parameters.attitude_zxz.has_value();
+  for (int i = 0; i < kThrowParameterCount; ++i) {
+    const auto& b = problem.optimization.bounds[i];
+    if (!b) continue;
+    const auto parameter = static_cast<ThrowParameter>(i);
+    const std::string key = fmt::format("optimize.bounds.{}", ThrowParameterKey(parameter));
+    if (std::string why; !AreValidBounds(b->lower, b->upper, &why)) {
+      return SearchBoxViolation{parameter, key + " " + why};
+    }
+    if (zxz && IsReplacedByZxzAttitude(parameter)) {
+      return SearchBoxViolation{
+          parameter,
+          key +
+              " has no effect when the attitude is given by attitude_zxz, so it cannot be "
+              "free; give the attitude by layover_deg, spin_phase_deg and pitch_deg to "
+              "optimize it"};
+    }
+  }
+  return std::nullopt;
+}
+
+bool IsValidRobustSampleCount(int samples, std::string* why) {
+  if (samples >= 1 && samples <= kMaxRobustSamples) return true;
+  if (why != nullptr) {
+    *why =
+        fmt::format("objective.robust_samples = {} must be in [1, {}]", samples, kMaxRobustSamples);
+  }
+  return false;
+}
+
+}  // namespace boomerang::internal

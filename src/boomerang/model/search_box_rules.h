@@ -1,0 +1,39 @@
+// The rules of the optimizer's search box and of the robust objective, each worded once: the
+// reader (problem_rules.cc, which adds where the keys were given), IsValidForOptimization and
+// ThrowObjective all check them here, so that the three cannot drift apart. Names are the
+// problem file's keys (optimize.bounds.speed, objective.robust_samples). In the simulation layer
+// because the reader, which has no optimizer, needs them too. Internal to the library.
+#ifndef BOOMERANG_MODEL_SEARCH_BOX_RULES_H_
+#define BOOMERANG_MODEL_SEARCH_BOX_RULES_H_
+
+#include <optional>
+#include <string>
+
+#include "boomerang/model/problem.h"
+
+namespace boomerang::internal {
+
+// The bounds of one free parameter, in any unit: false with why ("must have lower < upper, ...",
+// to follow the key's name) unless both are finite and lower < upper.
+bool AreValidBounds(double lower, double upper, std::string* why);
+
+// attitude_zxz gives the whole attitude at release: with it the layover, the spin phase and the
+// pitch have no effect, so they can be neither free nor scattered.
+bool IsReplacedByZxzAttitude(ThrowParameter parameter);
+
+// What is wrong with a search box: the first parameter (in ThrowParameter order) whose bounds
+// break AreValidBounds or that is free without effect (IsReplacedByZxzAttitude with
+// attitude_zxz), and why, beginning with its key ("optimize.bounds.layover_deg has no effect
+// ...").
+struct SearchBoxViolation {
+  ThrowParameter parameter = ThrowParameter::kSpeed;
+  std::string message;
+};
+std::optional<SearchBoxViolation> CheckSearchBox(const Problem& problem);
+
+// objective.robust_samples in [1, kMaxRobustSamples]; false with why, beginning with the key.
+bool IsValidRobustSampleCount(int samples, std::string* why);
+
+}  // namespace boomerang::internal
+
+#endif  // BOOMERANG_MODEL_SEARCH_BOX_RULES_H_

@@ -1,0 +1,52 @@
+// The optimizer's second stage: Levenberg-Marquardt (Ceres) on the residuals of ThrowObjective,
+// with Jacobians by automatic differentiation through the templated simulator. This is the only
+// translation unit that instantiates the simulator on ceres::Jet.
+#ifndef BOOMERANG_SEARCH_LOCAL_POLISH_H_
+#define BOOMERANG_SEARCH_LOCAL_POLISH_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "boomerang/core/stop_condition.h"
+#include "boomerang/search/throw_objective.h"
+
+namespace boomerang::internal {
+
+struct LocalPolishResult {
+  std::vector<double> best;  // Free parameter values after the polish.
+  double cost = 0.0;
+  long evaluations = 0;            // Residual plus Jacobian evaluations.
+  std::string termination;         // Ceres' summary message.
+  bool usable = false;             // Ceres' IsSolutionUsable().
+  bool forced_stop = false;        // on_iteration asked to stop
+  bool reached_stop_cost = false;  // ended at the cost asked for (stop_cost)
+  // What `stop` ended it with (kNone: Ceres' own stopping rules did).
+  StopReason stopped_by = StopReason::kNone;
+};
+
+// Polishes `start` within the objective's bounds, until `stop` says so (checked after every
+// Levenberg-Marquardt iteration; a Jacobian flight in progress is cut by the objective's own stop
+// condition, so the step it belonged to is rejected). Ceres' own clock is not used, so that a
+// simulated clock governs the polish too. `on_iteration(miss)` is called after each iteration and
+// returns false to stop; a stopped polish keeps the best point it reached. It ends successfully
+// as soon as the cost is at most stop_cost (0: only Ceres' own rules end it;
+// OptimizerOptions::StopCost() for the optimizer). A robust objective's samples are evaluated on
+// up to num_threads threads (the result does not depend on it).
+LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vector<double>& start,
+                                 int max_iterations, const StopCondition& stop,
+                                 const std::function<bool(double)>& on_iteration,
+                                 int num_threads = 1, double stop_cost = 0.0);
+
+// The residuals and their Jacobian (row-major, num_residuals x num_free) at `free_values`, by
+// automatic differentiation: the quantity the local stage uses, exposed for tests and for the
+// family tracer (return_family.h), which also takes the flight's summary from the same run
+// (`flight`, may be null; in robust mode robust sample 0's, as in ThrowObjective::Residuals).
+void EvaluateResidualJacobian(const ThrowObjective& objective,
+                              const std::vector<double>& free_values,
+                              std::vector<double>* residuals, std::vector<double>* jacobian,
+                              FlightResult* flight = nullptr);
+
+}  // namespace boomerang::internal
+
+#endif  // BOOMERANG_SEARCH_LOCAL_POLISH_H_
