@@ -55,6 +55,13 @@ target_compile_definitions(boomerang_simulation_layer_tests PRIVATE
   BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(boomerang_simulation_layer_tests DISCOVERY_TIMEOUT 60)
 
+# The library's folders keep their layers (the table in src/boomerang/sources.cmake): no source
+# of boomerang_simulation includes a dispersion/, search/ or family/ header, and each folder
+# includes only the folders it lists.
+add_test(NAME LibraryLayering
+         COMMAND ${CMAKE_COMMAND} -DBOOMERANG_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckLibraryLayering.cmake)
+
 # The ~50-line example of docs/examples, built in this tree and run...
 add_executable(hello_optimize ${PROJECT_SOURCE_DIR}/docs/examples/hello_optimize.cpp)
 target_link_libraries(hello_optimize PRIVATE boomerang::boomerang)

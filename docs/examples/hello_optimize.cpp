@@ -5,8 +5,8 @@
 // Build it against an installed boomerang with CMake:
 //   find_package(boomerang REQUIRED)
 //   target_link_libraries(hello_optimize PRIVATE boomerang::boomerang)
-#include <boomerang/optimizer.h>
-#include <boomerang/units.h>
+#include <boomerang/core/units.h>
+#include <boomerang/search/optimizer.h>
 
 #include <iostream>
 
