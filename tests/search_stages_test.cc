@@ -14,9 +14,16 @@
 namespace boomerang {
 namespace {
 
+// The paper model's global stage as the optimizer flies it (its default tolerance for smooth
+// loads), which keeps the tests quick under the sanitizers too.
+SimulationOptions GlobalStageSimulation(SimulationOptions simulation) {
+  simulation.tolerance = OptimizerOptions::kSmoothLoadsGlobalStageTolerance;
+  return simulation;
+}
+
 struct SearchSetup {
   ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
-  ThrowObjective objective{file.problem, file.problem.simulation};
+  ThrowObjective objective{file.problem, GlobalStageSimulation(file.problem.simulation)};
   OptimizerOptions options = file.optimizer;
 };
 
@@ -49,7 +56,7 @@ TEST(GlobalSearch, ASearchCutBackToKEvaluationsIsTheSearchGivenK) {
 // starts run in lock step would give, whichever ran first.
 TEST(GlobalSearch, AStartThatReachesTheStopValueStopsTheOthersAtItsCount) {
   SearchSetup s;
-  s.options.tolerance = 0.05;  // a stop value that one start over the whole box reaches
+  s.options.tolerance = 0.2;  // a stop value that one start over the whole box reaches soon
   internal::SharedStopEvaluation shared;
   const internal::GlobalSearchResult first = Search(s, 1000, &shared);
   ASSERT_LE(first.best_cost, s.options.StopCost()) << "paper_calm returns within its budget";
