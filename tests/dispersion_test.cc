@@ -148,12 +148,7 @@ TEST(Dispersion, OneAndTwoThreadsGiveIdenticalResults) {
 TEST(Dispersion, TheDefaultToleranceKeepsEachReturnWithinACentimetre) {
   const Problem problem = testing::LoadShippedProblem("sport_v.toml");
   ASSERT_LE(problem.simulation.tolerance, 1e-8);
-  DispersionSpec spec;
-  spec.speed_sd = 1.0;
-  spec.elevation_sd = DegreesToRadians(2.0);
-  spec.layover_sd = DegreesToRadians(3.0);
-  spec.spin_rate_sd = RevPerSecondToRadPerSecond(0.5);
-  spec.gust_horizontal_sd = 0.5;
+  DispersionSpec spec = testing::SportThrowersScatter();
   spec.samples = 12;
   const DispersionResult r = RunDispersion(problem, spec);
   ASSERT_EQ(r.flown_samples, spec.samples);

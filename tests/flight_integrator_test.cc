@@ -135,12 +135,7 @@ TEST(FlightIntegrator, MaxWallTimeBoundsOneFlight) {
 // the return moves it by seconds.
 TEST(FlightIntegrator, TheReturnIsTheSameEventAtALooseAndATightTolerance) {
   const Problem sport_v = testing::LoadShippedProblem("sport_v.toml");
-  DispersionSpec scatter;
-  scatter.speed_sd = 1.0;
-  scatter.elevation_sd = DegreesToRadians(2.0);
-  scatter.layover_sd = DegreesToRadians(3.0);
-  scatter.spin_rate_sd = RevPerSecondToRadPerSecond(0.5);
-  scatter.gust_horizontal_sd = 0.5;
+  const DispersionSpec scatter = testing::SportThrowersScatter();
   FlightRunOptions to_return;
   to_return.record_samples = false;
   to_return.stop_at_return = true;

@@ -68,7 +68,7 @@ TEST(GlobalSearch, AStartThatReachesTheStopValueStopsTheOthersAtItsCount) {
 }
 
 // From a throw near a return the polish ends as soon as its cost is at most the stop cost, at
-// a miss of a tenth of the tolerance, and no later than the polish that converges fully.
+// a miss of a tenth of the tolerance, and earlier than the polish that converges fully.
 TEST(LocalPolish, EndsAtTheStopCost) {
   ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
   const OptimizationSummary answer = Optimize(file.problem, file.optimizer);
@@ -81,10 +81,12 @@ TEST(LocalPolish, EndsAtTheStopCost) {
       internal::RunLocalPolish(objective, start, 50, StopCondition{}, no_stop);
   const internal::LocalPolishResult stopped = internal::RunLocalPolish(
       objective, start, 50, StopCondition{}, no_stop, 1, file.optimizer.StopCost());
-  EXPECT_FALSE(full.reached_stop_cost);
+  // Levenberg-Marquardt converges quadratically to an exact return, so the full polish goes on
+  // well below the stop cost and spends more evaluations getting there.
   EXPECT_TRUE(stopped.reached_stop_cost);
   EXPECT_LE(stopped.cost, file.optimizer.StopCost());
-  EXPECT_LE(stopped.evaluations, full.evaluations);
+  EXPECT_LT(full.cost, stopped.cost);
+  EXPECT_LT(stopped.evaluations, full.evaluations);
 }
 
 }  // namespace

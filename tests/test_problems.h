@@ -12,6 +12,7 @@
 #include "boomerang/core/units.h"
 #include "boomerang/io/problem_file.h"
 #include "boomerang/model/problem.h"
+#include "boomerang/options/dispersion_spec.h"
 
 namespace boomerang::testing {
 
@@ -71,6 +72,19 @@ inline Problem AzumaVShapeProblem() {
 // Tests about answers set no binding wall-clock limit, so that the same seed gives the same
 // answer however loaded the machine is (the sanitizer pass runs beside other work); how a limit
 // binds is tested on a SimulatedClock (simulated_clock.h).
+// A practised thrower's throw-to-throw scatter of a sport boomerang: speed 1 m/s, elevation 2 deg,
+// layover 3 deg, spin 0.5 rev/s, horizontal gusts 0.5 m/s (the integrator-tolerance tests'
+// scattered throws; docs/dispersion.md's table was measured with it).
+inline DispersionSpec SportThrowersScatter() {
+  DispersionSpec spec;
+  spec.speed_sd = 1.0;
+  spec.elevation_sd = DegreesToRadians(2.0);
+  spec.layover_sd = DegreesToRadians(3.0);
+  spec.spin_rate_sd = RevPerSecondToRadPerSecond(0.5);
+  spec.gust_horizontal_sd = 0.5;
+  return spec;
+}
+
 inline OptimizerOptions WithoutTimeLimit(OptimizerOptions options = {}) {
   options.max_time_s = std::numeric_limits<double>::infinity();
   return options;
