@@ -16,6 +16,7 @@ add_executable(boomerang_tests
   curve_continuation_test.cc
   dispersion_test.cc
   family_test.cc
+  flight_events_test.cc
   flight_integrator_test.cc
   fuzz_regression_test.cc
   integrator_order_test.cc

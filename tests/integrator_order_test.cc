@@ -27,32 +27,31 @@ struct FixedStepRun {
   State at_last_step_start;
 };
 
-// Integrates with n fixed steps; `method` picks RK4 or Dormand-Prince (every step accepted).
-FixedStepRun Integrate(const BoomerangDynamics& dynamics, const State& x0, int n, bool rk4) {
+// Integrates with n fixed steps of either stepper, keeping every step whatever its error.
+template <typename Stepper>
+FixedStepRun Integrate(const BoomerangDynamics& dynamics, const State& x0, int n, Stepper stepper) {
   const auto sys = [&](const State& x, State* dxdt) { dynamics.operator()<double>(x, dxdt); };
   const double h = kEndTime / n;
   State x = x0, f;
   sys(x, &f);
   DenseSegment<double, kStateSize> segment;
   FixedStepRun run;
-  DormandPrince5<double, kStateSize> dopri5;
   for (int k = 0; k < n; ++k) {
     run.at_last_step_start = x;
-    const State x_start = x, f_start = f;
-    if (rk4) {
-      RungeKutta4<double, kStateSize>().Step(sys, h, &x, &f);
-      segment.SetHermite(k * h, h, x_start, x, f_start, f);
-    } else {
-      State x_new, f_new;
-      dopri5.TryStep(sys, h, 1.0, x, f, &x_new, &f_new);
-      dopri5.DenseOutput(k * h, h, x, x_new, f_new, &segment);
-      x = x_new;
-      f = f_new;
-    }
+    State x_new, f_new;
+    stepper.TryStep(sys, h, x, f, &x_new, &f_new);
+    stepper.DenseOutput(k * h, h, x, x_new, f, f_new, &segment);
+    x = x_new;
+    f = f_new;
   }
   run.end = x;
   run.mid_step = segment.At(kEndTime - 0.5 * h);
   return run;
+}
+
+FixedStepRun Integrate(const BoomerangDynamics& dynamics, const State& x0, int n, bool rk4) {
+  if (rk4) return Integrate(dynamics, x0, n, RungeKutta4<double, kStateSize>());
+  return Integrate(dynamics, x0, n, DormandPrince5<double, kStateSize>(1.0));
 }
 
 State Reference(const Problem& p, double t) {

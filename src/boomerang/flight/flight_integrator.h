@@ -1,9 +1,10 @@
-// Integrates one flight from its initial state and watches for the events of model.md §8 on the
-// dense output: ground contact (Z = 0 going down), the outbound peak and then the return point
-// (roots of (P - C)·V), the apex (V_Z = 0) and the peaks of horizontal range. Templated on the
-// scalar: with ceres::Jet the same steps are taken (step control and event location use scalar
-// parts) and the event quantities carry exact derivatives, including those of the event times
-// (one Newton correction of the located root, i.e. the implicit function theorem).
+// Integrates one flight from its initial state with a DenseOutputStepper (RK4 or dopri5,
+// ode/dense_output_stepper.h) and acts on the events of model.md §8 (flight_events.h) found in
+// each step: ground contact ends the flight, the outbound peak and then the return point (roots
+// of (P - C)·V), the apex (V_Z = 0) and the peaks of horizontal range update what the flight
+// reports; output samples are read off the dense output. Templated on the scalar: with
+// ceres::Jet the same steps are taken (step control and event location use scalar parts) and
+// the event quantities carry exact derivatives, including those of the event times.
 #ifndef BOOMERANG_FLIGHT_FLIGHT_INTEGRATOR_H_
 #define BOOMERANG_FLIGHT_FLIGHT_INTEGRATOR_H_
 
@@ -15,14 +16,15 @@
 #include <type_traits>
 #include <vector>
 
-#include "boomerang/core/root_finding.h"
 #include "boomerang/core/scalar.h"
 #include "boomerang/core/stop_condition.h"
 #include "boomerang/flight/boomerang_dynamics.h"
+#include "boomerang/flight/flight_events.h"
 #include "boomerang/flight/flight_result.h"
 #include "boomerang/flight/flight_run_options.h"
 #include "boomerang/model/problem.h"
 #include "boomerang/model/state.h"
+#include "boomerang/ode/dense_output_stepper.h"
 #include "boomerang/ode/dense_segment.h"
 #include "boomerang/ode/dormand_prince5.h"
 #include "boomerang/ode/runge_kutta4.h"
@@ -42,45 +44,8 @@ struct FlightRun {
 
 namespace internal {
 
-template <typename T>
-StateVector<double> ScalarParts(const StateVector<T>& x) {
-  StateVector<double> d;
-  for (int i = 0; i < kStateSize; ++i) d(i) = ScalarPart(x(i));
-  return d;
-}
-
-template <typename T>
-DenseSegment<double, kStateSize> ScalarParts(const DenseSegment<T, kStateSize>& s) {
-  DenseSegment<double, kStateSize> d;
-  d.t0 = s.t0;
-  d.h = s.h;
-  d.r1 = ScalarParts<T>(s.r1);
-  d.r2 = ScalarParts<T>(s.r2);
-  d.r3 = ScalarParts<T>(s.r3);
-  d.r4 = ScalarParts<T>(s.r4);
-  d.r5 = ScalarParts<T>(s.r5);
-  return d;
-}
-
 inline double HorizontalRange(const StateVector<double>& x) {
   return std::sqrt(x(0) * x(0) + x(1) * x(1));  // no overflow at field scales; hypot is slow
-}
-
-// The event functions, as functions of a (double) state.
-enum class EventKind { kApex, kRangePeak, kDistanceRate, kGround };
-
-inline double EventValue(EventKind kind, const StateVector<double>& x, const Eigen::Vector3d& c) {
-  switch (kind) {
-    case EventKind::kApex:
-      return x(5);  // V_Z
-    case EventKind::kRangePeak:
-      return x(0) * x(3) + x(1) * x(4);  // ½ d/dt (X² + Y²)
-    case EventKind::kDistanceRate:       // ½ d/dt |P - C|²
-      return (x.segment<3>(0) - c).dot(x.segment<3>(3));
-    case EventKind::kGround:
-      return x(2);  // Z
-  }
-  return 0.0;
 }
 
 }  // namespace internal
@@ -103,6 +68,15 @@ class FlightIntegrator {
         run_options_(run_options) {}
 
   FlightRun<T> Run(const State& x0) {
+    if (options_.integrator == IntegratorType::kRk4) {
+      return RunWith(RungeKutta4<T, kStateSize>(), x0);
+    }
+    return RunWith(DormandPrince5<T, kStateSize>(options_.tolerance), x0);
+  }
+
+ private:
+  template <DenseOutputStepper Stepper>
+  FlightRun<T> RunWith(Stepper stepper, const State& x0) {
     run_ = FlightRun<T>();
     return_found_ = false;
     peak_distance_ = 0.0;
@@ -116,7 +90,7 @@ class FlightIntegrator {
 
     State x = x0;
     Normalize(&x);
-    const StateVector<double> xd0 = internal::ScalarParts<T>(x);
+    const StateVector<double> xd0 = internal::ScalarParts(x);
     InitialiseTracking(x, xd0);
     if (!IsSane(xd0)) return Finish(0.0, x, FlightEndReason::kNonFiniteState);
     if (xd0(2) <= 0.0) return Finish(0.0, x, FlightEndReason::kReleasedBelowGround);
@@ -130,9 +104,8 @@ class FlightIntegrator {
     sys(x, &f);
     double t = 0.0;
     const double max_time = options_.max_time;
+    // The first trial size; an adaptive stepper proposes every later one.
     double h = std::min(options_.time_step, max_time);
-    DormandPrince5<T, kStateSize> dopri5;
-    StepSizeController controller;
     Segment segment;
     State x_new, f_new;
     while (true) {
@@ -156,26 +129,17 @@ class FlightIntegrator {
       double step = std::min({h, kMaxStepSize, max_time - t});
       // Do not leave a sliver of a step before max_time.
       if (max_time - (t + step) < 1e-9 * step) step = max_time - t;
-      const bool rk4 = options_.integrator == IntegratorType::kRk4;
-      if (rk4) {
-        x_new = x;
-        f_new = f;
-        RungeKutta4<T, kStateSize>().Step(sys, step, &x_new, &f_new);
-      } else {
-        const double error_norm =
-            dopri5.TryStep(sys, step, options_.tolerance, x, f, &x_new, &f_new);
-        const bool accepted = error_norm <= 1.0;  // false for NaN too
-        h = controller.Next(step, error_norm, accepted);
-        if (!accepted) {
-          ++result.rejected_steps;
-          if (h < kMinStepSize * std::max(1.0, t)) {
-            // Rejections for a non-finite error mean the right-hand side itself broke down.
-            return Finish(t, x,
-                          std::isfinite(error_norm) ? FlightEndReason::kStepSizeTooSmall
-                                                    : FlightEndReason::kNonFiniteState);
-          }
-          continue;
+      const StepTrial trial = stepper.TryStep(sys, step, x, f, &x_new, &f_new);
+      h = trial.next_step;
+      if (!trial.accepted) {
+        ++result.rejected_steps;
+        if (h < kMinStepSize * std::max(1.0, t)) {
+          // Rejections for a non-finite error mean the right-hand side itself broke down.
+          return Finish(t, x,
+                        std::isfinite(trial.error_norm) ? FlightEndReason::kStepSizeTooSmall
+                                                        : FlightEndReason::kNonFiniteState);
         }
+        continue;
       }
       ++result.steps;
       const double t_new = (step == max_time - t) ? max_time : t + step;
@@ -183,15 +147,11 @@ class FlightIntegrator {
       // is only built for steps that hold an event or a sample.
       const State x_end = x_new;
       const auto dense = [&]() -> const Segment& {
-        if (rk4) {
-          segment.SetHermite(t, t_new - t, x, x_end, f, f_new);
-        } else {
-          dopri5.DenseOutput(t, t_new - t, x, x_end, f_new, &segment);
-        }
+        stepper.DenseOutput(t, t_new - t, x, x_end, f, f_new, &segment);
         return segment;
       };
       Normalize(&x_new);
-      const StateVector<double> xd_new = internal::ScalarParts<T>(x_new);
+      const StateVector<double> xd_new = internal::ScalarParts(x_new);
       if (!IsSane(xd_new)) return Finish(t, x, FlightEndReason::kNonFiniteState);
 
       if (ProcessStep(t, t_new, xd_new, x_new, dense)) return run_;
@@ -203,7 +163,6 @@ class FlightIntegrator {
     }
   }
 
- private:
   static constexpr double kMinStepSize = 1e-12;  // [s], relative to max(1, t)
   static constexpr double kMaxStepSize = 0.02;   // [s]: a tenth of the shortest event spacing
 
@@ -228,34 +187,11 @@ class FlightIntegrator {
     r.max_range = internal::HorizontalRange(xd);
     r.outbound_range = r.max_range;
     run_.outbound_range = HorizontalRangeT(x);
-    for (int k = 0; k < kEventCount; ++k) {
-      const auto kind = static_cast<internal::EventKind>(k);
-      const double value = internal::EventValue(kind, xd, catch_point_);
-      previous_value_[k] = value;
-      // A function that starts at zero (the distance rate when C is the release point) takes
-      // the sign it is about to have: that of its slope, positive while moving away.
-      double sign = value > 0.0 ? 1.0 : (value < 0.0 ? -1.0 : 0.0);
-      if (sign == 0.0) sign = InitialSlope(kind, xd) >= 0.0 ? 1.0 : -1.0;
-      previous_sign_[k] = sign;
-    }
-  }
-
-  // d/dt of an event function at the release state, for functions that start at zero.
-  double InitialSlope(internal::EventKind kind, const StateVector<double>& xd) const {
-    StateVector<double> f;
-    dynamics_.template operator()<double>(xd, &f);
-    const Eigen::Vector3d p = xd.segment<3>(0), v = xd.segment<3>(3), a = f.segment<3>(3);
-    switch (kind) {
-      case internal::EventKind::kApex:
-        return a(2);
-      case internal::EventKind::kRangePeak:
-        return v.head<2>().squaredNorm() + p.head<2>().dot(a.head<2>());
-      case internal::EventKind::kDistanceRate:
-        return v.squaredNorm() + (p - catch_point_).dot(a);
-      case internal::EventKind::kGround:
-        return v(2);
-    }
-    return 0.0;
+    events_.Start(xd, catch_point_, [&] {
+      StateVector<double> f;
+      dynamics_.template operator()<double>(xd, &f);
+      return f;
+    });
   }
 
   static T HorizontalRangeT(const State& x) {
@@ -269,16 +205,10 @@ class FlightIntegrator {
     if constexpr (std::is_same_v<T, double>) {
       return segment;
     } else {
-      scalar_segment_ = internal::ScalarParts<T>(segment);
+      scalar_segment_ = internal::ScalarParts(segment);
       return scalar_segment_;
     }
   }
-
-  struct PendingEvent {
-    internal::EventKind kind;
-    double time;
-    double sign_before;
-  };
 
   // Handles everything that happens inside one accepted step; true when the flight ended.
   // `dense` builds the step's DenseSegment<T> on demand: sign changes are found from the end
@@ -287,65 +217,37 @@ class FlightIntegrator {
   bool ProcessStep(double t0, double t1, const StateVector<double>& xd_new, const State& x_new,
                    const DenseOutput& dense) {
     FlightResult& result = run_.result;
-    // Each event function once per step, at the step's end; its value at the start was kept.
-    double value[kEventCount];
-    double new_sign[kEventCount];
-    bool any_crossed = false;
-    for (int k = 0; k < kEventCount; ++k) {
-      value[k] = internal::EventValue(static_cast<internal::EventKind>(k), xd_new, catch_point_);
-      new_sign[k] = value[k] > 0.0 ? 1.0 : (value[k] < 0.0 ? -1.0 : previous_sign_[k]);
-      any_crossed = any_crossed || new_sign[k] != previous_sign_[k];
-    }
+    const bool any_crossed = events_.Crossed(xd_new);
     const bool sample_due = run_options_.record_samples && NextSampleTime() <= t1;
     if (!any_crossed && !sample_due) {
+      events_.Advance();
       UpdateMaxHeight(xd_new, x_new);
       UpdateRange(xd_new, x_new);
-      std::copy(value, value + kEventCount, previous_value_);
       return false;
     }
 
     const Segment& segment = dense();
     // The double interpolant for root finding: the segment itself when T is double.
     const DenseSegment<double, kStateSize>& sd = ScalarSegment(segment);
-    PendingEvent events[kEventCount];
-    int count = 0;
-    for (int k = 0; k < kEventCount; ++k) {
-      const auto kind = static_cast<internal::EventKind>(k);
-      if (new_sign[k] != previous_sign_[k]) {
-        const double v0 = previous_value_[k];
-        const auto g = [&](double t) { return internal::EventValue(kind, sd.At(t), catch_point_); };
-        // The start value may be an exact zero carried over from the previous step's end.
-        const double v0_signed = v0 == 0.0 ? previous_sign_[k] * 1e-300 : v0;
-        const double time =
-            FindBracketedRoot(g, t0, t1, v0_signed, value[k], 1e-13 * (t1 - t0) + 1e-15);
-        events[count++] = {kind, time, previous_sign_[k]};
-      }
-      previous_sign_[k] = new_sign[k];
-      previous_value_[k] = value[k];
-    }
-    // At most four events: insertion sort by time (std::sort trips GCC 12's -Warray-bounds).
-    for (int i = 1; i < count; ++i) {
-      for (int j = i; j > 0 && events[j].time < events[j - 1].time; --j) {
-        std::swap(events[j], events[j - 1]);
-      }
-    }
+    internal::LocatedEvent events[internal::kEventCount];
+    const int count = events_.Locate(sd, t0, t1, events);
 
     double end_time = t1;
     bool ended = false;
     FlightEndReason reason = FlightEndReason::kReachedMaxTime;
     for (int i = 0; i < count && !ended; ++i) {
-      const PendingEvent& e = events[i];
+      const internal::LocatedEvent& e = events[i];
       switch (e.kind) {
         case internal::EventKind::kApex:
           if (e.sign_before > 0.0) {
             const State xt = segment.At(e.time);
-            UpdateMaxHeight(internal::ScalarParts<T>(xt), xt);
+            UpdateMaxHeight(internal::ScalarParts(xt), xt);
           }
           break;
         case internal::EventKind::kRangePeak:
           if (e.sign_before > 0.0) {
             const State xt = segment.At(e.time);
-            UpdateRange(internal::ScalarParts<T>(xt), xt);
+            UpdateRange(internal::ScalarParts(xt), xt);
           }
           break;
         case internal::EventKind::kDistanceRate:
@@ -353,8 +255,7 @@ class FlightIntegrator {
             result.reached_outbound_peak = true;
             peak_distance_ = std::max(peak_distance_, DistanceToCatchPoint(sd, e.time));
           } else if (result.reached_outbound_peak && !return_found_ &&
-                     DistanceToCatchPoint(sd, e.time) <=
-                         (1.0 - kReturnDistanceDrop) * peak_distance_) {
+                     internal::CountsAsReturn(DistanceToCatchPoint(sd, e.time), peak_distance_)) {
             SetReturnPoint(ReturnKind::kClosestApproach, e.time, sd, segment);
             if (run_options_.stop_at_return) {
               ended = true;
@@ -379,7 +280,7 @@ class FlightIntegrator {
     if (ended) {
       // A landing or a stop at the return ends at a moving event time: use the corrected state.
       const State x_end = event_time_ == end_time ? event_state_ : segment.At(end_time);
-      const StateVector<double> xe = internal::ScalarParts<T>(x_end);
+      const StateVector<double> xe = internal::ScalarParts(x_end);
       UpdateMaxHeight(xe, x_end);
       UpdateRange(xe, x_end);
       FinishAt(end_time, x_end, xe, reason);
@@ -416,29 +317,18 @@ class FlightIntegrator {
     }
   }
 
-  // The return point at a located event time t_e. In T, t* moves with the parameters:
-  // g(t*, p) = 0 gives dt*/dp = -g_p / g_t, applied as one Newton step from the double root.
+  // The return point (a closest approach or a landing) at a located event time t_e; in T it
+  // moves with the parameters (internal::StateAtMovingEventTime).
   void SetReturnPoint(ReturnKind kind, double te, const DenseSegment<double, kStateSize>& sd,
                       const Segment& segment) {
     const State xt = segment.At(te);
-    const StateVector<double> xd = internal::ScalarParts<T>(xt);
-    const StateVector<double> slope = sd.SlopeAt(te);
-    const Eigen::Vector3d p = xd.segment<3>(0), v = xd.segment<3>(3), a = slope.segment<3>(3);
+    const StateVector<double> xd = internal::ScalarParts(xt);
+    const internal::EventKind event = kind == ReturnKind::kClosestApproach
+                                          ? internal::EventKind::kDistanceRate
+                                          : internal::EventKind::kGround;
     T delta(0);
-    if (kind == ReturnKind::kClosestApproach) {
-      const Vector3<T>& c = catch_point_t_;
-      const T g = (xt.template segment<3>(0) - c).dot(xt.template segment<3>(3));
-      const double g_t = v.squaredNorm() + (p - catch_point_).dot(a);
-      if (g_t != 0.0) delta = -(g - T(ScalarPart(g))) / T(g_t);
-    } else if (kind == ReturnKind::kLandedFirst) {
-      if (v(2) != 0.0) delta = -(xt(2) - T(xd(2))) / T(v(2));
-    }
-    // The state at the moving event time, to first order: P + V delta, V + A delta. Quantities
-    // read off it (the outbound range when its maximum is the return point itself, the final
-    // state of a landing) then carry the derivative of the event time too.
-    State corrected = xt;
-    corrected.template segment<3>(0) += v.cast<T>() * delta;
-    corrected.template segment<3>(3) += a.cast<T>() * delta;
+    const State corrected =
+        internal::StateAtMovingEventTime(event, xt, sd.SlopeAt(te), catch_point_t_, &delta);
     event_state_ = corrected;
     event_time_ = te;
     // The outbound leg ends here: its range includes the return point itself.
@@ -481,7 +371,7 @@ class FlightIntegrator {
   }
 
   FlightRun<T>& Finish(double t, const State& x, FlightEndReason reason) {
-    return FinishAt(t, x, internal::ScalarParts<T>(x), reason);
+    return FinishAt(t, x, internal::ScalarParts(x), reason);
   }
 
   FlightRun<T>& FinishAt(double t, const State& x, const StateVector<double>& xd,
@@ -504,14 +394,6 @@ class FlightIntegrator {
     return run_;
   }
 
-  static constexpr int kEventCount = 4;
-  // A closest approach is the return only once the distance to C has fallen by this fraction
-  // of the largest peak so far. The blade-element loads pulse twice a turn, so near a turning
-  // point of |P - C| the distance ripples by micrometres; a ripple's dip is a closest approach
-  // in form, 20 m from the hand, and whether a step resolves it depends on the tolerance
-  // (docs/physics.md §7.2). A real return falls by most of the distance.
-  static constexpr double kReturnDistanceDrop = 0.01;
-
   double DistanceToCatchPoint(const DenseSegment<double, kStateSize>& sd, double t) const {
     return (sd.At(t).template segment<3>(0) - catch_point_).norm();
   }
@@ -522,8 +404,7 @@ class FlightIntegrator {
   SimulationOptions options_;
   FlightRunOptions run_options_;
   FlightRun<T> run_;
-  double previous_value_[kEventCount] = {};  // the event functions at the last step's end
-  double previous_sign_[kEventCount] = {};
+  internal::EventWatcher events_;
   bool return_found_ = false;
   double peak_distance_ = 0.0;  // the largest local maximum of |P - C| so far [m]
   State event_state_;           // the state at the last located return or landing, corrected

@@ -1,7 +1,8 @@
 // Dormand-Prince 5(4) (Hairer, Norsett & Wanner, Solving ODEs I, §II.5): fifth-order solution,
 // embedded fourth-order error estimate, first-same-as-last, and Shampine's fourth-order dense
-// output. Templated on the scalar; the error norm and hence every accept/reject decision uses
-// the scalar part only, so a ceres::Jet run takes exactly the steps of the double run.
+// output, as a DenseOutputStepper (dense_output_stepper.h) with its own step-size control.
+// Templated on the scalar; the error norm and hence every accept/reject decision uses the scalar
+// part only, so a ceres::Jet run takes exactly the steps of the double run.
 #ifndef BOOMERANG_ODE_DORMAND_PRINCE5_H_
 #define BOOMERANG_ODE_DORMAND_PRINCE5_H_
 
@@ -11,26 +12,56 @@
 #include <type_traits>
 
 #include "boomerang/core/scalar.h"
+#include "boomerang/ode/dense_output_stepper.h"
 #include "boomerang/ode/dense_segment.h"
+#include "boomerang/ode/step_size_controller.h"
 
 namespace boomerang {
 
 template <typename T, int N>
 class DormandPrince5 {
  public:
+  using Scalar = T;
   using Vector = Eigen::Matrix<T, N, 1>;
+  static constexpr int kOrder = 5;
+
+  // integrator_tolerance: the relative and absolute tolerance of each step's local error.
+  explicit DormandPrince5(double integrator_tolerance)
+      : integrator_tolerance_(integrator_tolerance) {}
 
   // One trial step of size h from x with k1 = sys(x). On return *x_new and *k7 = sys(x_new)
-  // hold the proposed solution, and the return value is the RMS of the local error scaled by
-  // (tolerance + tolerance * |x|): the step is acceptable when <= 1. The stages are kept, so that
-  // DenseOutput can describe the step afterwards; it is only asked for the steps that hold an
-  // event or an output sample, which saves a fifth of the work of a flight that records none.
+  // hold the proposed solution; the error norm is the RMS of the local error scaled by
+  // (tolerance + tolerance * |x|), and the step is accepted when it is <= 1. The stages are
+  // kept, so that DenseOutput can describe the step afterwards; it is only asked for the steps
+  // that hold an event or an output sample, which saves a fifth of the work of a flight that
+  // records none.
   template <typename System>
-  double TryStep(const System& sys, double h, double tolerance, const Vector& x, const Vector& k1,
-                 Vector* x_new, Vector* k7) {
+  StepTrial TryStep(const System& sys, double h, const Vector& x, const Vector& k1, Vector* x_new,
+                    Vector* k7) {
+    const double error_norm = ErrorNorm(sys, h, x, k1, x_new, k7);
+    const bool accepted = error_norm <= 1.0;  // false for NaN too
+    return {accepted, error_norm, controller_.Next(h, error_norm, accepted)};
+  }
+
+  // The continuous extension of the last TryStep, from t0 over h, between x0 and x1 = *x_new
+  // with k1 = sys(x0) and k7 = sys(x1) as given to and returned by it.
+  void DenseOutput(double t0, double h, const Vector& x0, const Vector& x1, const Vector& k1,
+                   const Vector& k7, DenseSegment<T, N>* segment) const {
+    segment->SetHermite(t0, h, x0, x1, k1, k7);
+    const T th(h);
+    segment->r5 =
+        th * (T(-12715105075.0 / 11282082432.0) * k1 + T(87487479700.0 / 32700410799.0) * k3_ -
+              T(10690763975.0 / 1880347072.0) * k4_ + T(701980252875.0 / 199316789632.0) * k5_ -
+              T(1453857185.0 / 822651844.0) * k6_ + T(69997945.0 / 29380423.0) * k7);
+  }
+
+ private:
+  template <typename System>
+  double ErrorNorm(const System& sys, double h, const Vector& x, const Vector& k1, Vector* x_new,
+                   Vector* k7) {
+    const double tolerance = integrator_tolerance_;
     const T th(h);
     Vector k2;
-    k1_ = k1;
     sys(Vector(x + th * T(1.0 / 5.0) * k1), &k2);
     sys(Vector(x + th * (T(3.0 / 40.0) * k1 + T(9.0 / 40.0) * k2)), &k3_);
     sys(Vector(x + th * (T(44.0 / 45.0) * k1 - T(56.0 / 15.0) * k2 + T(32.0 / 9.0) * k3_)), &k4_);
@@ -66,44 +97,12 @@ class DormandPrince5 {
     return std::sqrt(sum / N);
   }
 
-  // The continuous extension of the last TryStep, from t0 over h, between x0 and x1 = *x_new
-  // with k7 = sys(x1).
-  void DenseOutput(double t0, double h, const Vector& x0, const Vector& x1, const Vector& k7,
-                   DenseSegment<T, N>* segment) const {
-    segment->SetHermite(t0, h, x0, x1, k1_, k7);
-    const T th(h);
-    segment->r5 =
-        th * (T(-12715105075.0 / 11282082432.0) * k1_ + T(87487479700.0 / 32700410799.0) * k3_ -
-              T(10690763975.0 / 1880347072.0) * k4_ + T(701980252875.0 / 199316789632.0) * k5_ -
-              T(1453857185.0 / 822651844.0) * k6_ + T(69997945.0 / 29380423.0) * k7);
-  }
-
- private:
-  Vector k1_, k3_, k4_, k5_, k6_;
+  double integrator_tolerance_;
+  StepSizeController controller_;
+  Vector k3_, k4_, k5_, k6_;
 };
 
-// Step-size control for DOPRI5: the asymptotic optimum h err^(-1/5) with safety factor 0.9, a
-// step may shrink to a fifth and grow fivefold, and does not grow right after a rejection (as in
-// Hairer's DOPRI5). Hairer's proportional-integral variant (beta = 0.04) was measured on the
-// paper's flight and took 2.5 % more evaluations: the spin keeps the error smooth, so the
-// integral term only adds caution.
-class StepSizeController {
- public:
-  // The next step size after a trial of size h with the given error norm.
-  double Next(double h, double error_norm, bool accepted) {
-    if (!std::isfinite(error_norm)) {
-      after_rejection_ = true;
-      return 0.2 * h;
-    }
-    const double max_growth = (accepted && !after_rejection_) ? 5.0 : 1.0;
-    after_rejection_ = !accepted;
-    if (error_norm <= 0.0) return h * max_growth;
-    return h * std::clamp(0.9 * std::pow(error_norm, -0.2), 0.2, max_growth);
-  }
-
- private:
-  bool after_rejection_ = false;
-};
+static_assert(DenseOutputStepper<DormandPrince5<double, 3>>);
 
 }  // namespace boomerang
 
