@@ -969,12 +969,20 @@ TEST(ProblemFile, RobustMeasureIsOneOfTwoNames) {
       {"problems/a.toml:2", "objective.robust_measure", "mean_squared_miss", "catch_probability"}));
 }
 
-TEST(ProblemFile, LayoverScatterConflictsWithTheZxzAttitude) {
+// The library's rule (IsValidForDispersion words the same), with where both keys were given; a
+// zero scatter has no effect either way and is accepted.
+TEST(ProblemFile, LayoverOrPitchScatterIsRefusedWithTheZxzAttitude) {
   const std::string error =
       ErrorOf("[throw]\nattitude_zxz_deg = [180, 10, 90]\n[dispersion]\nlayover_sd_deg = 2\n");
-  EXPECT_TRUE(ContainsAll(
-      error, {"throw.attitude_zxz_deg conflicts with dispersion.layover_sd_deg", "cannot scatter"}))
+  EXPECT_TRUE(ContainsAll(error, {"problems/a.toml:4", "dispersion.layover_sd_deg has no effect",
+                                  "cannot scatter", "throw.attitude_zxz_deg at problems/a.toml:2"}))
       << error;
+  const std::string pitch =
+      ErrorOf("[throw]\nattitude_zxz_deg = [180, 10, 90]\n[dispersion]\npitch_sd_deg = 1\n");
+  EXPECT_TRUE(ContainsAll(pitch, {"problems/a.toml:4", "dispersion.pitch_sd_deg"})) << pitch;
+  const Parsed zero =
+      Parse("[throw]\nattitude_zxz_deg = [180, 10, 90]\n[dispersion]\nlayover_sd_deg = 0\n");
+  EXPECT_TRUE(zero.ok) << zero.error;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "boomerang/core/parallel_for.h"
 #include "boomerang/core/units.h"
 #include "boomerang/flight/simulation.h"
+#include "boomerang/model/search_box_rules.h"
 #include "boomerang/model/state.h"
 
 namespace boomerang {
@@ -92,13 +93,8 @@ std::vector<Eigen::Vector2d> DispersionResult::HorizontalReturnPoints() const {
 bool IsValidForDispersion(const Problem& problem, const DispersionSpec& spec, std::string* error) {
   if (!IsValid(problem, error)) return false;
   if (!spec.IsValid(error)) return false;
-  if (problem.throw_parameters.attitude_zxz && (spec.layover_sd > 0.0 || spec.pitch_sd > 0.0)) {
-    if (error != nullptr) {
-      *error =
-          "dispersion layover and pitch scatter have no effect when the attitude is given by "
-          "attitude_zxz: set layover_sd_deg and pitch_sd_deg to 0, or give the attitude by "
-          "layover_deg and pitch_deg";
-    }
+  if (const auto v = internal::CheckScatterWithAttitude(problem, spec)) {
+    if (error != nullptr) *error = v->message;
     return false;
   }
   return true;

@@ -31,10 +31,6 @@ const std::vector<Conflict>& Conflicts() {
        {"throw.layover_deg", "throw.spin_phase_deg", "throw.pitch_deg"},
        "both give the attitude at release; use either attitude_zxz_deg or layover_deg, "
        "spin_phase_deg and pitch_deg"},
-      {"throw.attitude_zxz_deg",
-       {"dispersion.layover_sd_deg", "dispersion.pitch_sd_deg"},
-       "with attitude_zxz_deg the layover and pitch have no effect, so they cannot scatter; give "
-       "the attitude by layover_deg and pitch_deg to disperse them"},
   };
   return conflicts;
 }
@@ -174,6 +170,11 @@ std::optional<std::string> CheckModelRules(const TomlWalker& given, const Proble
                        zxz ? fmt::format(" (throw.attitude_zxz_deg at {})",
                                          given.LabelOf("throw.attitude_zxz_deg"))
                            : std::string());
+  }
+  if (const std::optional<ScatterViolation> v =
+          CheckScatterWithAttitude(*problem, file.dispersion)) {
+    return fmt::format("{}: {} (throw.attitude_zxz_deg at {})", given.LabelOf(v->key), v->message,
+                       given.LabelOf("throw.attitude_zxz_deg"));
   }
   const BoomerangShape& shape = problem->boomerang;
   const AerodynamicsConfig& aero = problem->aerodynamics;

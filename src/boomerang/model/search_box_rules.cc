@@ -45,6 +45,26 @@ std::optional<SearchBoxViolation> CheckSearchBox(const Problem& problem) {
   return std::nullopt;
 }
 
+std::optional<ScatterViolation> CheckScatterWithAttitude(const Problem& problem,
+                                                         const DispersionSpec& spec) {
+  if (!problem.throw_parameters.attitude_zxz) return std::nullopt;
+  const struct {
+    const char* key;
+    double sd;
+  } scatters[] = {{"dispersion.layover_sd_deg", spec.layover_sd},
+                  {"dispersion.pitch_sd_deg", spec.pitch_sd}};
+  for (const auto& s : scatters) {
+    if (s.sd > 0.0) {
+      return ScatterViolation{
+          s.key, fmt::format("{} has no effect when the attitude is given by attitude_zxz, so it "
+                             "cannot scatter; set it to 0, or give the attitude by layover_deg "
+                             "and pitch_deg to disperse them",
+                             s.key)};
+    }
+  }
+  return std::nullopt;
+}
+
 bool IsValidRobustSampleCount(int samples, std::string* why) {
   if (samples >= 1 && samples <= kMaxRobustSamples) return true;
   if (why != nullptr) {

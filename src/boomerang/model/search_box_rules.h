@@ -1,6 +1,7 @@
-// The rules of the optimizer's search box and of the robust objective, each worded once: the
-// reader (problem_rules.cc, which adds where the keys were given), IsValidForOptimization and
-// ThrowObjective all check them here, so that the three cannot drift apart. Names are the
+// The rules of the optimizer's search box, of the robust objective and of what may scatter, each
+// worded once: the reader (problem_rules.cc, which adds where the keys were given),
+// IsValidForOptimization, IsValidForDispersion and ThrowObjective all check them here, so that
+// they cannot drift apart. Names are the
 // problem file's keys (optimize.bounds.speed, objective.robust_samples). In the simulation layer
 // because the reader, which has no optimizer, needs them too. Internal to the library.
 #ifndef BOOMERANG_MODEL_SEARCH_BOX_RULES_H_
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "boomerang/model/problem.h"
+#include "boomerang/options/dispersion_spec.h"
 
 namespace boomerang::internal {
 
@@ -30,6 +32,16 @@ struct SearchBoxViolation {
   std::string message;
 };
 std::optional<SearchBoxViolation> CheckSearchBox(const Problem& problem);
+
+// The layover and the pitch cannot scatter when attitude_zxz gives the attitude (it replaces
+// them, IsReplacedByZxzAttitude): the first of them with a standard deviation > 0 then, by its
+// key (dispersion.layover_sd_deg), and why, beginning with the key.
+struct ScatterViolation {
+  std::string key;
+  std::string message;
+};
+std::optional<ScatterViolation> CheckScatterWithAttitude(const Problem& problem,
+                                                         const DispersionSpec& spec);
 
 // objective.robust_samples in [1, kMaxRobustSamples]; false with why, beginning with the key.
 bool IsValidRobustSampleCount(int samples, std::string* why);
