@@ -182,7 +182,7 @@ void BM_RealisticFlightDopri5(benchmark::State& state) {
   Problem p = testing::LoadShippedProblem("sport_v.toml");
   p.throw_parameters.release_height = 50.0;
   p.simulation.max_time = 5.0;
-  p.simulation.tolerance = std::pow(10.0, -static_cast<double>(state.range(0)));
+  p.simulation.integrator_tolerance = std::pow(10.0, -static_cast<double>(state.range(0)));
   RunFlight(state, p, false);
 }
 BENCHMARK(BM_RealisticFlightDopri5)
@@ -199,7 +199,7 @@ void BM_BladeElementFlightDopri5(benchmark::State& state) {
   const int phases = static_cast<int>(state.range(0));
   Problem p = FiveSecondBladeProblem(
       phases == 0 ? AerodynamicModel::kBladeElement : AerodynamicModel::kAveraged, phases);
-  p.simulation.tolerance = state.range(1) == 8 ? 1e-8 : 1e-6;
+  p.simulation.integrator_tolerance = state.range(1) == 8 ? 1e-8 : 1e-6;
   const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
   const StateVector<double> x0 = InitialState(p.throw_parameters, p.boomerang.handedness);
   FlightRunOptions options;
@@ -260,7 +260,7 @@ struct ToleranceCase {
 FlightResult FlyToReturn(const Problem& p, const BoomerangDynamics& dynamics,
                          const StateVector<double>& x0, double tolerance) {
   SimulationOptions simulation = p.simulation;
-  simulation.tolerance = tolerance;
+  simulation.integrator_tolerance = tolerance;
   FlightRunOptions run;
   run.record_samples = false;
   run.stop_at_return = true;

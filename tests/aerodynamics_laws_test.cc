@@ -92,7 +92,7 @@ Problem RandomStillAirBoomerang(std::mt19937_64& rng) {
   t.spin_rate = RevPerSecondToRadPerSecond(uniform(-20.0, 20.0));
   t.spin_phase = uniform(-kPi, kPi);
   t.pitch = DegreesToRadians(uniform(-20.0, 20.0));
-  p.simulation.tolerance = 1e-8;
+  p.simulation.integrator_tolerance = 1e-8;
   p.simulation.max_time = uniform(0.3, 1.5);
   return p;
 }
@@ -115,8 +115,8 @@ TEST(AerodynamicsLaws, InStillAirABladeElementFlightNeverGainsEnergy) {
                  << ", " << r.Message());
     if (!r.IsPhysical()) continue;
     ++flew;
-    const double bound =
-        EnergyErrorBound(dynamics, r, p.simulation.tolerance, p.throw_parameters.release_height);
+    const double bound = EnergyErrorBound(dynamics, r, p.simulation.integrator_tolerance,
+                                          p.throw_parameters.release_height);
     EXPECT_LE(r.energy.max - r.energy.initial, bound);
     EXPECT_FALSE(AssessEnergyGain(p, r).detected) << EnergyWarning(p, r);
   }
@@ -131,8 +131,9 @@ TEST(AerodynamicsLaws, TheShippedBladeElementProblemsNeverGainEnergy) {
     const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
     const FlightResult r = Simulate(p);
     ASSERT_TRUE(r.IsPhysical()) << file << ": " << r.Message();
-    EXPECT_LE(r.energy.max - r.energy.initial, EnergyErrorBound(dynamics, r, p.simulation.tolerance,
-                                                                p.throw_parameters.release_height))
+    EXPECT_LE(r.energy.max - r.energy.initial,
+              EnergyErrorBound(dynamics, r, p.simulation.integrator_tolerance,
+                               p.throw_parameters.release_height))
         << file;
     EXPECT_EQ(EnergyWarning(p, r), "") << file;
   }

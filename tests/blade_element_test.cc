@@ -234,7 +234,7 @@ TEST(BladeElement, AMirroredLeftHandedBoomerangFliesTheMirroredPath) {
   right.throw_parameters.azimuth = DegreesToRadians(20.0);
   right.throw_parameters.spin_phase = DegreesToRadians(30.0);
   right.throw_parameters.pitch = DegreesToRadians(2.0);
-  right.simulation.tolerance = 1e-10;
+  right.simulation.integrator_tolerance = 1e-10;
   right.simulation.max_time = 3.0;
   Problem left = right;
   left.boomerang.handedness = Handedness::kLeft;
@@ -269,7 +269,7 @@ TEST(BladeElement, ASteadyWindIsAThrowerMovingWithTheAir) {
     windy.aerodynamics.model = model;
     windy.environment.wind_speed = 3.0;
     windy.environment.wind_from = DegreesToRadians(40.0);
-    windy.simulation.tolerance = 1e-10;
+    windy.simulation.integrator_tolerance = 1e-10;
     windy.simulation.max_time = 3.0;
     const Eigen::Vector3d wind = windy.environment.WindVelocityInertial();
     const FlightResult a = Simulate(windy);

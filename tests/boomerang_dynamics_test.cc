@@ -23,7 +23,7 @@ using testing::TorqueFreeProblem;
 // drift is at most N * tolerance ~ 1e4 * 1e-13 = 1e-9, within the required 1e-8.
 TEST(BoomerangDynamics, TorqueFreeBodyConservesEnergyAndAngularMomentum) {
   Problem p = TorqueFreeProblem();
-  p.simulation.tolerance = 1e-13;
+  p.simulation.integrator_tolerance = 1e-13;
   p.simulation.max_time = 10.0;
   p.simulation.output_interval = 0.05;
   // A tumbling start: rates on all three axes, so the motion is not a steady spin.
@@ -53,7 +53,7 @@ TEST(BoomerangDynamics, TorqueFreeBodyConservesEnergyAndAngularMomentum) {
 TEST(BoomerangDynamics, IntermediateAxisTumblesAndMajorAxisIsStable) {
   Problem p = TorqueFreeProblem();
   p.simulation.max_time = 20.0;
-  p.simulation.tolerance = 1e-11;
+  p.simulation.integrator_tolerance = 1e-11;
   const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(dynamics.inertia_body());
   const Eigen::Vector3d minor = eigen.eigenvectors().col(0);

@@ -94,8 +94,8 @@ TEST(Dispersion, ZeroScatterGivesTheNominalFlightExactly) {
   const DispersionResult r = RunDispersion(problem, spec);
   // The dispersion flies at its own tolerance, not the problem's: the same throw flown so.
   Problem at_dispersion_tolerance = problem;
-  at_dispersion_tolerance.simulation.tolerance = spec.integrator_tolerance;
-  ASSERT_NE(spec.integrator_tolerance, problem.simulation.tolerance);
+  at_dispersion_tolerance.simulation.integrator_tolerance = spec.integrator_tolerance;
+  ASSERT_NE(spec.integrator_tolerance, problem.simulation.integrator_tolerance);
   const FlightResult nominal = Simulate(at_dispersion_tolerance, ReturnOnly());
   EXPECT_EQ(r.nominal_return.position, nominal.return_point.position);
   ASSERT_EQ(r.samples.size(), 4u);
@@ -147,7 +147,7 @@ TEST(Dispersion, OneAndTwoThreadsGiveIdenticalResults) {
 // docs/performance.md). A looser default, or one that the run ignored, would show here.
 TEST(Dispersion, TheDefaultToleranceKeepsEachReturnWithinACentimetre) {
   const Problem problem = testing::LoadShippedProblem("sport_v.toml");
-  ASSERT_LE(problem.simulation.tolerance, 1e-8);
+  ASSERT_LE(problem.simulation.integrator_tolerance, 1e-8);
   DispersionSpec spec = testing::SportThrowersScatter();
   spec.samples = 12;
   const DispersionResult r = RunDispersion(problem, spec);
@@ -470,7 +470,7 @@ TEST(RobustObjective, CatchMeasureIsTheSmoothedFractionCaught) {
 TEST(RobustObjective, CatchMeasureJacobianMatchesCentralDifferences) {
   ProblemFile file = ReturningThrowWithScatter(5);
   Problem& p = file.problem;
-  p.simulation.tolerance = 1e-12;
+  p.simulation.integrator_tolerance = 1e-12;
   const ThrowObjective objective(p, p.simulation, file.dispersion);
   const std::vector<double> x = objective.FreeValues(ToThrowVector(p.throw_parameters));
   // Only a sample near the circle has a catch residual whose derivative is not negligible.

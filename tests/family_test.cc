@@ -93,7 +93,7 @@ std::vector<Eigen::VectorXd> Polyline(const ReturnFamilySummary& f) {
 // order), |F| being its miss.
 double CurveDistanceBound(const FamilyOptions& o, const ReturnFamilyMember& m) {
   const double chord = o.max_step * std::sqrt(5.0) / 2;
-  const double corrector = FamilyOptions::kCorrectorShareOfTolerance * o.tolerance;
+  const double corrector = FamilyOptions::kCorrectorShareOfReturnTolerance * o.return_tolerance_m;
   return chord * std::tan(o.max_turn / 4) + 2 * 2 * corrector / m.smallest_singular_value;
 }
 
@@ -173,7 +173,7 @@ TEST(ReturnConditions, TheMissPlaneBasisIsOrthonormalAndNormalToTheVelocity) {
 TEST(ReturnConditions, TheTwoConditionsAreTheMissAndTheirJacobianIsExactOnTheFamily) {
   ProblemFile p_file = WindProblemNearItsAnswer();
   Problem& p = p_file.problem;
-  p.simulation.tolerance = 1e-12;
+  p.simulation.integrator_tolerance = 1e-12;
   const internal::ReturnConditions conditions(p, 0.0, {});
   const ThrowObjective& objective = conditions.objective();
   // The answer at the looser tolerance of the file, corrected onto the family at this one.
@@ -227,15 +227,15 @@ TEST(ReturnFamily, EveryMemberReturnsWithinTheToleranceAndMeetsTheConstraints) {
     again.throw_parameters = m.throw_parameters;
     const FlightResult flight = Simulate(again);
     EXPECT_EQ(flight.return_point.kind, ReturnKind::kClosestApproach);
-    EXPECT_LE(flight.return_point.miss_distance, p_file.optimizer.tolerance);
+    EXPECT_LE(flight.return_point.miss_distance, p_file.optimizer.return_tolerance_m);
     // The corrector's own target, a tenth of it.
-    EXPECT_LE(flight.return_point.miss_distance,
-              FamilyOptions::kCorrectorShareOfTolerance * p_file.optimizer.tolerance);
+    EXPECT_LE(flight.return_point.miss_distance, FamilyOptions::kCorrectorShareOfReturnTolerance *
+                                                     p_file.optimizer.return_tolerance_m);
     EXPECT_EQ(flight.return_point.miss_distance, m.flight.return_point.miss_distance);
     const ObjectiveEvaluation e =
         judge.Evaluate(judge.FreeValues(ToThrowVector(m.throw_parameters)).data());
     EXPECT_EQ(DescribeConstraintViolations(p.optimization, e,
-                                           kConstraintSlack * p_file.optimizer.tolerance),
+                                           kConstraintSlack * p_file.optimizer.return_tolerance_m),
               "");
     for (int i = 0; i < kThrowParameterCount; ++i) {
       if (const auto& b = p.optimization.bounds[i]) {
@@ -346,7 +346,7 @@ TEST(ReturnFamily, ACurveEndsWhereAConstraintWouldBreak) {
     found = true;
     EXPECT_EQ(f.curves[0].ends[e].constraint, "min_range");
     const ReturnFamilyMember& end = f.members[e == 0 ? 0 : f.members.size() - 1];
-    const double slack = kConstraintSlack * o.tolerance;
+    const double slack = kConstraintSlack * o.return_tolerance_m;
     EXPECT_GE(end.flight.outbound_range, p.optimization.min_range - slack);
     EXPECT_LE(end.flight.outbound_range, p.optimization.min_range - slack + 1e-6);
   }
@@ -367,7 +367,7 @@ TEST(ReturnFamily, WithTwoFreeParametersTheReturnIsIsolated) {
   const ReturnFamilySummary f = TraceReturnFamily(p, OptionsFor(file));
   ASSERT_EQ(f.members.size(), 1u) << f.FullReport();
   EXPECT_EQ(f.termination_type, FamilyTermination::kTraced);
-  EXPECT_LE(f.members[0].flight.return_point.miss_distance, file.optimizer.tolerance);
+  EXPECT_LE(f.members[0].flight.return_point.miss_distance, file.optimizer.return_tolerance_m);
 }
 
 TEST(ReturnFamily, AStartThatCannotReturnIsAnAnswerWithAReason) {
@@ -388,7 +388,7 @@ TEST(ReturnFamily, StopsWithTheMembersSoFar) {
   const auto check_members = [&](const ReturnFamilySummary& f) {
     ASSERT_FALSE(f.members.empty()) << f.FullReport();
     for (const ReturnFamilyMember& m : f.members) {
-      EXPECT_LE(m.flight.return_point.miss_distance, p_file.optimizer.tolerance);
+      EXPECT_LE(m.flight.return_point.miss_distance, p_file.optimizer.return_tolerance_m);
     }
   };
   {
@@ -548,7 +548,7 @@ TEST(FamilyChoice, OptimizeReportsThePreferredMember) {
   ASSERT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
   ASSERT_TRUE(s.family.has_value());
   EXPECT_GT(s.family->members, 1);
-  EXPECT_LE(s.miss_distance, file.optimizer.tolerance);
+  EXPECT_LE(s.miss_distance, file.optimizer.return_tolerance_m);
   EXPECT_EQ(s.constraint_violations, "");
   EXPECT_LE(s.flight.return_point.ground_speed, first.flight.return_point.ground_speed);
   Problem again = p;

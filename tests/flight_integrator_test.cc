@@ -141,9 +141,9 @@ TEST(FlightIntegrator, TheReturnIsTheSameEventAtALooseAndATightTolerance) {
   to_return.stop_at_return = true;
   for (int k = 0; k < 40; ++k) {
     Problem tight = ScatteredProblem(sport_v, DrawScatter(scatter, /*seed=*/1, k));
-    tight.simulation.tolerance = 1e-8;
+    tight.simulation.integrator_tolerance = 1e-8;
     Problem loose = tight;
-    loose.simulation.tolerance = 1e-4;
+    loose.simulation.integrator_tolerance = 1e-4;
     const ReturnPoint a = Simulate(tight, to_return).return_point;
     const ReturnPoint b = Simulate(loose, to_return).return_point;
     EXPECT_EQ(a.kind, b.kind) << k;

@@ -56,7 +56,7 @@ FixedStepRun Integrate(const BoomerangDynamics& dynamics, const State& x0, int n
 
 State Reference(const Problem& p, double t) {
   Problem tight = p;
-  tight.simulation.tolerance = 1e-14;
+  tight.simulation.integrator_tolerance = 1e-14;
   tight.simulation.max_time = t;
   tight.simulation.output_interval = t;
   const FlightResult r = Simulate(tight);
@@ -130,7 +130,7 @@ TEST_F(IntegratorOrder, Rk4WithSmallStepAgreesWithTightDopri5OnTheStandardFlight
   Problem rk4_half = rk4;
   rk4_half.simulation.time_step = 1e-4;
   Problem dopri = problem_;
-  dopri.simulation.tolerance = 1e-12;
+  dopri.simulation.integrator_tolerance = 1e-12;
   const FlightResult a = Simulate(rk4), b = Simulate(rk4_half), c = Simulate(dopri);
   ASSERT_EQ(a.end_reason, FlightEndReason::kLanded);
   ASSERT_EQ(c.end_reason, FlightEndReason::kLanded);

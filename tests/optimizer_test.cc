@@ -38,7 +38,7 @@ TEST(OptimizerOptions, DefaultsAreValidAndBadValuesAreNamed) {
   std::string error;
   EXPECT_TRUE(OptimizerOptions().IsValid(&error)) << error;
   OptimizerOptions o;
-  o.tolerance = -1.0;
+  o.return_tolerance_m = -1.0;
   EXPECT_FALSE(o.IsValid(&error));
   EXPECT_NE(error.find("tolerance"), std::string::npos);
   o = OptimizerOptions();
@@ -68,7 +68,7 @@ TEST(Optimizer, FindsAReturningThrowForThePapersBoomerangInCalmAir) {
   const Problem& problem = file.problem;
   const OptimizationSummary s = Optimize(problem, file.optimizer);
   ASSERT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
-  EXPECT_LE(s.miss_distance, file.optimizer.tolerance);
+  EXPECT_LE(s.miss_distance, file.optimizer.return_tolerance_m);
   EXPECT_GE(s.flight.outbound_range, problem.optimization.min_range);
   EXPECT_EQ(s.flight.return_point.kind, ReturnKind::kClosestApproach);
   Problem check = problem;
@@ -94,7 +94,7 @@ TEST(Optimizer, TheDefaultCatchPointFollowsAFreeReleaseHeight) {
   const Problem& problem = file.problem;
   const OptimizationSummary s = Optimize(problem, file.optimizer);
   ASSERT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
-  EXPECT_LE(s.miss_distance, file.optimizer.tolerance);
+  EXPECT_LE(s.miss_distance, file.optimizer.return_tolerance_m);
   EXPECT_EQ(s.problem.CatchPoint()(2), s.best_throw.release_height);
   EXPECT_NE(s.best_throw.release_height, problem.throw_parameters.release_height);
 }
@@ -185,7 +185,7 @@ TEST(Optimizer, AnUnanswerableProblemIsAnAnswerWithAReason) {
   const OptimizationSummary s = Optimize(problem, file.optimizer);
   EXPECT_EQ(s.termination_type, TerminationType::kNoConvergence);
   EXPECT_FALSE(s.IsConverged());
-  EXPECT_GT(s.miss_distance, file.optimizer.tolerance);
+  EXPECT_GT(s.miss_distance, file.optimizer.return_tolerance_m);
   EXPECT_NE(s.message.find("no returning throw"), std::string::npos) << s.message;
   EXPECT_TRUE(std::isfinite(s.miss_distance));
 }
@@ -227,7 +227,7 @@ TEST(Optimizer, ATimeLimitAfterTheToleranceIsReachedStillGivesTheAnswer) {
   options.clock = &clock;
   bool held = false;
   options.progress = [&](const OptimizationProgress& p) {
-    if (p.stage == OptimizerStage::kLocal && !held && p.best_miss <= options.tolerance) {
+    if (p.stage == OptimizerStage::kLocal && !held && p.best_miss <= options.return_tolerance_m) {
       held = true;
       clock.Advance(0.5 * (1.0 + OptimizerOptions::kSearchShareOfTimeLimit) * options.max_time_s);
     }
@@ -236,7 +236,7 @@ TEST(Optimizer, ATimeLimitAfterTheToleranceIsReachedStillGivesTheAnswer) {
   const OptimizationSummary s = Optimize(problem, options);
   ASSERT_TRUE(held) << "the polish never reported a miss within the tolerance";
   EXPECT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
-  EXPECT_LE(s.miss_distance, options.tolerance);
+  EXPECT_LE(s.miss_distance, options.return_tolerance_m);
   EXPECT_TRUE(s.time_limit_reached);
   EXPECT_EQ(s.flight.end_reason, FlightEndReason::kLanded) << "the answer's flight is whole";
   EXPECT_LT(s.wall_time_s, options.max_time_s);
@@ -252,8 +252,8 @@ TEST(Optimizer, ATimeLimitAfterTheToleranceIsReachedStillGivesTheAnswer) {
 TEST(Optimizer, TheTimeLimitHoldsForTheAnswersFlightsToo) {
   ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
   Problem& problem = file.problem;
-  problem.simulation.tolerance = 1e-12;  // flights of many check intervals
-  constexpr double kStep = 1e-3;         // [s] per reading
+  problem.simulation.integrator_tolerance = 1e-12;  // flights of many check intervals
+  constexpr double kStep = 1e-3;                    // [s] per reading
   testing::SimulatedClock clock(kStep);
   OptimizerOptions options = file.optimizer;
   options.max_time_s = 0.05;  // a few flights
@@ -360,7 +360,7 @@ void ExpectJacobianMatchesCentralDifferences(const Problem& p, ReturnKind expect
 
 Problem JacobianProblem() {
   Problem p = ThreeParameterProblem();
-  p.simulation.tolerance = 1e-12;
+  p.simulation.integrator_tolerance = 1e-12;
   p.optimization.bounds[static_cast<int>(ThrowParameter::kAzimuth)] = ParameterBounds{-1.0, 1.0};
   p.optimization.bounds[static_cast<int>(ThrowParameter::kSpinRate)] = ParameterBounds{30, 100};
   p.optimization.max_height = 5.0;  // active: the hinge residual and its derivative are non-zero

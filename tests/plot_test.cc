@@ -96,7 +96,7 @@ std::vector<FlightCurve> FourFlights() {
     Problem p = testing::PaperStandardProblem();
     p.throw_parameters.speed = speed;
     curves.push_back(MakeFlightCurve(fmt::format("v = {} m/s", speed), p, Simulate(p),
-                                     OptimizerOptions{}.tolerance, kDefaultPlotSpacingS));
+                                     OptimizerOptions{}.return_tolerance_m, kDefaultPlotSpacingS));
   }
   return curves;
 }
@@ -158,8 +158,8 @@ TEST(FlightFigure, ThePlottedDataAreTheSimulatedSamples) {
   const Problem p = testing::PaperStandardProblem();
   const FlightResult flight = Simulate(p);
   FlightFigure figure;
-  figure.flights.push_back(
-      MakeFlightCurve("standard", p, flight, OptimizerOptions{}.tolerance, kDefaultPlotSpacingS));
+  figure.flights.push_back(MakeFlightCurve(
+      "standard", p, flight, OptimizerOptions{}.return_tolerance_m, kDefaultPlotSpacingS));
   const std::string script = FlightFigureScript(figure);
   const std::vector<std::vector<double>> rows = DataBlock(script, "flight1");
   ASSERT_EQ(rows.size(), figure.flights[0].rows.size());

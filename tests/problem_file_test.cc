@@ -85,7 +85,7 @@ void ExpectSameProblem(const Problem& a, const Problem& b) {
   }
   EXPECT_EQ(a.simulation.integrator, b.simulation.integrator);
   EXPECT_EQ(a.simulation.time_step, b.simulation.time_step);
-  EXPECT_EQ(a.simulation.tolerance, b.simulation.tolerance);
+  EXPECT_EQ(a.simulation.integrator_tolerance, b.simulation.integrator_tolerance);
   EXPECT_EQ(a.simulation.max_time, b.simulation.max_time);
   EXPECT_EQ(a.simulation.output_interval, b.simulation.output_interval);
   EXPECT_EQ(a.simulation.max_steps, b.simulation.max_steps);
@@ -226,7 +226,7 @@ catch_point = [0.5, -1.25, 1.6]
   EXPECT_FALSE(t.attitude_zxz.has_value());
   EXPECT_EQ(p.simulation.integrator, IntegratorType::kRk4);
   EXPECT_EQ(p.simulation.time_step, 0.0005);
-  EXPECT_EQ(p.simulation.tolerance, 1e-10);
+  EXPECT_EQ(p.simulation.integrator_tolerance, 1e-10);
   EXPECT_EQ(p.simulation.max_time, 12.5);
   EXPECT_EQ(p.simulation.output_interval, 0.02);
   EXPECT_EQ(p.simulation.max_steps, 12345);
@@ -748,7 +748,7 @@ TEST(ProblemFileOptimize, BoundsAndSettingsAreReadAndConverted) {
   EXPECT_EQ(file.optimizer.global_algorithm, GlobalAlgorithm::kIsres);
   EXPECT_EQ(file.optimizer.seed, 7u);
   EXPECT_EQ(file.optimizer.local, LocalStage::kNone);
-  EXPECT_EQ(file.optimizer.tolerance, 0.002);
+  EXPECT_EQ(file.optimizer.return_tolerance_m, 0.002);
   const auto& speed = p.optimization.bounds[static_cast<int>(ThrowParameter::kSpeed)];
   ASSERT_TRUE(speed.has_value());
   EXPECT_EQ(speed->lower, 15.0);

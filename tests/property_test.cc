@@ -49,7 +49,7 @@ Problem RandomProblem(std::mt19937_64& rng) {
   t.pitch = uniform(-kPi / 2, kPi / 2);
   p.simulation.integrator = u(rng) < 0.2 ? IntegratorType::kRk4 : IntegratorType::kDormandPrince5;
   p.simulation.time_step = uniform(1e-4, 5e-3);
-  p.simulation.tolerance = std::pow(10.0, uniform(-10.0, -4.0));
+  p.simulation.integrator_tolerance = std::pow(10.0, uniform(-10.0, -4.0));
   p.simulation.max_time = uniform(0.1, 10.0);
   p.simulation.output_interval = uniform(0.01, 0.5);
   p.simulation.max_steps = 50'000;  // the work bound under test

@@ -17,7 +17,7 @@ namespace {
 // The paper model's global stage as the optimizer flies it (its default tolerance for smooth
 // loads), which keeps the tests quick under the sanitizers too.
 SimulationOptions GlobalStageSimulation(SimulationOptions simulation) {
-  simulation.tolerance = OptimizerOptions::kSmoothLoadsGlobalStageTolerance;
+  simulation.integrator_tolerance = OptimizerOptions::kSmoothLoadsGlobalStageIntegratorTolerance;
   return simulation;
 }
 
@@ -39,7 +39,7 @@ internal::GlobalSearchResult Search(const SearchSetup& s, long budget,
 // the search that was given k: the same best point, cost and history, to the bit.
 TEST(GlobalSearch, ASearchCutBackToKEvaluationsIsTheSearchGivenK) {
   SearchSetup s;
-  s.options.tolerance = 1e-9;  // no stop value within reach: both run to their budgets
+  s.options.return_tolerance_m = 1e-9;  // no stop value within reach: both run to their budgets
   internal::GlobalSearchResult cut = Search(s, 300);
   ASSERT_EQ(cut.evaluations, 300);
   internal::TruncateGlobalSearch(120, &cut);
@@ -56,12 +56,13 @@ TEST(GlobalSearch, ASearchCutBackToKEvaluationsIsTheSearchGivenK) {
 // starts run in lock step would give, whichever ran first.
 TEST(GlobalSearch, AStartThatReachesTheStopValueStopsTheOthersAtItsCount) {
   SearchSetup s;
-  s.options.tolerance = 0.2;  // a stop value that one start over the whole box reaches soon
+  s.options.return_tolerance_m =
+      0.2;  // a stop value that one start over the whole box reaches soon
   internal::SharedStopEvaluation shared;
   const internal::GlobalSearchResult first = Search(s, 1000, &shared);
   ASSERT_LE(first.best_cost, s.options.StopCost()) << "paper_calm returns within its budget";
   ASSERT_EQ(shared.evaluations.load(), first.evaluations);
-  s.options.tolerance = 1e-9;  // the second never reaches a stop value of its own
+  s.options.return_tolerance_m = 1e-9;  // the second never reaches a stop value of its own
   const internal::GlobalSearchResult second = Search(s, 1000, &shared);
   EXPECT_EQ(second.evaluations, first.evaluations);
   EXPECT_EQ(second.termination, "another_start_returned");

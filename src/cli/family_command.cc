@@ -104,7 +104,7 @@ int RunFamily(const FamilyArguments& arguments) {
 
   // The start: the [throw] when it returns, else the optimizer's answer.
   std::string start;
-  if (ThrowReturns(problem, read.optimizer.tolerance)) {
+  if (ThrowReturns(problem, read.optimizer.return_tolerance_m)) {
     start = "the [throw], which returns";
   } else {
     ProblemFile search = read;

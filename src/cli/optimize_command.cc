@@ -110,17 +110,18 @@ int RunOptimize(const OptimizeArguments& arguments) {
     robust_problem.throw_parameters = summary.robust->robust_throw;
     figure.title = fmt::format("{}: the most forgiving throw (miss {:.3g} m thrown exactly)",
                                summary.problem.name, summary.robust->miss_distance);
-    figure.flights.push_back(plot::MakeFlightCurve("robust throw", robust_problem,
-                                                   summary.robust->flight, options.tolerance,
-                                                   arguments.plot_interval_s));
+    figure.flights.push_back(
+        plot::MakeFlightCurve("robust throw", robust_problem, summary.robust->flight,
+                              options.return_tolerance_m, arguments.plot_interval_s));
     figure.flights.push_back(plot::MakeFlightCurve("nominal throw", summary.problem, summary.flight,
-                                                   options.tolerance, arguments.plot_interval_s));
+                                                   options.return_tolerance_m,
+                                                   arguments.plot_interval_s));
   } else {
     figure.title = fmt::format("{}: the {} throw (miss {:.3g} m)", summary.problem.name,
                                summary.IsConverged() ? "optimized" : "best (not converged)",
                                summary.miss_distance);
     figure.flights.push_back(plot::MakeFlightCurve(summary.problem.name, summary.problem,
-                                                   summary.flight, options.tolerance,
+                                                   summary.flight, options.return_tolerance_m,
                                                    arguments.plot_interval_s));
   }
   figure.miss_history = plot::MissHistoryPoints(summary);

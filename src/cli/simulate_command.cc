@@ -115,7 +115,7 @@ int RunSimulate(const SimulateArguments& arguments) {
     figure.title += (k > 0 ? ", " : "") + read.problem.name;
     // The circle round the catch point: the miss that would count as a return.
     figure.flights.push_back(plot::MakeFlightCurve(read.problem.name, read.problem, flights[k],
-                                                   read.optimizer.tolerance,
+                                                   read.optimizer.return_tolerance_m,
                                                    arguments.plot_interval_s));
   }
   const auto make_report = [&](std::string_view svg) {

@@ -112,7 +112,7 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
   // statistics need centimetres (DispersionSpec::integrator_tolerance), and the nominal is then
   // flown as the samples are, so that zero scatter gives back the nominal return to the bit.
   Problem problem = nominal_problem;
-  problem.simulation.tolerance = spec.integrator_tolerance;
+  problem.simulation.integrator_tolerance = spec.integrator_tolerance;
   // simulation.max_wall_time bounds the whole run: every sample shares one deadline (each
   // Simulate below would otherwise give its own flight the whole limit).
   DispersionOptions run_options = options;

@@ -133,7 +133,7 @@ bool IsValidForDispersion(const Problem& problem, const DispersionSpec& spec, st
 
 // Flies spec.samples throws of problem's [throw] scattered by spec, each to its return point,
 // every flight (the nominal's too) at spec.integrator_tolerance instead of
-// problem.simulation.tolerance. Preconditions:
+// problem.simulation.integrator_tolerance. Preconditions:
 // IsValidForDispersion and options.IsValid(); throws std::invalid_argument otherwise.
 DispersionResult RunDispersion(const Problem& problem, const DispersionSpec& spec,
                                const DispersionOptions& options = {});

@@ -31,7 +31,7 @@ void RunFamilyStage(const Problem& problem, const OptimizerOptions& options,
     return;
   }
   FamilyOptions family_options = family;
-  family_options.tolerance = options.tolerance;
+  family_options.return_tolerance_m = options.return_tolerance_m;
   family_options.clock = limits.clock;
   family_options.interrupt = options.interrupt;
   family_options.num_threads = options.num_threads;
@@ -79,9 +79,9 @@ void RunFamilyStage(const Problem& problem, const OptimizerOptions& options,
     judge.set_stop_condition(limits.answer);
     const ObjectiveEvaluation e =
         judge.Evaluate(judge.FreeValues(ToThrowVector(member.throw_parameters)).data());
-    const std::string violations =
-        DescribeConstraintViolations(problem.optimization, e, kConstraintSlack * options.tolerance);
-    if (flight.return_point.miss_distance <= options.tolerance && violations.empty() &&
+    const std::string violations = DescribeConstraintViolations(
+        problem.optimization, e, kConstraintSlack * options.return_tolerance_m);
+    if (flight.return_point.miss_distance <= options.return_tolerance_m && violations.empty() &&
         flight.return_point.kind == ReturnKind::kClosestApproach) {
       summary->problem = chosen_problem;
       summary->best_throw = member.throw_parameters;

@@ -211,7 +211,7 @@ internal::ContinuationOptions ContinuationOptionsOf(const FamilyOptions& o) {
   c.min_step = o.min_step;
   c.max_step = o.max_step;
   c.max_turn = o.max_turn;
-  c.tolerance = FamilyOptions::kCorrectorShareOfTolerance * o.tolerance;
+  c.tolerance = FamilyOptions::kCorrectorShareOfReturnTolerance * o.return_tolerance_m;
   return c;
 }
 
@@ -480,9 +480,10 @@ ReturnFamilySummary IsolatedReturn(const Problem& nominal, const DispersionSpec&
   }
   const auto returns = [&](const ObjectiveEvaluation& e) {
     return !e.failed && e.return_kind == ReturnKind::kClosestApproach &&
-           e.miss_distance <= FamilyOptions::kCorrectorShareOfTolerance * options.tolerance &&
+           e.miss_distance <=
+               FamilyOptions::kCorrectorShareOfReturnTolerance * options.return_tolerance_m &&
            DescribeConstraintViolations(nominal.optimization, e,
-                                        kConstraintSlack * options.tolerance)
+                                        kConstraintSlack * options.return_tolerance_m)
                .empty();
   };
   ObjectiveEvaluation e = judge.Evaluate(free.data());
@@ -533,7 +534,7 @@ bool StartMeshCurve(const Problem& problem, const ThrowParameters& start,
         std::max(distance, std::abs(to_held[k].second - from_held[k].second) / (b.upper - b.lower));
   }
   const internal::ContinuationOptions continuation = ContinuationOptionsOf(options);
-  const double slack = kConstraintSlack * options.tolerance;
+  const double slack = kConstraintSlack * options.return_tolerance_m;
   CurvePoint current = from_point;
   double done = 0.0;
   double step = std::min(1.0, options.max_step / std::max(distance, 1e-300));
@@ -617,7 +618,7 @@ ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOption
     std::vector<TracedMember> members;
     std::atomic<long> traced_so_far{0};
     const internal::ContinuationOptions continuation = ContinuationOptionsOf(options);
-    const double slack = kConstraintSlack * options.tolerance;
+    const double slack = kConstraintSlack * options.return_tolerance_m;
     bool stopped = false;
     CurvePoint start_point;
     bool have_start_point = false;

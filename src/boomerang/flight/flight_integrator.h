@@ -71,7 +71,7 @@ class FlightIntegrator {
     if (options_.integrator == IntegratorType::kRk4) {
       return RunWith(RungeKutta4<T, kStateSize>(), x0);
     }
-    return RunWith(DormandPrince5<T, kStateSize>(options_.tolerance), x0);
+    return RunWith(DormandPrince5<T, kStateSize>(options_.integrator_tolerance), x0);
   }
 
  private:

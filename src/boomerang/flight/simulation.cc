@@ -36,8 +36,8 @@ bool IsValid(const Problem& p, std::string* error) {
   }
   const auto& s = p.simulation;
   if (!(s.time_step > 0.0) || !std::isfinite(s.time_step)) return fail("time_step must be > 0");
-  if (!IsValidIntegratorTolerance(s.tolerance)) {
-    return fail(fmt::format("tolerance = {} must be in [{}, {}]", s.tolerance,
+  if (!IsValidIntegratorTolerance(s.integrator_tolerance)) {
+    return fail(fmt::format("tolerance = {} must be in [{}, {}]", s.integrator_tolerance,
                             kMinIntegratorTolerance, kMaxIntegratorTolerance));
   }
   if (!(s.max_time > 0.0) || !std::isfinite(s.max_time)) return fail("max_time must be > 0");

@@ -314,7 +314,7 @@ std::vector<KeySpec> MakeSchema() {
                  [](P& p, const V& v) { p.problem.simulation.time_step = v.number; }),
           Number("simulation", "tolerance", "",
                  Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 1e-8,
-                 [](P& p, const V& v) { p.problem.simulation.tolerance = v.number; }),
+                 [](P& p, const V& v) { p.problem.simulation.integrator_tolerance = v.number; }),
           Number("simulation", "max_time", "s", AboveZero(3600), 20.0,
                  [](P& p, const V& v) { p.problem.simulation.max_time = v.number; }),
           Number("simulation", "output_interval", "s", AboveZero(60), 0.01,
@@ -377,12 +377,13 @@ std::vector<KeySpec> MakeSchema() {
           Integer(
               "optimize", "max_evaluations", Closed(1, 100'000'000), 1500,
               [](P& p, const V& v) { p.optimizer.max_evaluations = static_cast<long>(v.integer); }),
-          OptionalNumber("optimize", "global_stage_tolerance", "",
-                         Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance),
-                         [](P& p, const V& v) { p.optimizer.global_stage_tolerance = v.number; }),
+          OptionalNumber(
+              "optimize", "global_stage_tolerance", "",
+              Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance),
+              [](P& p, const V& v) { p.optimizer.global_stage_integrator_tolerance = v.number; }),
           Number("optimize", "local_stage_tolerance", "",
                  Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 3e-6,
-                 [](P& p, const V& v) { p.optimizer.local_stage_tolerance = v.number; }),
+                 [](P& p, const V& v) { p.optimizer.local_stage_integrator_tolerance = v.number; }),
           Number("optimize", "max_time_s", "s", AboveZero(86400), 60.0,
                  [](P& p, const V& v) { p.optimizer.max_time_s = v.number; }),
           Integer(
@@ -395,7 +396,7 @@ std::vector<KeySpec> MakeSchema() {
                     p.optimizer.max_local_iterations = static_cast<int>(v.integer);
                   }),
           Number("optimize", "tolerance", "m", AboveZero(100), 0.01,
-                 [](P& p, const V& v) { p.optimizer.tolerance = v.number; }),
+                 [](P& p, const V& v) { p.optimizer.return_tolerance_m = v.number; }),
           Boolean("optimize", "averaged_global_stage", false,
                   [](P& p, const V& v) { p.optimizer.averaged_global_stage = v.boolean; }),
           Integer("optimize", "num_starts", Closed(1, 64), 2,

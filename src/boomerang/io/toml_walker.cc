@@ -158,7 +158,7 @@ ProblemFile TomlWalker::BuildProblemFile() const {
   }
   file.problem.name = std::filesystem::path(source_name_).stem().string();
   // [family] has no tolerance or threads of its own: those of [optimize].
-  file.family.tolerance = file.optimizer.tolerance;
+  file.family.return_tolerance_m = file.optimizer.return_tolerance_m;
   file.family.num_threads = file.optimizer.num_threads;
   return file;
 }

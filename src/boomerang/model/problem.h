@@ -234,9 +234,9 @@ enum class IntegratorType {
 
 struct SimulationOptions {
   IntegratorType integrator = IntegratorType::kDormandPrince5;
-  double time_step = 1e-3;        // RK4 step; the first trial step of dopri5 [s].
-  double tolerance = 1e-8;        // dopri5 relative and absolute tolerance per step.
-  double max_time = 20.0;         // The flight is cut off here [s].
+  double time_step = 1e-3;             // RK4 step; the first trial step of dopri5 [s].
+  double integrator_tolerance = 1e-8;  // dopri5 relative and absolute tolerance per step.
+  double max_time = 20.0;              // The flight is cut off here [s].
   double output_interval = 0.01;  // Spacing of the recorded samples [s], from the dense output.
   long max_steps = 2'000'000;     // Work budget: a run that needs more ends with a reason.
   // Wall-clock limit [s] of one Simulate call (the flight then ends kDeadlinePassed) and of a

@@ -65,9 +65,9 @@ bool FamilyOptions::IsValid(std::string* error) const {
     return fail(fmt::format("the family's dispersion_samples must be in [0, 100000], not {}",
                             dispersion_samples));
   }
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
+  if (!(return_tolerance_m > 0.0) || !std::isfinite(return_tolerance_m)) {
     return fail(
-        fmt::format("the family's tolerance must be positive and finite, not {}", tolerance));
+        fmt::format("return_tolerance_m must be positive and finite, not {}", return_tolerance_m));
   }
   if (!(max_time_s > 0.0)) {
     return fail(fmt::format("the family's max_time_s must be positive (inf: no limit), not {}",

@@ -67,8 +67,8 @@ struct FamilyOptions {
   // 200 samples give a standard error of at most 3.5 percentage points.
   int dispersion_samples = 200;
   // The miss [m] that counts as a return (the command line passes optimize.tolerance): the
-  // corrector puts every member within kCorrectorShareOfTolerance of it.
-  double tolerance = 0.01;
+  // corrector puts every member within kCorrectorShareOfReturnTolerance of it.
+  double return_tolerance_m = 0.01;
   // Wall-clock limit [s] on `clock` (+infinity: none): tracing stops at
   // kTraceShareOfTimeLimit of it, the members' flights and dispersions are cut at the limit.
   double max_time_s = 300.0;
@@ -79,7 +79,7 @@ struct FamilyOptions {
   const Clock* clock = nullptr;                  // not owned; nullptr: SteadyClock()
   const std::atomic<bool>* interrupt = nullptr;  // not owned; may be null (kInterrupted)
 
-  static constexpr double kCorrectorShareOfTolerance = 0.1;
+  static constexpr double kCorrectorShareOfReturnTolerance = 0.1;
   static constexpr double kTraceShareOfTimeLimit = 0.9;
 
   bool IsValid(std::string* error) const;

@@ -83,19 +83,22 @@ bool OptimizerOptions::IsValid(std::string* error) const {
     return fail(fmt::format("max_time_s must be positive (inf: no limit), not {}", max_time_s));
   }
   if (max_local_iterations < 1) return fail("max_local_iterations must be >= 1");
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance)) {
-    return fail(fmt::format("tolerance must be positive and finite, not {}", tolerance));
+  if (!(return_tolerance_m > 0.0) || !std::isfinite(return_tolerance_m)) {
+    return fail(
+        fmt::format("return_tolerance_m must be positive and finite, not {}", return_tolerance_m));
   }
   if (num_starts < 1 || num_starts > 64) return fail("num_starts must be in [1, 64]");
   if (num_threads < 1 || num_threads > 256) return fail("num_threads must be in [1, 256]");
-  if (global_stage_tolerance && !IsValidIntegratorTolerance(*global_stage_tolerance)) {
-    return fail(fmt::format("global_stage_tolerance = {} must be in [{}, {}]",
-                            *global_stage_tolerance, kMinIntegratorTolerance,
+  if (global_stage_integrator_tolerance &&
+      !IsValidIntegratorTolerance(*global_stage_integrator_tolerance)) {
+    return fail(fmt::format("global_stage_integrator_tolerance = {} must be in [{}, {}]",
+                            *global_stage_integrator_tolerance, kMinIntegratorTolerance,
                             kMaxIntegratorTolerance));
   }
-  if (!IsValidIntegratorTolerance(local_stage_tolerance)) {
-    return fail(fmt::format("local_stage_tolerance = {} must be in [{}, {}]", local_stage_tolerance,
-                            kMinIntegratorTolerance, kMaxIntegratorTolerance));
+  if (!IsValidIntegratorTolerance(local_stage_integrator_tolerance)) {
+    return fail(fmt::format("local_stage_integrator_tolerance = {} must be in [{}, {}]",
+                            local_stage_integrator_tolerance, kMinIntegratorTolerance,
+                            kMaxIntegratorTolerance));
   }
   return true;
 }

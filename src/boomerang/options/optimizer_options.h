@@ -83,7 +83,7 @@ struct OptimizerOptions {
   int max_local_iterations = 50;
   // The miss [m] that counts as a return: below it (with every constraint met) the answer is
   // converged and the command exits 0. Both stages stop once they reach StopCost().
-  double tolerance = 0.01;
+  double return_tolerance_m = 0.01;
   // Independent global starts (stochastic algorithms: seeds seed, seed+1, ...; DIRECT: slabs of
   // the box along the first free parameter), each polished by Ceres. They run on up to
   // num_threads threads; the answer does not depend on num_threads, only on num_starts.
@@ -98,10 +98,10 @@ struct OptimizerOptions {
   // stage's tolerance depends on the model: the blade elements' loads pulse twice a turn, which
   // keeps dopri5's steps short, so 1e-3 ranks within 3 cm; the paper's and the averaged loads are
   // smooth, steps grow long, and 1e-3 misplaces a return by metres, 1e-5 by a centimetre.
-  std::optional<double> global_stage_tolerance;
-  double local_stage_tolerance = 3e-6;
-  static constexpr double kBladeElementGlobalStageTolerance = 1e-3;
-  static constexpr double kSmoothLoadsGlobalStageTolerance = 1e-5;
+  std::optional<double> global_stage_integrator_tolerance;
+  double local_stage_integrator_tolerance = 3e-6;
+  static constexpr double kBladeElementGlobalStageIntegratorTolerance = 1e-3;
+  static constexpr double kSmoothLoadsGlobalStageIntegratorTolerance = 1e-5;
   // With aerodynamics.model = blade_element: true flies the global stage's throws with the
   // averaged model (large steps, docs/physics.md §10) and keeps the blade elements for the Ceres
   // polish and the final report, which therefore answer for the full model.
@@ -123,17 +123,17 @@ struct OptimizerOptions {
   static constexpr double kSearchShareOfTimeLimit = 0.9;
 
   // The cost (1/2 |r|^2 of the search's residuals) at which a search stage has found what it
-  // needs and stops: a miss of a tenth of the tolerance, with nothing else left in the
+  // needs and stops: a miss of a tenth of return_tolerance_m, with nothing else left in the
   // residuals. The global stage hands it to NLopt as its stop value; the polish ends there
   // instead of converging to the flights' integration noise (a return judged again at the
   // problem's own tolerance misses by the polish's miss plus that noise, under a millimetre:
   // docs/performance.md). An objective whose minimum is not a zero miss (a catch-speed weight,
   // robust samples, a bound or a constraint in the way) never reaches it.
   double StopCost() const {
-    const double stop_miss = kStopShareOfTolerance * tolerance;
+    const double stop_miss = kStopShareOfReturnTolerance * return_tolerance_m;
     return 0.5 * stop_miss * stop_miss;
   }
-  static constexpr double kStopShareOfTolerance = 0.1;
+  static constexpr double kStopShareOfReturnTolerance = 0.1;
 
   bool IsValid(std::string* error) const;
 };

@@ -133,14 +133,16 @@ NominalObjectives MakeNominalObjectives(const Problem& problem, const OptimizerO
     global_problem.aerodynamics.model = AerodynamicModel::kAveraged;
   }
   SimulationOptions global_simulation = problem.simulation;
-  const double global_stage_tolerance = options.global_stage_tolerance.value_or(
-      global_problem.aerodynamics.model == AerodynamicModel::kBladeElement
-          ? OptimizerOptions::kBladeElementGlobalStageTolerance
-          : OptimizerOptions::kSmoothLoadsGlobalStageTolerance);
-  global_simulation.tolerance = std::max(problem.simulation.tolerance, global_stage_tolerance);
+  const double global_stage_integrator_tolerance =
+      options.global_stage_integrator_tolerance.value_or(
+          global_problem.aerodynamics.model == AerodynamicModel::kBladeElement
+              ? OptimizerOptions::kBladeElementGlobalStageIntegratorTolerance
+              : OptimizerOptions::kSmoothLoadsGlobalStageIntegratorTolerance);
+  global_simulation.integrator_tolerance =
+      std::max(problem.simulation.integrator_tolerance, global_stage_integrator_tolerance);
   SimulationOptions local_simulation = problem.simulation;
-  local_simulation.tolerance =
-      std::max(problem.simulation.tolerance, options.local_stage_tolerance);
+  local_simulation.integrator_tolerance =
+      std::max(problem.simulation.integrator_tolerance, options.local_stage_integrator_tolerance);
   NominalObjectives o{ThrowObjective(global_problem, global_simulation),
                       ThrowObjective(problem, local_simulation),
                       ThrowObjective(problem, problem.simulation)};
@@ -246,9 +248,10 @@ std::vector<Candidate> PolishAndJudge(const Problem& problem, const NominalObjec
       c.stopped_by = c.polish.stopped_by;
     }
     c.evaluation = objectives.judge.Evaluate(c.free_values.data());
-    c.meets_everything = !c.evaluation.failed && c.evaluation.miss_distance <= options.tolerance &&
+    c.meets_everything = !c.evaluation.failed &&
+                         c.evaluation.miss_distance <= options.return_tolerance_m &&
                          DescribeConstraintViolations(problem.optimization, c.evaluation,
-                                                      kConstraintSlack * options.tolerance)
+                                                      kConstraintSlack * options.return_tolerance_m)
                              .empty();
   };
   // The promising starts first: those that reached the stop value if any did, else those whose
@@ -266,7 +269,7 @@ std::vector<Candidate> PolishAndJudge(const Problem& problem, const NominalObjec
         options.local != LocalStage::kCeres ||
         (some_start_returned ? global[k].best_cost <= options.StopCost()
                              : global[k].best_cost <= kPromisingCostRatio * best_cost ||
-                                   global[k].best_miss <= options.tolerance);
+                                   global[k].best_miss <= options.return_tolerance_m);
     (promising ? first : later).push_back(k);
   }
   internal::RunParallel(static_cast<int>(first.size()), options.num_threads,
@@ -299,7 +302,7 @@ void SetTermination(const OptimizerOptions& options, const Candidate& best, bool
     summary->termination_type = TerminationType::kConverged;
     summary->message =
         fmt::format("found a throw that returns within {:.3g} m of the catch point (miss {:.3g} m)",
-                    options.tolerance, summary->miss_distance);
+                    options.return_tolerance_m, summary->miss_distance);
   } else if (forced) {
     summary->termination_type = TerminationType::kForcedStop;
     summary->message =
@@ -323,9 +326,9 @@ void SetTermination(const OptimizerOptions& options, const Candidate& best, bool
   } else {
     summary->termination_type = TerminationType::kNoConvergence;
     std::string why;
-    if (summary->miss_distance > options.tolerance) {
+    if (summary->miss_distance > options.return_tolerance_m) {
       why = fmt::format("the best throw misses by {:.3g} m (tolerance {:.3g} m)",
-                        summary->miss_distance, options.tolerance);
+                        summary->miss_distance, options.return_tolerance_m);
       if (flight.return_point.kind == ReturnKind::kLandedFirst) {
         why += ": it lands before it comes back";
       } else if (flight.return_point.kind == ReturnKind::kEndedFirst) {
@@ -380,7 +383,7 @@ OptimizationSummary OptimizeNominal(const Problem& problem, const OptimizerOptio
   summary.flight = Simulate(summary.problem, final_run);
   summary.miss_distance = summary.flight.return_point.miss_distance;
   summary.constraint_violations = DescribeConstraintViolations(
-      problem.optimization, best.evaluation, kConstraintSlack * options.tolerance);
+      problem.optimization, best.evaluation, kConstraintSlack * options.return_tolerance_m);
 
   // The time limit binds if it ended a global start or a polish (or kept it from starting), or
   // cut one of the answer's flights.

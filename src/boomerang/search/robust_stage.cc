@@ -28,7 +28,8 @@ struct RobustPolish {
 ThrowObjective ForSearch(const ThrowObjective& judge, const OptimizerOptions& options,
                          const OptimizationLimits& limits) {
   SimulationOptions simulation = judge.problem().simulation;
-  simulation.tolerance = std::max(simulation.tolerance, options.local_stage_tolerance);
+  simulation.integrator_tolerance =
+      std::max(simulation.integrator_tolerance, options.local_stage_integrator_tolerance);
   ThrowObjective search(judge.problem(), simulation, judge.dispersion());
   search.set_stop_condition(limits.search);
   return search;
@@ -122,8 +123,8 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   exact_judge.set_stop_condition(limits.answer);
   const ObjectiveEvaluation exact =
       exact_judge.Evaluate(exact_judge.FreeValues(ToThrowVector(r.robust_throw)).data());
-  r.constraint_violations = DescribeConstraintViolations(problem.optimization, exact,
-                                                         kConstraintSlack * options.tolerance);
+  r.constraint_violations = DescribeConstraintViolations(
+      problem.optimization, exact, kConstraintSlack * options.return_tolerance_m);
   r.common_samples = squared_miss_judge.num_robust_samples();
   r.nominal_mean_squared_miss = nominal_squared_miss.mean_squared_miss;
   r.robust_mean_squared_miss = polish.at_best.mean_squared_miss;
