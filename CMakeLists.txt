@@ -15,6 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BOOMERANG_BUILD_TESTS "Build the tests" ON)
 option(BOOMERANG_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(BOOMERANG_WERROR "Treat warnings in boomerang's own code as errors" ON)
+include(cmake/BoomerangCcache.cmake)
 # e.g. -DBOOMERANG_SANITIZE=address,undefined: every target of this tree is built and linked with
 # those sanitizers, and undefined behaviour aborts instead of being reported and ignored.
 set(BOOMERANG_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")

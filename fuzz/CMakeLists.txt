@@ -2,6 +2,7 @@
 # override parser and the polar-table reader. Only the sources they need are compiled, so Ceres is not involved.
 cmake_minimum_required(VERSION 3.22)
 project(boomerang_fuzz LANGUAGES CXX)
+include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/BoomerangCcache.cmake)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
