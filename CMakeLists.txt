@@ -50,6 +50,16 @@ endif()
 
 add_subdirectory(src)
 
+# The source tree's and the command line's paths for the tests and benchmarks
+# (tests/source_paths.h), compiled into this one object only: the others stay path-free.
+if(BOOMERANG_BUILD_TESTS OR BOOMERANG_BUILD_BENCHMARKS)
+  add_library(boomerang_source_paths STATIC tests/source_paths.cc)
+  target_include_directories(boomerang_source_paths PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(boomerang_source_paths PRIVATE
+    BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BOOMERANG_CLI="$<TARGET_FILE:boomerang_cli>")
+endif()
+
 if(BOOMERANG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

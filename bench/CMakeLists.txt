@@ -10,21 +10,21 @@ target_link_libraries(simulation_benchmark PRIVATE boomerang boomerang_warnings
                       benchmark::benchmark_main GTest::gtest)
 # The reference problems of the tests (tests/test_problems.h), so both measure the same flights.
 target_include_directories(simulation_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(simulation_benchmark PRIVATE BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(simulation_benchmark PRIVATE boomerang_source_paths)
 
 add_executable(optimizer_benchmark optimizer_benchmark.cc)
 target_link_libraries(optimizer_benchmark PRIVATE boomerang boomerang_warnings
                       benchmark::benchmark_main)
-target_compile_definitions(optimizer_benchmark PRIVATE BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(optimizer_benchmark PRIVATE boomerang_source_paths)
 
 add_executable(dispersion_benchmark dispersion_benchmark.cc)
 target_link_libraries(dispersion_benchmark PRIVATE boomerang boomerang_warnings
                       benchmark::benchmark_main GTest::gtest)
 target_include_directories(dispersion_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(dispersion_benchmark PRIVATE BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(dispersion_benchmark PRIVATE boomerang_source_paths)
 
 add_executable(family_benchmark family_benchmark.cc)
 target_link_libraries(family_benchmark PRIVATE boomerang boomerang_warnings
                       benchmark::benchmark_main GTest::gtest)
 target_include_directories(family_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(family_benchmark PRIVATE BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(family_benchmark PRIVATE boomerang_source_paths)

@@ -11,6 +11,7 @@
 #include "boomerang/search/local_polish.h"
 #include "boomerang/search/optimizer.h"
 #include "boomerang/search/throw_objective.h"
+#include "source_paths.h"
 
 namespace boomerang {
 namespace {
@@ -18,7 +19,7 @@ namespace {
 ProblemFile ShippedProblem(const std::string& file) {
   ProblemFile f;
   std::string error;
-  if (!LoadProblemFile(std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + file, {}, &f, &error)) {
+  if (!LoadProblemFile(testing::SourceDir() + "/problems/" + file, {}, &f, &error)) {
     throw std::runtime_error(error);
   }
   return f;

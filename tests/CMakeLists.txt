@@ -43,17 +43,14 @@ target_link_libraries(boomerang_tests PRIVATE boomerang boomerang_plot boomerang
                       nlohmann_json::nlohmann_json)
 # The CLI tests run the real binary.
 add_dependencies(boomerang_tests boomerang_cli)
-target_compile_definitions(boomerang_tests PRIVATE
-  BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  BOOMERANG_CLI="$<TARGET_FILE:boomerang_cli>")
+target_link_libraries(boomerang_tests PRIVATE boomerang_source_paths)
 gtest_discover_tests(boomerang_tests DISCOVERY_TIMEOUT 60)
 
 # The simulator's layer alone (no Ceres, no NLopt): it must link without the search layer.
 add_executable(boomerang_simulation_layer_tests simulation_layer_test.cc)
 target_link_libraries(boomerang_simulation_layer_tests PRIVATE boomerang_simulation
                       boomerang_warnings GTest::gtest_main)
-target_compile_definitions(boomerang_simulation_layer_tests PRIVATE
-  BOOMERANG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(boomerang_simulation_layer_tests PRIVATE boomerang_source_paths)
 gtest_discover_tests(boomerang_simulation_layer_tests DISCOVERY_TIMEOUT 60)
 
 # The library's folders keep their layers (the table in src/boomerang/sources.cmake): no source

@@ -21,6 +21,7 @@
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/state.h"
 #include "boomerang/model/throw_state.h"
+#include "source_paths.h"
 #include "test_problems.h"
 
 namespace boomerang {
@@ -274,7 +275,7 @@ TEST(AerodynamicsLaws, NoShippedPolarSpinsABoomerangUp) {
 
 // The section the library flies is the shipped file, row for row.
 TEST(AerodynamicsLaws, TheBuiltInSectionIsTheShippedFile) {
-  std::ifstream in(std::string(BOOMERANG_SOURCE_DIR) + "/polars/azuma2004_fig5.csv");
+  std::ifstream in(testing::SourceDir() + "/polars/azuma2004_fig5.csv");
   std::stringstream text;
   text << in.rdbuf();
   PolarTable file;

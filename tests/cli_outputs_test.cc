@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "source_paths.h"
 
 namespace boomerang {
 namespace {
@@ -273,7 +274,7 @@ TEST(CliOutputs, AnOutputOntoThePolarTableIsRefusedBeforeFlying) {
   std::ofstream(dir / "problems" / "v.toml")
       << "[boomerang]\nshape = \"v_shape\"\n[aerodynamics]\nmodel = \"blade_element\"\n"
       << "polar = \"table\"\npolar_file = \"../polars/azuma2004_fig5.csv\"\n";
-  fs::copy_file(std::string(BOOMERANG_SOURCE_DIR) + "/polars/azuma2004_fig5.csv",
+  fs::copy_file(testing::SourceDir() + "/polars/azuma2004_fig5.csv",
                 dir / "polars" / "azuma2004_fig5.csv");
   const std::string polar = Contents(dir / "polars" / "azuma2004_fig5.csv");
   const fs::path output = dir / "polars" / "azuma2004_fig5.csv";

@@ -19,6 +19,8 @@
 #include <thread>
 #include <vector>
 
+#include "source_paths.h"
+
 extern char** environ;
 
 namespace boomerang::testing {
@@ -37,9 +39,8 @@ inline CommandResult RunCli(const std::string& arguments, const std::string& env
   const std::filesystem::path err_file =
       std::filesystem::path(::testing::TempDir()) /
       ("boomerang_cli_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(++calls));
-  const std::string command = (environment.empty() ? "" : environment + " ") +
-                              std::string(BOOMERANG_CLI) + " " + arguments + " 2>" +
-                              err_file.string();
+  const std::string command = (environment.empty() ? "" : environment + " ") + CliPath() + " " +
+                              arguments + " 2>" + err_file.string();
   CommandResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -67,7 +68,7 @@ inline std::vector<std::string> NoTimeLimitArguments() {
 }
 
 inline std::string ProblemPath(const std::string& name) {
-  return std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + name;
+  return SourceDir() + "/problems/" + name;
 }
 
 // An empty directory `name` in the tests' temporary directory (emptied first if it exists).
@@ -114,7 +115,7 @@ inline RunningCli StartCli(const std::vector<std::string>& arguments,
     }
     if (!replaced) env.push_back(entry);
   }
-  std::vector<std::string> argv_text = {BOOMERANG_CLI};
+  std::vector<std::string> argv_text = {CliPath()};
   argv_text.insert(argv_text.end(), arguments.begin(), arguments.end());
   std::vector<char*> argv, envp;
   for (std::string& a : argv_text) argv.push_back(a.data());

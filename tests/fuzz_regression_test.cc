@@ -9,13 +9,14 @@
 
 #include "boomerang/flight/simulation.h"
 #include "boomerang/io/problem_file.h"
+#include "source_paths.h"
 
 namespace boomerang {
 namespace {
 
 TEST(FuzzRegressions, EveryKeptInputIsAcceptedOrRefusedWithAMessage) {
   const std::filesystem::path dir =
-      std::filesystem::path(BOOMERANG_SOURCE_DIR) / "tests" / "fuzz_regressions";
+      std::filesystem::path(testing::SourceDir()) / "tests" / "fuzz_regressions";
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     std::ifstream in(entry.path(), std::ios::binary);

@@ -9,12 +9,13 @@
 
 #include "boomerang/flight/simulation.h"
 #include "boomerang/io/problem_file.h"
+#include "source_paths.h"
 
 namespace boomerang {
 namespace {
 
 TEST(SimulationLayer, ReadsAProblemFileAndFliesItWithoutTheSearchLayer) {
-  const std::string path = std::string(BOOMERANG_SOURCE_DIR) + "/problems/paper_standard.toml";
+  const std::string path = testing::SourceDir() + "/problems/paper_standard.toml";
   ProblemFile file;
   std::string error;
   ASSERT_TRUE(LoadProblemFile(path, {}, &file, &error)) << error;

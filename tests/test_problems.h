@@ -13,6 +13,7 @@
 #include "boomerang/io/problem_file.h"
 #include "boomerang/model/problem.h"
 #include "boomerang/options/dispersion_spec.h"
+#include "source_paths.h"
 
 namespace boomerang::testing {
 
@@ -101,7 +102,7 @@ inline ProblemFile LoadShippedProblemFile(const std::string& file_name,
                                           const std::vector<std::string>& overrides = {}) {
   ProblemFile f;
   std::string error;
-  const std::string path = std::string(BOOMERANG_SOURCE_DIR) + "/problems/" + file_name;
+  const std::string path = SourceDir() + "/problems/" + file_name;
   EXPECT_TRUE(LoadProblemFile(path, overrides, &f, &error)) << error;
   f.optimizer = WithoutTimeLimit(f.optimizer);
   return f;
