@@ -15,6 +15,7 @@
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/state.h"
 #include "boomerang/model/throw_state.h"
+#include "boomerang/search/jet_scalar.h"
 #include "reference_loads.h"
 #include "test_problems.h"
 
@@ -128,6 +129,32 @@ void BM_RealisticRightHandSide(benchmark::State& state) {
 BENCHMARK(BM_RealisticRightHandSide)
     ->ArgsProduct({{0, 1, 2}, {0, 1}})
     ->ArgNames({"inflow", "tip_loss"});
+
+// The same right-hand side (inflow dynamic, tip loss on) on the local stage's ceres::Jet<double,
+// 4>, its state carrying four derivative directions as a flight's does: what one evaluation of
+// the derivative flight costs (BM_ResidualJacobian/sport_v in optimizer_benchmark).
+void BM_RealisticRightHandSideJet(benchmark::State& state) {
+  using Jet = ceres::Jet<double, 4>;
+  const Problem p = testing::LoadShippedProblem("sport_v.toml");
+  const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
+  StateVector<double> xd = InitialState(p.throw_parameters, p.boomerang.handedness);
+  InflowStates(xd) = Eigen::Vector3d(0.3, 0.05, -0.02);
+  StateVector<Jet> x;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> derivative(-1.0, 1.0);
+  for (int i = 0; i < kStateSize; ++i) {
+    x(i) = Jet(xd(i));
+    for (int k = 0; k < 4; ++k) x(i).v(k) = derivative(random);
+  }
+  StateVector<Jet> dxdt;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    dynamics.operator()<Jet>(x, &dxdt);
+    benchmark::DoNotOptimize(dxdt);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_RealisticRightHandSideJet);
 
 // The loads alone of BM_RealisticRightHandSide's state (inflow dynamic, tip loss on), through
 // the library (BladeElementAerodynamics::Loads) and through the plain reference loop of
