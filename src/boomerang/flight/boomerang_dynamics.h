@@ -28,6 +28,15 @@
 #include "boomerang/model/problem.h"
 #include "boomerang/model/state.h"
 
+// The right-hand side is inlined whole into itself (its Eigen expressions and Jet operations):
+// left to itself, GCC calls an out-of-line Eigen loop for the derivative part of every Jet
+// product, a fifth of the derivative flight's time (docs/performance.md, issue 13).
+#if defined(__GNUC__)
+#define BOOMERANG_FLATTEN __attribute__((flatten))
+#else
+#define BOOMERANG_FLATTEN
+#endif
+
 namespace boomerang {
 
 // The averaged model's table for these phase-replicated blade elements: built once and shared by
@@ -78,7 +87,7 @@ class BoomerangDynamics {
 
   // dx/dt at state x. Time does not appear: the air is steady.
   template <typename T>
-  void operator()(const StateVector<T>& x, StateVector<T>* dxdt) const {
+  BOOMERANG_FLATTEN void operator()(const StateVector<T>& x, StateVector<T>* dxdt) const {
     const Quaternion4<T> q = AttitudeQuaternion(x);
     // [7] is used on Q as it stands, without dividing by |Q|^2. The exact flow keeps |Q| = 1
     // (dQ/dt = 1/2 Omega Q is norm-preserving), and there [7] is exact; the integrator
