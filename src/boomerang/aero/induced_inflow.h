@@ -60,19 +60,25 @@ struct PittPetersInputs {
   double air_density = 0.0;  // rho [kg/m^3]
 };
 
-// dy/dt for inflow states y, given the thrust, the thrust's fore-aft and lateral first moments
-// over R (f_fa, f_lat) [N], the in-plane airspeed squared and the normal airspeed U_z.
+// The wake's side of Pitt-Peters, rho A (V_T, V_m, V_m) L^-1 y [N]: what the states y take away
+// whatever the loads, from the in-plane airspeed squared, the normal airspeed U_z and the states.
+// It needs no load, so the right-hand side computes it before the blade elements' loop, which
+// then hides its square roots and divisions instead of waiting for them (docs/performance.md).
 template <typename T>
-void PittPetersRates(const PittPetersInputs& in, const T& thrust, const T& f_fa, const T& f_lat,
-                     const T& u_in_squared, const T& u_z, const T& v0, const T& v_fa,
-                     const T& v_lat, T* dv0, T* dv_fa, T* dv_lat) {
-  using std::abs;
+struct PittPetersDamping {
+  T uniform = T(0), fore_aft = T(0), lateral = T(0);
+};
+
+template <typename T>
+PittPetersDamping<T> PittPetersWakeDamping(const PittPetersInputs& in, const T& u_in_squared,
+                                           const T& u_z, const T& v0, const T& v_fa,
+                                           const T& v_lat) {
   using std::sqrt;
   const double area = 3.141592653589793 * in.disc_radius * in.disc_radius;
   const T lambda = u_z + v0;  // the flow through the disc along -z
-  const T v_total = sqrt(u_in_squared + lambda * lambda + T(1e-6));
-  // Three divisions where the formulas have nine: they sit on the right-hand side's critical path.
-  const T inverse_v_total = T(1) / v_total;
+  const T v_total_squared = u_in_squared + lambda * lambda + 1e-6;
+  const T v_total = sqrt(v_total_squared);
+  const T inverse_v_total = 1.0 / v_total;
   const T abs_lambda = T(ScalarPart(lambda) >= 0.0 ? lambda : T(-lambda));
   const T abs_v0 = T(ScalarPart(v0) >= 0.0 ? v0 : T(-v0));
   // Peters' V = (mu^2 + lambda (lambda + lambda_i)) / V_T, with magnitudes so that it stays
@@ -80,26 +86,36 @@ void PittPetersRates(const PittPetersInputs& in, const T& thrust, const T& f_fa,
   // does through a boomerang's: 2 v_0 in hover, V_T in edgewise flight.
   const T v_mass = (u_in_squared + lambda * lambda + abs_lambda * abs_v0) * inverse_v_total;
   const T s = abs_lambda * inverse_v_total;  // sin of the wake angle, in [0, 1)
-  const T inverse_one_plus_s = T(1) / (T(1) + s);
-  const T coupling = T(15.0 * 3.141592653589793 / 64.0) * sqrt((T(1) - s) * inverse_one_plus_s);
-  const T l_fa = T(4) * s * inverse_one_plus_s;
-  const T inverse_l_lat = (T(1) + s) * T(0.25);  // l_lat = 4 / (1 + s)
-  // L^-1 of the (v_0, v_fa) block [[1/2, -c], [c, l_fa]]. Its determinant
-  // l_fa / 2 + c^2 = [(15 pi / 64)^2 + (2 - (15 pi / 64)^2) s] / (1 + s) rises from 0.54 edgewise
-  // to 1 in axial flow, so the inverse stays bounded and no mode turns stiff as the fore-aft gain
-  // vanishes edgewise. The coupling is antisymmetric, so it does no work: the wake's damping of
-  // the gradients is the diagonal diag(l_fa, 1/2) / det (times V_T, V_m), never negative.
-  const T inverse_det = T(1) / (T(0.5) * l_fa + coupling * coupling);
-  const T i00 = l_fa * inverse_det, i01 = coupling * inverse_det;
-  const T i10 = -coupling * inverse_det, i11 = T(0.5) * inverse_det;
-  const T rho_a = T(in.air_density * area);
-  const T d0 = rho_a * v_total * (i00 * v0 + i01 * v_fa);
-  const T d1 = rho_a * v_mass * (i10 * v0 + i11 * v_fa);
-  const T d2 = rho_a * v_mass * v_lat * inverse_l_lat;
+  // Its cosine, sqrt(1 - s^2) = sqrt(|U_in|^2 + 1e-6) / V_T: a square root of its own, beside
+  // V_T's instead of after it, and without 1 - s^2's cancellation in axial flow.
+  const T cos_wake = sqrt(u_in_squared + 1e-6) * inverse_v_total;
+  // L^-1 of the (v_0, v_fa) block [[1/2, -c], [c, l_fa]], with K = 15 pi / 64,
+  // c = K sqrt((1 - s) / (1 + s)) and l_fa = 4 s / (1 + s). Its determinant
+  // l_fa / 2 + c^2 = D / (1 + s), D = K^2 + (2 - K^2) s, rises from 0.54 edgewise to 1 in axial
+  // flow, so the inverse [[4 s, K cos], [-K cos, (1 + s) / 2]] / D stays bounded and no mode
+  // turns stiff as the fore-aft gain vanishes edgewise: one division where the formulas have four.
+  // The coupling is antisymmetric, so it does no work: the wake's damping of the gradients is
+  // the diagonal (4 s, (1 + s) / 2) / D (times V_T, V_m), never negative.
+  constexpr double kCoupling = 15.0 * 3.141592653589793 / 64.0;
+  const T inverse_d = 1.0 / (kCoupling * kCoupling + (2.0 - kCoupling * kCoupling) * s);
+  const T i00 = (4.0 * s) * inverse_d;
+  const T i01 = (kCoupling * cos_wake) * inverse_d;
+  const T i11 = (0.5 * (1.0 + s)) * inverse_d;
+  const double rho_a = in.air_density * area;
+  // l_lat = 4 / (1 + s).
+  return {(rho_a * v_total) * (i00 * v0 + i01 * v_fa), (rho_a * v_mass) * (i11 * v_fa - i01 * v0),
+          (rho_a * v_mass) * (v_lat * (0.25 * (1.0 + s)))};
+}
+
+// dy/dt = M^-1 (f - damping), given the thrust and the thrust's fore-aft and lateral first
+// moments over R (f_fa, f_lat) [N], and the wake's damping of the states (PittPetersWakeDamping).
+template <typename T>
+void PittPetersRates(const PittPetersInputs& in, const T& thrust, const T& f_fa, const T& f_lat,
+                     const PittPetersDamping<T>& damping, T* dv0, T* dv_fa, T* dv_lat) {
   const double r3 = in.air_density * in.disc_radius * in.disc_radius * in.disc_radius;
-  *dv0 = (thrust - d0) * T(3.0 / (8.0 * r3));
-  *dv_fa = (f_fa - d1) * T(45.0 / (16.0 * r3));
-  *dv_lat = (f_lat - d2) * T(45.0 / (16.0 * r3));
+  *dv0 = (thrust - damping.uniform) * (3.0 / (8.0 * r3));
+  *dv_fa = (f_fa - damping.fore_aft) * (45.0 / (16.0 * r3));
+  *dv_lat = (f_lat - damping.lateral) * (45.0 / (16.0 * r3));
 }
 
 }  // namespace boomerang

@@ -96,26 +96,34 @@ class BoomerangDynamics {
     // order and conservation tests check it), and this one saves a division on the critical
     // path of every stage: 45 -> 27 ns per evaluation, 1.16 -> 1.00 ms per 5 s flight.
     const Matrix3<T> r_bi = RotationBodyFromInertial<T>(q);
-    const Vector3<T> v_inertial = VelocityInertial(x);
     const Vector3<T> omega_body = OmegaBody(x);
-    PositionInertial(*dxdt) = v_inertial;
+    PositionInertial(*dxdt) = VelocityInertial(x);
     InflowStates(*dxdt).setZero();
     if (model_ == AerodynamicModel::kAveraged) {
       AveragedRates<T>(x, r_bi, dxdt);
       return;
     }
-    InducedInflow<T> inflow;
-    DiscAir<T> air;
-    const AerodynamicLoads<T> loads = LoadsGivenRotation<T>(x, r_bi, &inflow, &air);
-    VelocityInertial(*dxdt) =
-        r_bi.transpose() * (loads.force_body * T(inverse_mass_)) + gravity_inertial_.cast<T>();
+    // Whatever does not need the loads comes first: the quaternion's rate, Euler's gyroscopic
+    // term and the wake's damping (two square roots and two divisions). The processor then works
+    // them off while the blade elements' loop runs, where after the loop they were the tail of
+    // the critical path (docs/performance.md, issue 13).
     AttitudeQuaternion(*dxdt) = QuaternionRate<T>(q, omega_body);
-    const Vector3<T> angular_momentum_body = inertia_.cast<T>() * omega_body;
-    OmegaBody(*dxdt) =
-        inverse_inertia_.cast<T>() * (loads.torque_body - omega_body.cross(angular_momentum_body));
-    if (model_ == AerodynamicModel::kBladeElement && inflow_model_ == InflowModel::kDynamic) {
-      DynamicInflowRates<T>(x, air, loads, dxdt);
+    const Vector3<T> gyroscopic_body = omega_body.cross(ConstantTimes<T>(inertia_, omega_body));
+    const DiscAir<T> air = AirAt<T>(x, r_bi);
+    const bool dynamic_inflow =
+        model_ == AerodynamicModel::kBladeElement && inflow_model_ == InflowModel::kDynamic;
+    PittPetersDamping<T> damping;
+    if (dynamic_inflow) {
+      const Vector3<T>& u = air.v_air_body;
+      const auto y = InflowStates(x);
+      damping = PittPetersWakeDamping<T>(PittPetersInputs{disc_radius(), environment_.air_density},
+                                         u(0) * u(0) + u(1) * u(1), u(2), y(0), y(1), y(2));
     }
+    const AerodynamicLoads<T> loads = LoadsInAir<T>(x, air);
+    VelocityInertial(*dxdt) =
+        r_bi.transpose() * (loads.force_body * inverse_mass_) + gravity_inertial_.cast<T>();
+    OmegaBody(*dxdt) = ConstantTimes<T>(inverse_inertia_, loads.torque_body - gyroscopic_body);
+    if (dynamic_inflow) DynamicInflowRates<T>(air, loads, damping, dxdt);
   }
 
   // The induced inflow the arms meet at state x (zero for the paper and averaged models and
@@ -178,31 +186,49 @@ class BoomerangDynamics {
     OmegaBody(*dxdt) = Vector3<T>(T(0), T(0), torque(2) * T(1.0 / inertia_(2, 2)));
   }
 
-  // The air at the disc, as the loads met it: computed once per right-hand side.
+  // The air at the disc, as the loads meet it: computed once per right-hand side.
   template <typename T>
   struct DiscAir {
     Vector3<T> v_air_body;         // G's velocity relative to the air, body axes
     Vector3<T> downwind, lateral;  // DiscAxes of v_air_body (dynamic inflow only)
   };
 
-  // Pitt-Peters' rates of the inflow states (induced_inflow.h) from the loads they gave.
   template <typename T>
-  void DynamicInflowRates(const StateVector<T>& x, const DiscAir<T>& air,
-                          const AerodynamicLoads<T>& loads, StateVector<T>* dxdt) const {
-    const Vector3<T>& u = air.v_air_body;
-    const T u_in_squared = u(0) * u(0) + u(1) * u(1);
+  DiscAir<T> AirAt(const StateVector<T>& x, const Matrix3<T>& r_bi) const {
+    DiscAir<T> air;
+    const Vector3<T> wind = WindAt<T>(PositionInertial(x)(2));
+    air.v_air_body = r_bi * (VelocityInertial(x) - wind);
+    if (model_ == AerodynamicModel::kBladeElement && inflow_model_ == InflowModel::kDynamic) {
+      DiscAxes<T>(air.v_air_body, &air.downwind, &air.lateral);
+    }
+    return air;
+  }
+
+  // m v for a constant matrix m: for a Jet, nine products with a double instead of nine Jet
+  // products.
+  template <typename T>
+  static Vector3<T> ConstantTimes(const Eigen::Matrix3d& m, const Vector3<T>& v) {
+    return Vector3<T>(m(0, 0) * v(0) + m(0, 1) * v(1) + m(0, 2) * v(2),
+                      m(1, 0) * v(0) + m(1, 1) * v(1) + m(1, 2) * v(2),
+                      m(2, 0) * v(0) + m(2, 1) * v(1) + m(2, 2) * v(2));
+  }
+
+  // Pitt-Peters' rates of the inflow states (induced_inflow.h) from the loads they gave and the
+  // wake's damping (PittPetersWakeDamping, computed before the loads).
+  template <typename T>
+  void DynamicInflowRates(const DiscAir<T>& air, const AerodynamicLoads<T>& loads,
+                          const PittPetersDamping<T>& damping, StateVector<T>* dxdt) const {
     const Vector3<T>& downwind = air.downwind;
     const Vector3<T>& lateral = air.lateral;
     // The thrust's first moment about G, over R: Q = (-tau_y, tau_x) for in-plane stations.
-    const T inverse_radius = T(1.0 / disc_radius());
+    const double inverse_radius = 1.0 / disc_radius();
     const T q_x = -loads.torque_body(1) * inverse_radius;
     const T q_y = loads.torque_body(0) * inverse_radius;
     const T f_fa = q_x * downwind(0) + q_y * downwind(1);
     const T f_lat = q_x * lateral(0) + q_y * lateral(1);
-    const auto y = InflowStates(x);
     T dv0, dv_fa, dv_lat;
     PittPetersRates<T>({disc_radius(), environment_.air_density}, loads.force_body(2), f_fa, f_lat,
-                       u_in_squared, u(2), y(0), y(1), y(2), &dv0, &dv_fa, &dv_lat);
+                       damping, &dv0, &dv_fa, &dv_lat);
     InflowStates(*dxdt) = Vector3<T>(dv0, dv_fa, dv_lat);
   }
 
@@ -261,15 +287,17 @@ class BoomerangDynamics {
     }
   }
 
-  // The loads; *inflow (may be null) receives the induced inflow they were computed with, and
-  // *air (may be null) the air they met.
+  // The loads; *inflow (may be null) receives the induced inflow they were computed with.
   template <typename T>
   AerodynamicLoads<T> LoadsGivenRotation(const StateVector<T>& x, const Matrix3<T>& r_bi,
-                                         InducedInflow<T>* inflow_used = nullptr,
-                                         DiscAir<T>* air = nullptr) const {
-    const Vector3<T> wind = WindAt<T>(PositionInertial(x)(2));
-    const Vector3<T> v_air_body = r_bi * (VelocityInertial(x) - wind);
-    if (air != nullptr) air->v_air_body = v_air_body;
+                                         InducedInflow<T>* inflow_used = nullptr) const {
+    return LoadsInAir<T>(x, AirAt<T>(x, r_bi), inflow_used);
+  }
+
+  template <typename T>
+  AerodynamicLoads<T> LoadsInAir(const StateVector<T>& x, const DiscAir<T>& air,
+                                 InducedInflow<T>* inflow_used = nullptr) const {
+    const Vector3<T>& v_air_body = air.v_air_body;
     const Vector3<T> omega_body = OmegaBody(x);
     switch (model_) {
       case AerodynamicModel::kPaper:
@@ -283,15 +311,10 @@ class BoomerangDynamics {
             inflow.uniform = UniformInducedVelocity<T>(v_air_body, omega_body);
             break;
           case InflowModel::kDynamic: {
-            Vector3<T> downwind, lateral;
-            DiscAxes<T>(v_air_body, &downwind, &lateral);
-            if (air != nullptr) {
-              air->downwind = downwind;
-              air->lateral = lateral;
-            }
             const auto y = InflowStates(x);
             inflow.uniform = y(0);
-            inflow.gradient_body = (downwind * y(1) + lateral * y(2)) * T(1.0 / disc_radius());
+            inflow.gradient_body =
+                (air.downwind * y(1) + air.lateral * y(2)) * (1.0 / disc_radius());
             break;
           }
         }

@@ -40,13 +40,15 @@ Matrix3<T> RotationBodyFromInertial(const Quaternion4<T>& q) {
   const T& e2 = q(1);
   const T& e3 = q(2);
   const T& eta = q(3);
+  // The factors 2 are doubles, not T: for a Jet a product with a double is half a Jet product
+  // (and 2 x rounds exactly, as before).
   const T diagonal = eta * eta - (e1 * e1 + e2 * e2 + e3 * e3);
-  const T e12 = T(2) * e1 * e2, e13 = T(2) * e1 * e3, e23 = T(2) * e2 * e3;
-  const T n1 = T(2) * eta * e1, n2 = T(2) * eta * e2, n3 = T(2) * eta * e3;
+  const T e12 = 2.0 * (e1 * e2), e13 = 2.0 * (e1 * e3), e23 = 2.0 * (e2 * e3);
+  const T n1 = 2.0 * (eta * e1), n2 = 2.0 * (eta * e2), n3 = 2.0 * (eta * e3);
   Matrix3<T> r;
-  r << diagonal + T(2) * e1 * e1, e12 + n3, e13 - n2,  //
-      e12 - n3, diagonal + T(2) * e2 * e2, e23 + n1,   //
-      e13 + n2, e23 - n1, diagonal + T(2) * e3 * e3;
+  r << diagonal + 2.0 * (e1 * e1), e12 + n3, e13 - n2,  //
+      e12 - n3, diagonal + 2.0 * (e2 * e2), e23 + n1,   //
+      e13 + n2, e23 - n1, diagonal + 2.0 * (e3 * e3);
   return r;
 }
 
@@ -127,8 +129,8 @@ Quaternion4<T> QuaternionRate(const Quaternion4<T>& q, const Vector3<T>& omega_b
   const Vector3<T> e = q.template head<3>();
   const T& eta = q(3);
   Quaternion4<T> dq;
-  dq.template head<3>() = T(0.5) * (eta * omega_body - omega_body.cross(e));
-  dq(3) = T(-0.5) * omega_body.dot(e);
+  dq.template head<3>() = 0.5 * (eta * omega_body - omega_body.cross(e));
+  dq(3) = -0.5 * omega_body.dot(e);
   return dq;
 }
 
