@@ -200,15 +200,27 @@ inline AerodynamicLoads<double> SumStationLoadsAndJacobian(const BladeStationArr
         force(i) += block.loads.force[i][j];
         torque(i) += block.loads.torque[i][j];
       }
-      // The chain rule through u_c and u_n, which are linear in the inputs.
-      const double* chord_gradient = &s.chord_gradient[(first + j) * kBladeLoadInputs];
-      const double* normal_gradient = &s.normal_gradient[(first + j) * kBladeLoadInputs];
-      for (int i = 0; i < 6; ++i) {
+    }
+    // The chain rule through u_c and u_n, which are linear in the inputs: row i of the Jacobian
+    // gains by_chord_i chord_gradient + by_normal_i normal_gradient, station by station in order
+    // (as a plain triple loop would), accumulated in a local row of whole vector registers. Into
+    // `jacobian` directly, the compiler kept every entry in memory, scalar: two thirds of the
+    // loads' Jacobian. (The six rows at once, each station's gradients loaded once, took longer:
+    // docs/performance.md, issue 13.)
+    for (int i = 0; i < 6; ++i) {
+      double row[kBladeGradientStride];
+      for (int c = 0; c < kBladeGradientStride; ++c) {
+        row[c] = c < kBladeLoadInputs ? jacobian[i][c] : 0.0;
+      }
+      for (int j = 0; j < n; ++j) {
         const double by_chord = block.by_chord[i][j], by_normal = block.by_normal[i][j];
-        for (int c = 0; c < kBladeLoadInputs; ++c) {
-          jacobian[i][c] += by_chord * chord_gradient[c] + by_normal * normal_gradient[c];
+        const double* chord_gradient = &s.chord_gradient[(first + j) * kBladeGradientStride];
+        const double* normal_gradient = &s.normal_gradient[(first + j) * kBladeGradientStride];
+        for (int c = 0; c < kBladeGradientStride; ++c) {
+          row[c] += by_chord * chord_gradient[c] + by_normal * normal_gradient[c];
         }
       }
+      for (int c = 0; c < kBladeLoadInputs; ++c) jacobian[i][c] = row[c];
     }
   }
   return {force, torque};
@@ -257,6 +269,7 @@ BladeStationArrays ToArrays(const std::vector<BladeStation>& stations) {
           axis(0),    axis(1), axis(2),        r_cross(0),     r_cross(1),
           r_cross(2), axis(2), axis(2) * r(0), axis(2) * r(1), axis(2) * r(2)};
       gradient->insert(gradient->end(), entries, entries + kBladeLoadInputs);
+      gradient->insert(gradient->end(), kBladeGradientStride - kBladeLoadInputs, 0.0);
     };
     append_gradient(s.chord_body, &a.chord_gradient);
     append_gradient(s.normal_body, &a.normal_gradient);
