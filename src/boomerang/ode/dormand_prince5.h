@@ -28,27 +28,27 @@ class DormandPrince5 {
   template <typename System>
   double TryStep(const System& sys, double h, double tolerance, const Vector& x, const Vector& k1,
                  Vector* x_new, Vector* k7) {
-    const T th(h);
+    // h and the tableau are doubles, not T: for a Jet, a product with a double is half a Jet
+    // product (a fifth of the derivative flight was these sums); for double nothing changes.
     Vector k2;
     k1_ = k1;
-    sys(Vector(x + th * T(1.0 / 5.0) * k1), &k2);
-    sys(Vector(x + th * (T(3.0 / 40.0) * k1 + T(9.0 / 40.0) * k2)), &k3_);
-    sys(Vector(x + th * (T(44.0 / 45.0) * k1 - T(56.0 / 15.0) * k2 + T(32.0 / 9.0) * k3_)), &k4_);
-    sys(Vector(x + th * (T(19372.0 / 6561.0) * k1 - T(25360.0 / 2187.0) * k2 +
-                         T(64448.0 / 6561.0) * k3_ - T(212.0 / 729.0) * k4_)),
+    sys(Vector(x + h * (1.0 / 5.0) * k1), &k2);
+    sys(Vector(x + h * ((3.0 / 40.0) * k1 + (9.0 / 40.0) * k2)), &k3_);
+    sys(Vector(x + h * ((44.0 / 45.0) * k1 - (56.0 / 15.0) * k2 + (32.0 / 9.0) * k3_)), &k4_);
+    sys(Vector(x + h * ((19372.0 / 6561.0) * k1 - (25360.0 / 2187.0) * k2 +
+                        (64448.0 / 6561.0) * k3_ - (212.0 / 729.0) * k4_)),
         &k5_);
-    sys(Vector(x +
-               th * (T(9017.0 / 3168.0) * k1 - T(355.0 / 33.0) * k2 + T(46732.0 / 5247.0) * k3_ +
-                     T(49.0 / 176.0) * k4_ - T(5103.0 / 18656.0) * k5_)),
+    sys(Vector(x + h * ((9017.0 / 3168.0) * k1 - (355.0 / 33.0) * k2 + (46732.0 / 5247.0) * k3_ +
+                        (49.0 / 176.0) * k4_ - (5103.0 / 18656.0) * k5_)),
         &k6_);
-    *x_new = x + th * (T(35.0 / 384.0) * k1 + T(500.0 / 1113.0) * k3_ + T(125.0 / 192.0) * k4_ -
-                       T(2187.0 / 6784.0) * k5_ + T(11.0 / 84.0) * k6_);
+    *x_new = x + h * ((35.0 / 384.0) * k1 + (500.0 / 1113.0) * k3_ + (125.0 / 192.0) * k4_ -
+                      (2187.0 / 6784.0) * k5_ + (11.0 / 84.0) * k6_);
     sys(*x_new, k7);
 
     // Fifth minus fourth order: the local error estimate.
     const Vector error =
-        th * (T(71.0 / 57600.0) * k1 - T(71.0 / 16695.0) * k3_ + T(71.0 / 1920.0) * k4_ -
-              T(17253.0 / 339200.0) * k5_ + T(22.0 / 525.0) * k6_ - T(1.0 / 40.0) * *k7);
+        h * ((71.0 / 57600.0) * k1 - (71.0 / 16695.0) * k3_ + (71.0 / 1920.0) * k4_ -
+             (17253.0 / 339200.0) * k5_ + (22.0 / 525.0) * k6_ - (1.0 / 40.0) * *k7);
     double sum;
     if constexpr (std::is_same_v<T, double>) {
       // Vectorised: the per-component divisions are a tenth of a step's work otherwise.
@@ -71,11 +71,10 @@ class DormandPrince5 {
   void DenseOutput(double t0, double h, const Vector& x0, const Vector& x1, const Vector& k7,
                    DenseSegment<T, N>* segment) const {
     segment->SetHermite(t0, h, x0, x1, k1_, k7);
-    const T th(h);
     segment->r5 =
-        th * (T(-12715105075.0 / 11282082432.0) * k1_ + T(87487479700.0 / 32700410799.0) * k3_ -
-              T(10690763975.0 / 1880347072.0) * k4_ + T(701980252875.0 / 199316789632.0) * k5_ -
-              T(1453857185.0 / 822651844.0) * k6_ + T(69997945.0 / 29380423.0) * k7);
+        h * ((-12715105075.0 / 11282082432.0) * k1_ + (87487479700.0 / 32700410799.0) * k3_ -
+             (10690763975.0 / 1880347072.0) * k4_ + (701980252875.0 / 199316789632.0) * k5_ -
+             (1453857185.0 / 822651844.0) * k6_ + (69997945.0 / 29380423.0) * k7);
   }
 
  private:
