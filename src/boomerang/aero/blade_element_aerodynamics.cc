@@ -28,6 +28,10 @@ namespace {
 // Stations are taken this many at a time: the per-station results of a block sit in arrays on
 // the stack (the vectorised part), and are then summed in station order.
 constexpr int kBlock = 32;
+// The Jacobian's sums over stations run in this many partial sums (8: one AVX-512 register);
+// kBlock is a multiple of it.
+constexpr int kLanes = 8;
+static_assert(kBlock % kLanes == 0);
 
 // Below this |u|^2 [m^2/s^2] a station is at rest in the air: it carries no load, and alpha is
 // undefined there.
@@ -201,26 +205,30 @@ inline AerodynamicLoads<double> SumStationLoadsAndJacobian(const BladeStationArr
         torque(i) += block.loads.torque[i][j];
       }
     }
-    // The chain rule through u_c and u_n, which are linear in the inputs: row i of the Jacobian
-    // gains by_chord_i chord_gradient + by_normal_i normal_gradient, station by station in order
-    // (as a plain triple loop would), accumulated in a local row of whole vector registers. Into
-    // `jacobian` directly, the compiler kept every entry in memory, scalar: two thirds of the
-    // loads' Jacobian. (The six rows at once, each station's gradients loaded once, took longer:
-    // docs/performance.md, issue 13.)
+    // The chain rule through u_c and u_n, which are linear in the inputs: entry (i, c) of the
+    // Jacobian gains sum_j by_chord_ij chord_gradient_cj + by_normal_ij normal_gradient_cj, summed
+    // over the stations in kLanes partial sums (whole vectors), then those in a fixed order.
+    // Accumulated into `jacobian` station by station instead, the compiler kept every entry in
+    // memory, scalar: two thirds of the loads' Jacobian (docs/performance.md, issue 13).
+    const int padded_n = (n + kLanes - 1) / kLanes * kLanes;
     for (int i = 0; i < 6; ++i) {
-      double row[kBladeGradientStride];
-      for (int c = 0; c < kBladeGradientStride; ++c) {
-        row[c] = c < kBladeLoadInputs ? jacobian[i][c] : 0.0;
-      }
-      for (int j = 0; j < n; ++j) {
-        const double by_chord = block.by_chord[i][j], by_normal = block.by_normal[i][j];
-        const double* chord_gradient = &s.chord_gradient[(first + j) * kBladeGradientStride];
-        const double* normal_gradient = &s.normal_gradient[(first + j) * kBladeGradientStride];
-        for (int c = 0; c < kBladeGradientStride; ++c) {
-          row[c] += by_chord * chord_gradient[c] + by_normal * normal_gradient[c];
+      for (int j = n; j < padded_n; ++j) block.by_chord[i][j] = block.by_normal[i][j] = 0.0;
+    }
+    for (int i = 0; i < 6; ++i) {
+      for (int c = 0; c < kBladeLoadInputs; ++c) {
+        const double* chord_gradient = &s.chord_gradient[c * s.padded_count + first];
+        const double* normal_gradient = &s.normal_gradient[c * s.padded_count + first];
+        double lanes[kLanes] = {};
+        for (int j = 0; j < padded_n; j += kLanes) {
+          for (int l = 0; l < kLanes; ++l) {
+            lanes[l] += block.by_chord[i][j + l] * chord_gradient[j + l] +
+                        block.by_normal[i][j + l] * normal_gradient[j + l];
+          }
         }
+        double sum = 0.0;
+        for (int l = 0; l < kLanes; ++l) sum += lanes[l];
+        jacobian[i][c] += sum;
       }
-      for (int c = 0; c < kBladeLoadInputs; ++c) jacobian[i][c] = row[c];
     }
   }
   return {force, torque};
@@ -261,18 +269,23 @@ BladeStationArrays ToArrays(const std::vector<BladeStation>& stations) {
     a.force_factor.push_back(s.force_factor);
     a.moment_factor.push_back(s.moment_factor);
     a.lift_factor.push_back(s.lift_factor);
-    // u_c = u . chord with u = v + omega x r + (v_0 + g . r) z, and (omega x r) . chord =
-    // omega . (r x chord).
-    const auto append_gradient = [&r](const Eigen::Vector3d& axis, std::vector<double>* gradient) {
+  }
+  // u_c = u . chord with u = v + omega x r + (v_0 + g . r) z, and (omega x r) . chord =
+  // omega . (r x chord).
+  a.padded_count = (a.count + kLanes - 1) / kLanes * kLanes;
+  a.chord_gradient.assign(static_cast<std::size_t>(kBladeLoadInputs) * a.padded_count, 0.0);
+  a.normal_gradient.assign(a.chord_gradient.size(), 0.0);
+  for (int k = 0; k < a.count; ++k) {
+    const Eigen::Vector3d& r = stations[k].position_body;
+    const auto fill_gradient = [&](const Eigen::Vector3d& axis, std::vector<double>* gradient) {
       const Eigen::Vector3d r_cross = r.cross(axis);
       const double entries[kBladeLoadInputs] = {
           axis(0),    axis(1), axis(2),        r_cross(0),     r_cross(1),
           r_cross(2), axis(2), axis(2) * r(0), axis(2) * r(1), axis(2) * r(2)};
-      gradient->insert(gradient->end(), entries, entries + kBladeLoadInputs);
-      gradient->insert(gradient->end(), kBladeGradientStride - kBladeLoadInputs, 0.0);
+      for (int c = 0; c < kBladeLoadInputs; ++c) (*gradient)[c * a.padded_count + k] = entries[c];
     };
-    append_gradient(s.chord_body, &a.chord_gradient);
-    append_gradient(s.normal_body, &a.normal_gradient);
+    fill_gradient(stations[k].chord_body, &a.chord_gradient);
+    fill_gradient(stations[k].normal_body, &a.normal_gradient);
   }
   return a;
 }

@@ -62,8 +62,6 @@ struct BladeLoadInputs {
 // d(force_body, torque_body) / d(BladeLoadInputs): rows force then torque.
 using BladeLoadJacobian = Eigen::Matrix<double, 6, kBladeLoadInputs, Eigen::RowMajor>;
 
-inline constexpr int kBladeGradientStride = 12;
-
 // The stations as one array per quantity (the loop's form), and each station's in-plane
 // airspeed gradients: u_c = u . chord and u_n = u . normal are linear in the inputs, with
 // d(u_c)/d(inputs) = (chord, r x chord, chord_z, chord_z r), likewise for u_n.
@@ -74,8 +72,10 @@ struct BladeStationArrays {
   std::vector<double> normal_x, normal_y, normal_z;
   std::vector<double> nose_up_x, nose_up_y, nose_up_z;
   std::vector<double> force_factor, moment_factor, lift_factor;
-  // kBladeGradientStride per station: the kBladeLoadInputs entries, then zeros, so that a row is
-  // a whole number of vector registers (4 of AVX2, 8 + 4 of AVX-512).
+  // Input c's entry of station k at [c * padded_count + k], padded_count being count rounded up
+  // to a whole number of vector lanes (the padding zero), so that the Jacobian's sums over the
+  // stations run in whole vectors.
+  int padded_count = 0;
   std::vector<double> chord_gradient, normal_gradient;
 };
 
