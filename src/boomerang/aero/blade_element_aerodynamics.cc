@@ -26,8 +26,9 @@ namespace boomerang {
 namespace {
 
 // Stations are taken this many at a time: the per-station results of a block sit in arrays on
-// the stack (the vectorised part), and are then summed in station order.
-constexpr int kBlock = 32;
+// the stack (the vectorised part), and are then summed in station order (so the block's size
+// does not change a sum). 16: with 32 the sport V's loads took 166 instead of 156 ns.
+constexpr int kBlock = 16;
 // The Jacobian's sums over stations run in this many partial sums (8: one AVX-512 register);
 // kBlock is a multiple of it.
 constexpr int kLanes = 8;
@@ -95,23 +96,23 @@ inline void StationLoadsBlock(const BladeStationArrays& s, const Section& sectio
     StationAirspeed(s, in, k, &u_chord, &u_normal);
     SectionLoads<double>(section, u_chord, u_normal, s.lift_factor[k], s.moment_factor[k],
                          &along_chord, &along_normal, &moment, &at_rest);
-    const double ff = s.force_factor[k];
+    // A product, not a select: a select lets the compiler skip the station's work under a mask,
+    // and masked table lookups do not vectorise. The outputs of a station at rest are finite.
+    // Applied to the force factor and the moment, two products instead of six (times 1 they
+    // round as before).
+    const double carries = at_rest ? 0.0 : 1.0;
+    const double ff = s.force_factor[k] * carries;
+    const double carried_moment = moment * carries;
     const double fx = ff * (along_chord * s.chord_x[k] + along_normal * s.normal_x[k]);
     const double fy = ff * (along_chord * s.chord_y[k] + along_normal * s.normal_y[k]);
     const double fz = ff * (along_chord * s.chord_z[k] + along_normal * s.normal_z[k]);
     const double rx = s.x[k], ry = s.y[k], rz = s.z[k];
-    const double tx = (ry * fz - rz * fy) + moment * s.nose_up_x[k];
-    const double ty = (rz * fx - rx * fz) + moment * s.nose_up_y[k];
-    const double tz = (rx * fy - ry * fx) + moment * s.nose_up_z[k];
-    // A product, not a select: a select lets the compiler skip the station's work under a mask,
-    // and masked table lookups do not vectorise. The outputs of a station at rest are finite.
-    const double carries = at_rest ? 0.0 : 1.0;
-    out->force[0][j] = carries * fx;
-    out->force[1][j] = carries * fy;
-    out->force[2][j] = carries * fz;
-    out->torque[0][j] = carries * tx;
-    out->torque[1][j] = carries * ty;
-    out->torque[2][j] = carries * tz;
+    out->force[0][j] = fx;
+    out->force[1][j] = fy;
+    out->force[2][j] = fz;
+    out->torque[0][j] = (ry * fz - rz * fy) + carried_moment * s.nose_up_x[k];
+    out->torque[1][j] = (rz * fx - rx * fz) + carried_moment * s.nose_up_y[k];
+    out->torque[2][j] = (rx * fy - ry * fx) + carried_moment * s.nose_up_z[k];
   }
 }
 
