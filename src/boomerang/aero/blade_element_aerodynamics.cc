@@ -27,8 +27,9 @@ namespace {
 
 // Stations are taken this many at a time: the per-station results of a block sit in arrays on
 // the stack (the vectorised part), and are then summed in station order (so the block's size
-// does not change a sum). 16: with 32 the sport V's loads took 166 instead of 156 ns.
-constexpr int kBlock = 16;
+// does not change a sum). 24 measured best for the sport V's 16 stations (right-hand side in
+// double 192 ns, 207 with 32, 256 with 8; on Jets 545 ns, 585 with 32, 610 with 16).
+constexpr int kBlock = 24;
 // The Jacobian's sums over stations run in this many partial sums (8: one AVX-512 register);
 // kBlock is a multiple of it.
 constexpr int kLanes = 8;
