@@ -26,8 +26,14 @@ namespace boomerang {
 namespace {
 
 // Stations are taken this many at a time: the per-station results of a block sit in arrays on
-// the stack (the vectorised part), and are then summed in station order.
-constexpr int kBlock = 32;
+// the stack (the vectorised part), and are then summed in station order (so the block's size
+// does not change a sum). 24 measured best for the sport V's 16 stations (right-hand side in
+// double 192 ns, 207 with 32, 256 with 8; on Jets 545 ns, 585 with 32, 610 with 16).
+constexpr int kBlock = 24;
+// The Jacobian's sums over stations run in this many partial sums (8: one AVX-512 register);
+// kBlock is a multiple of it.
+constexpr int kLanes = 8;
+static_assert(kBlock % kLanes == 0);
 
 // Below this |u|^2 [m^2/s^2] a station is at rest in the air: it carries no load, and alpha is
 // undefined there.
@@ -91,23 +97,23 @@ inline void StationLoadsBlock(const BladeStationArrays& s, const Section& sectio
     StationAirspeed(s, in, k, &u_chord, &u_normal);
     SectionLoads<double>(section, u_chord, u_normal, s.lift_factor[k], s.moment_factor[k],
                          &along_chord, &along_normal, &moment, &at_rest);
-    const double ff = s.force_factor[k];
+    // A product, not a select: a select lets the compiler skip the station's work under a mask,
+    // and masked table lookups do not vectorise. The outputs of a station at rest are finite.
+    // Applied to the force factor and the moment, two products instead of six (times 1 they
+    // round as before).
+    const double carries = at_rest ? 0.0 : 1.0;
+    const double ff = s.force_factor[k] * carries;
+    const double carried_moment = moment * carries;
     const double fx = ff * (along_chord * s.chord_x[k] + along_normal * s.normal_x[k]);
     const double fy = ff * (along_chord * s.chord_y[k] + along_normal * s.normal_y[k]);
     const double fz = ff * (along_chord * s.chord_z[k] + along_normal * s.normal_z[k]);
     const double rx = s.x[k], ry = s.y[k], rz = s.z[k];
-    const double tx = (ry * fz - rz * fy) + moment * s.nose_up_x[k];
-    const double ty = (rz * fx - rx * fz) + moment * s.nose_up_y[k];
-    const double tz = (rx * fy - ry * fx) + moment * s.nose_up_z[k];
-    // A product, not a select: a select lets the compiler skip the station's work under a mask,
-    // and masked table lookups do not vectorise. The outputs of a station at rest are finite.
-    const double carries = at_rest ? 0.0 : 1.0;
-    out->force[0][j] = carries * fx;
-    out->force[1][j] = carries * fy;
-    out->force[2][j] = carries * fz;
-    out->torque[0][j] = carries * tx;
-    out->torque[1][j] = carries * ty;
-    out->torque[2][j] = carries * tz;
+    out->force[0][j] = fx;
+    out->force[1][j] = fy;
+    out->force[2][j] = fz;
+    out->torque[0][j] = (ry * fz - rz * fy) + carried_moment * s.nose_up_x[k];
+    out->torque[1][j] = (rz * fx - rx * fz) + carried_moment * s.nose_up_y[k];
+    out->torque[2][j] = (rx * fy - ry * fx) + carried_moment * s.nose_up_z[k];
   }
 }
 
@@ -200,14 +206,30 @@ inline AerodynamicLoads<double> SumStationLoadsAndJacobian(const BladeStationArr
         force(i) += block.loads.force[i][j];
         torque(i) += block.loads.torque[i][j];
       }
-      // The chain rule through u_c and u_n, which are linear in the inputs.
-      const double* chord_gradient = &s.chord_gradient[(first + j) * kBladeLoadInputs];
-      const double* normal_gradient = &s.normal_gradient[(first + j) * kBladeLoadInputs];
-      for (int i = 0; i < 6; ++i) {
-        const double by_chord = block.by_chord[i][j], by_normal = block.by_normal[i][j];
-        for (int c = 0; c < kBladeLoadInputs; ++c) {
-          jacobian[i][c] += by_chord * chord_gradient[c] + by_normal * normal_gradient[c];
+    }
+    // The chain rule through u_c and u_n, which are linear in the inputs: entry (i, c) of the
+    // Jacobian gains sum_j by_chord_ij chord_gradient_cj + by_normal_ij normal_gradient_cj, summed
+    // over the stations in kLanes partial sums (whole vectors), then those in a fixed order.
+    // Accumulated into `jacobian` station by station instead, the compiler kept every entry in
+    // memory, scalar: two thirds of the loads' Jacobian (docs/performance.md, issue 13).
+    const int padded_n = (n + kLanes - 1) / kLanes * kLanes;
+    for (int i = 0; i < 6; ++i) {
+      for (int j = n; j < padded_n; ++j) block.by_chord[i][j] = block.by_normal[i][j] = 0.0;
+    }
+    for (int i = 0; i < 6; ++i) {
+      for (int c = 0; c < kBladeLoadInputs; ++c) {
+        const double* chord_gradient = &s.chord_gradient[c * s.padded_count + first];
+        const double* normal_gradient = &s.normal_gradient[c * s.padded_count + first];
+        double lanes[kLanes] = {};
+        for (int j = 0; j < padded_n; j += kLanes) {
+          for (int l = 0; l < kLanes; ++l) {
+            lanes[l] += block.by_chord[i][j + l] * chord_gradient[j + l] +
+                        block.by_normal[i][j + l] * normal_gradient[j + l];
+          }
         }
+        double sum = 0.0;
+        for (int l = 0; l < kLanes; ++l) sum += lanes[l];
+        jacobian[i][c] += sum;
       }
     }
   }
@@ -249,17 +271,23 @@ BladeStationArrays ToArrays(const std::vector<BladeStation>& stations) {
     a.force_factor.push_back(s.force_factor);
     a.moment_factor.push_back(s.moment_factor);
     a.lift_factor.push_back(s.lift_factor);
-    // u_c = u . chord with u = v + omega x r + (v_0 + g . r) z, and (omega x r) . chord =
-    // omega . (r x chord).
-    const auto append_gradient = [&r](const Eigen::Vector3d& axis, std::vector<double>* gradient) {
+  }
+  // u_c = u . chord with u = v + omega x r + (v_0 + g . r) z, and (omega x r) . chord =
+  // omega . (r x chord).
+  a.padded_count = (a.count + kLanes - 1) / kLanes * kLanes;
+  a.chord_gradient.assign(static_cast<std::size_t>(kBladeLoadInputs) * a.padded_count, 0.0);
+  a.normal_gradient.assign(a.chord_gradient.size(), 0.0);
+  for (int k = 0; k < a.count; ++k) {
+    const Eigen::Vector3d& r = stations[k].position_body;
+    const auto fill_gradient = [&](const Eigen::Vector3d& axis, std::vector<double>* gradient) {
       const Eigen::Vector3d r_cross = r.cross(axis);
       const double entries[kBladeLoadInputs] = {
           axis(0),    axis(1), axis(2),        r_cross(0),     r_cross(1),
           r_cross(2), axis(2), axis(2) * r(0), axis(2) * r(1), axis(2) * r(2)};
-      gradient->insert(gradient->end(), entries, entries + kBladeLoadInputs);
+      for (int c = 0; c < kBladeLoadInputs; ++c) (*gradient)[c * a.padded_count + k] = entries[c];
     };
-    append_gradient(s.chord_body, &a.chord_gradient);
-    append_gradient(s.normal_body, &a.normal_gradient);
+    fill_gradient(stations[k].chord_body, &a.chord_gradient);
+    fill_gradient(stations[k].normal_body, &a.normal_gradient);
   }
   return a;
 }

@@ -72,7 +72,11 @@ struct BladeStationArrays {
   std::vector<double> normal_x, normal_y, normal_z;
   std::vector<double> nose_up_x, nose_up_y, nose_up_z;
   std::vector<double> force_factor, moment_factor, lift_factor;
-  std::vector<double> chord_gradient, normal_gradient;  // kBladeLoadInputs per station
+  // Input c's entry of station k at [c * padded_count + k], padded_count being count rounded up
+  // to a whole number of vector lanes (the padding zero), so that the Jacobian's sums over the
+  // stations run in whole vectors.
+  int padded_count = 0;
+  std::vector<double> chord_gradient, normal_gradient;
 };
 
 class BladeElementAerodynamics {
