@@ -105,6 +105,8 @@ class ProgressCallback : public ceres::IterationCallback {
 };
 
 constexpr int kRobustMaxConsecutiveRejections = 3;
+constexpr double kFunctionTolerance = 1e-4;
+constexpr double kRobustShareOfSamplingError = 0.01;
 
 }  // namespace
 
@@ -146,7 +148,17 @@ LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vec
   // minimum is not zero: near it, the flights' integration noise (a part in 10^4 of the mean
   // squared miss at the local stage's tolerance) makes LM reject step after step, and a part in
   // 10^4 of the cost is a twentieth of a millimetre on a metre of RMS miss (docs/performance.md).
-  options.function_tolerance = 1e-4;
+  // The robust objective is a K-sample mean (common random numbers): it is itself an estimate,
+  // whose relative sampling error is about 1/sqrt(K) (a squared miss scatters by about its own
+  // mean; 25 % at K = 16). Its optimum is that of the samples, not of the scatter, and a decrease
+  // below a hundredth of that error in an iteration refines the sample's optimum beyond anything
+  // the samples can tell: the polish ends there (2.5e-3 of the cost at K = 16).
+  const int robust_samples = objective.num_robust_samples();
+  options.function_tolerance =
+      robust_samples > 0
+          ? std::max(kFunctionTolerance,
+                     kRobustShareOfSamplingError / std::sqrt(static_cast<double>(robust_samples)))
+          : kFunctionTolerance;
   options.gradient_tolerance = 1e-16;
   options.parameter_tolerance = 1e-12;
   options.logging_type = ceres::SILENT;
@@ -159,8 +171,7 @@ LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vec
   // while its trust region shrinks (the sport V: 14 of 18 iterations, at a part in 10^4 of the
   // cost). Three rejections in a row have cut the region by 2 x 4 x 8 = 64: the polish ends
   // there, at its last accepted point.
-  const int max_consecutive_rejections =
-      objective.num_robust_samples() > 0 ? kRobustMaxConsecutiveRejections : 0;
+  const int max_consecutive_rejections = robust_samples > 0 ? kRobustMaxConsecutiveRejections : 0;
   ProgressCallback callback(&on_iteration, &stop, stop_cost, max_consecutive_rejections);
   options.callbacks.push_back(&callback);
 
