@@ -338,22 +338,10 @@ TEST(Dispersion, BadSettingsAreRefusedWithTheReason) {
   EXPECT_THROW(RunDispersion(problem, DispersionSpec{}, options), std::invalid_argument);
 }
 
-// paper_calm's returning throw, with a scatter under which it is caught about half the time.
-ProblemFile ScatteredCalmProblem(int robust_samples) {
-  ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
-  file.dispersion.spin_rate_sd = RevPerSecondToRadPerSecond(0.3);
-  file.dispersion.layover_sd = DegreesToRadians(2.0);
-  file.dispersion.gust_horizontal_sd = 0.3;
-  file.dispersion.samples = 300;
-  file.problem.objective.robust = true;
-  file.problem.objective.robust_samples = robust_samples;
-  return file;
-}
-
 // The robust cost is the mean of the nominal cost over the common samples: the stacked miss
 // residuals scaled by 1/sqrt(K) give the mean squared miss of the K scattered flights.
 TEST(RobustObjective, IsTheMeanOverTheCommonSamples) {
-  const ProblemFile file = ScatteredCalmProblem(5);
+  const ProblemFile file = testing::ScatteredCalmProblem(5);
   const Problem& robust_problem = file.problem;
   const ThrowObjective robust(robust_problem, robust_problem.simulation, file.dispersion);
   EXPECT_EQ(robust.num_robust_samples(), 5);
@@ -378,7 +366,7 @@ TEST(RobustObjective, IsTheMeanOverTheCommonSamples) {
 // probability on the (independent, larger) evaluation samples is at least the nominal's within
 // three standard errors of the paired difference.
 TEST(RobustObjective, RobustThrowIsCaughtAtLeastAsOftenAsTheNominalThrow) {
-  const ProblemFile file = ScatteredCalmProblem(4);
+  const ProblemFile file = testing::ScatteredCalmProblem(4);
   OptimizerOptions options = file.optimizer;
   options.max_local_iterations = 8;
   options.record_trajectory = false;
@@ -491,7 +479,7 @@ TEST(RobustObjective, CatchMeasureJacobianMatchesCentralDifferences) {
 // robust throw costs at most what the squared-miss answer and the nominal throw cost. The
 // reported fractions are the catch objective's own evaluations.
 TEST(RobustObjective, CatchMeasureThrowCostsAtMostTheSquaredMissAndNominalThrows) {
-  ProblemFile file = ScatteredCalmProblem(4);
+  ProblemFile file = testing::ScatteredCalmProblem(4);
   Problem& problem = file.problem;
   OptimizerOptions options = file.optimizer;
   options.max_local_iterations = 4;

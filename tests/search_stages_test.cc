@@ -1,8 +1,9 @@
 // The optimizer's two stages on their own: the global search cut back to an evaluation count,
-// the starts that stop together once one reaches the stop value, and the polish that ends at
-// the stop cost.
+// the starts that stop together once one reaches the stop value, the polish that ends at the
+// stop cost, and the robust polish that ends at its objective's sampling error.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "boomerang/search/global_search.h"
@@ -88,6 +89,27 @@ TEST(LocalPolish, EndsAtTheStopCost) {
   EXPECT_LE(stopped.cost, file.optimizer.StopCost());
   EXPECT_LT(full.cost, stopped.cost);
   EXPECT_LT(stopped.evaluations, full.evaluations);
+}
+
+// The robust objective over K samples is an estimate with a relative sampling error of about
+// 1/sqrt(K); the robust polish stops once an iteration gains less than a hundredth of it. What
+// it leaves is then far below that error: polishing again from where it stopped may lower the
+// cost by less than 1/sqrt(K) of it (and, Levenberg-Marquardt accepting only decreases, not
+// raise it).
+TEST(LocalPolish, ARobustPolishLeavesLessThanItsSamplingErrorToGain) {
+  constexpr int kSamples = 16;
+  const ProblemFile file = testing::ScatteredCalmProblem(kSamples);
+  const ThrowObjective objective(file.problem, file.problem.simulation, file.dispersion);
+  const std::vector<double> start =
+      objective.FreeValues(ToThrowVector(file.problem.throw_parameters));
+  const auto no_stop = [](double) { return true; };
+  const internal::LocalPolishResult first =
+      internal::RunLocalPolish(objective, start, 50, StopCondition{}, no_stop, 2);
+  const internal::LocalPolishResult again =
+      internal::RunLocalPolish(objective, first.best, 50, StopCondition{}, no_stop, 2);
+  EXPECT_LE(again.cost, first.cost);
+  EXPECT_GE(again.cost, (1.0 - 1.0 / std::sqrt(static_cast<double>(kSamples))) * first.cost)
+      << first.termination << " / " << again.termination;
 }
 
 }  // namespace

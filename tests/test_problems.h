@@ -108,6 +108,18 @@ inline ProblemFile LoadShippedProblemFile(const std::string& file_name,
   return f;
 }
 
+// paper_calm's returning throw, with a scatter under which it is caught about half the time.
+inline ProblemFile ScatteredCalmProblem(int robust_samples) {
+  ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
+  file.dispersion.spin_rate_sd = RevPerSecondToRadPerSecond(0.3);
+  file.dispersion.layover_sd = DegreesToRadians(2.0);
+  file.dispersion.gust_horizontal_sd = 0.3;
+  file.dispersion.samples = 300;
+  file.problem.objective.robust = true;
+  file.problem.objective.robust_samples = robust_samples;
+  return file;
+}
+
 // Its problem alone, for the tests that only fly it.
 inline Problem LoadShippedProblem(const std::string& file_name,
                                   const std::vector<std::string>& overrides = {}) {
