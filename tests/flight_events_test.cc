@@ -111,6 +111,27 @@ TEST(EventWatcher, AFunctionStartingAtZeroTakesItsSlopesSign) {
   EXPECT_FALSE(watcher.Crossed(later));
 }
 
+// The same with a negative slope: V_Z = 0 at release but falling (A_Z = -g), so V_Z starts
+// negative; falling on is no apex, and rising later is a crossing from - to +.
+TEST(EventWatcher, AFunctionStartingAtZeroWithANegativeSlopeStartsNegative) {
+  StateVector<double> x = StateAt(1.5, 0.0);
+  StateVector<double> f = StateVector<double>::Zero();
+  f.segment<3>(0) = x.segment<3>(3);
+  f(5) = -9.81;
+  EventWatcher watcher;
+  watcher.Start(x, Eigen::Vector3d(10.0, 0.0, 0.0), [&] { return f; });
+  EXPECT_FALSE(watcher.Crossed(StateAt(1.4, -0.5))) << "falling from V_Z = 0 is no apex";
+  watcher.Advance();
+  ASSERT_TRUE(watcher.Crossed(StateAt(1.45, 0.5)));
+  LocatedEvent events[internal::kEventCount];
+  const int count =
+      watcher.Locate(Linear(0.1, 0.1, StateAt(1.4, -0.5), StateAt(1.45, 0.5)), 0.1, 0.2, events);
+  ASSERT_EQ(count, 1);
+  EXPECT_EQ(events[0].kind, EventKind::kApex);
+  EXPECT_EQ(events[0].sign_before, -1.0);
+  EXPECT_NEAR(events[0].time, 0.15, 1e-12);
+}
+
 // The return counts once the distance has fallen by kReturnDistanceDrop of the largest peak.
 TEST(ReturnRule, ACloseApproachCountsOnlyOnceTheDistanceHasFallenEnough) {
   const double peak = 20.0;
@@ -135,7 +156,7 @@ TEST(MovingEventTime, TheCorrectedLandingStateStaysOnTheGround) {
   const StateVector<J> corrected =
       internal::StateAtMovingEventTime(EventKind::kGround, x, slope, catch_point, &delta);
   EXPECT_DOUBLE_EQ(delta.v[0], 1.0 / v);
-  EXPECT_NEAR(corrected(2).v[0], 0.0, 1e-15);
+  EXPECT_EQ(corrected(2).v[0], 0.0);
   EXPECT_DOUBLE_EQ(corrected(5).v[0], -9.81 / v) << "V_Z moves by A dt*";
 }
 

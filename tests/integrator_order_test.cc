@@ -39,7 +39,7 @@ FixedStepRun Integrate(const BoomerangDynamics& dynamics, const State& x0, int n
   for (int k = 0; k < n; ++k) {
     run.at_last_step_start = x;
     State x_new, f_new;
-    stepper.TryStep(sys, h, x, f, &x_new, &f_new);
+    (void)stepper.TryStep(sys, h, x, f, &x_new, &f_new);  // every step kept, whatever its error
     stepper.DenseOutput(k * h, h, x, x_new, f, f_new, &segment);
     x = x_new;
     f = f_new;
@@ -50,7 +50,7 @@ FixedStepRun Integrate(const BoomerangDynamics& dynamics, const State& x0, int n
 }
 
 FixedStepRun Integrate(const BoomerangDynamics& dynamics, const State& x0, int n, bool rk4) {
-  if (rk4) return Integrate(dynamics, x0, n, RungeKutta4<double, kStateSize>());
+  if (rk4) return Integrate(dynamics, x0, n, RungeKutta4<double, kStateSize>(kEndTime / n));
   return Integrate(dynamics, x0, n, DormandPrince5<double, kStateSize>(1.0));
 }
 

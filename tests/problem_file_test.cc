@@ -974,7 +974,7 @@ TEST(ProblemFile, RobustMeasureIsOneOfTwoNames) {
 TEST(ProblemFile, LayoverOrPitchScatterIsRefusedWithTheZxzAttitude) {
   const std::string error =
       ErrorOf("[throw]\nattitude_zxz_deg = [180, 10, 90]\n[dispersion]\nlayover_sd_deg = 2\n");
-  EXPECT_TRUE(ContainsAll(error, {"problems/a.toml:4", "dispersion.layover_sd_deg has no effect",
+  EXPECT_TRUE(ContainsAll(error, {"problems/a.toml:4", "dispersion.layover_sd_deg must be 0",
                                   "cannot scatter", "throw.attitude_zxz_deg at problems/a.toml:2"}))
       << error;
   const std::string pitch =

@@ -92,24 +92,34 @@ TEST(LocalPolish, EndsAtTheStopCost) {
 }
 
 // The robust objective over K samples is an estimate with a relative sampling error of about
-// 1/sqrt(K); the robust polish stops once an iteration gains less than a hundredth of it. What
-// it leaves is then far below that error: polishing again from where it stopped may lower the
-// cost by less than 1/sqrt(K) of it (and, Levenberg-Marquardt accepting only decreases, not
-// raise it).
-TEST(LocalPolish, ARobustPolishLeavesLessThanItsSamplingErrorToGain) {
-  constexpr int kSamples = 16;
-  const ProblemFile file = testing::ScatteredCalmProblem(kSamples);
+// 1/sqrt(K), and the robust polish stops once an iteration gains less than a hundredth of it
+// (PolishFunctionTolerance). What it leaves must then be small against that error: polishing on
+// from the same start to Ceres' own convergence may gain at most a tenth of it, and must cost
+// more evaluations than the stop saved. A stop after too few iterations fails the first check,
+// one no earlier than full convergence the second.
+TEST(LocalPolish, ARobustPolishStopsWithLessThanATenthOfItsSamplingErrorLeft) {
+  // The shipped example of a robust problem (its scatter, K = 8 by default).
+  ProblemFile file = testing::LoadShippedProblemFile("paper_calm_dispersion.toml");
+  file.problem.objective.robust = true;
+  const int kSamples = file.problem.objective.robust_samples;
   const ThrowObjective objective(file.problem, file.problem.simulation, file.dispersion);
-  const std::vector<double> start =
-      objective.FreeValues(ToThrowVector(file.problem.throw_parameters));
+  // From the nominal answer, as the robust stage starts.
+  Problem nominal = file.problem;
+  nominal.objective.robust = false;
+  const OptimizationSummary answer = Optimize(nominal, file.optimizer);
+  ASSERT_EQ(answer.termination_type, TerminationType::kConverged);
+  const std::vector<double> start = objective.FreeValues(ToThrowVector(answer.best_throw));
   const auto no_stop = [](double) { return true; };
-  const internal::LocalPolishResult first =
+  const internal::LocalPolishResult stopped =
       internal::RunLocalPolish(objective, start, 50, StopCondition{}, no_stop, 2);
-  const internal::LocalPolishResult again =
-      internal::RunLocalPolish(objective, first.best, 50, StopCondition{}, no_stop, 2);
-  EXPECT_LE(again.cost, first.cost);
-  EXPECT_GE(again.cost, (1.0 - 1.0 / std::sqrt(static_cast<double>(kSamples))) * first.cost)
-      << first.termination << " / " << again.termination;
+  const internal::LocalPolishResult converged =
+      internal::RunLocalPolish(objective, start, 50, StopCondition{}, no_stop, 2, 0.0, 1e-12);
+  const double sampling_error = 1.0 / std::sqrt(static_cast<double>(kSamples));
+  EXPECT_DOUBLE_EQ(internal::PolishFunctionTolerance(kSamples), 0.01 * sampling_error);
+  EXPECT_LE(stopped.cost - converged.cost, 0.1 * sampling_error * stopped.cost)
+      << stopped.termination << " / " << converged.termination;
+  EXPECT_LT(stopped.evaluations, converged.evaluations)
+      << stopped.termination << " / " << converged.termination;
 }
 
 }  // namespace

@@ -1,3 +1,4 @@
+// The paths of tests/source_paths.h, from the two definitions this file alone is compiled with.
 #include "source_paths.h"
 
 namespace boomerang::testing {

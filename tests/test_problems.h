@@ -1,5 +1,6 @@
 // Problems shared by the tests, built in code (not read from problems/, so that editing a
-// shipped file cannot change what a physics test checks).
+// shipped file cannot change what a physics test checks), and the loaders of the shipped files
+// for the tests whose subject is a shipped file.
 #ifndef BOOMERANG_TESTS_TEST_PROBLEMS_H_
 #define BOOMERANG_TESTS_TEST_PROBLEMS_H_
 

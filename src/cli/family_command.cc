@@ -23,8 +23,8 @@ namespace boomerang::cli {
 namespace {
 
 // Whether the [throw] itself is a return to start from: inside the bounds, back at a closest
-// approach within the tolerance, every constraint met (as the optimizer judges its answers).
-bool ThrowReturns(const Problem& problem, double tolerance) {
+// approach within return_tolerance_m, every constraint met (as the optimizer judges its answers).
+bool ThrowReturns(const Problem& problem, double return_tolerance_m) {
   const ThrowVector<double> v = ToThrowVector(problem.throw_parameters);
   for (int i = 0; i < kThrowParameterCount; ++i) {
     const auto& b = problem.optimization.bounds[i];
@@ -35,8 +35,9 @@ bool ThrowReturns(const Problem& problem, double tolerance) {
   const ThrowObjective judge(nominal, nominal.simulation);
   const ObjectiveEvaluation e = judge.Evaluate(judge.FreeValues(v).data());
   return !e.failed && e.return_kind == ReturnKind::kClosestApproach &&
-         e.miss_distance <= tolerance &&
-         DescribeConstraintViolations(problem.optimization, e, kConstraintSlack * tolerance)
+         e.miss_distance <= return_tolerance_m &&
+         DescribeConstraintViolations(problem.optimization, e,
+                                      kConstraintSlack * return_tolerance_m)
              .empty();
 }
 

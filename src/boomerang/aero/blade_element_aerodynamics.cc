@@ -27,7 +27,8 @@ namespace {
 
 // Stations are taken this many at a time: the per-station results of a block sit in arrays on
 // the stack (the vectorised part), and are then summed in station order (so the block's size
-// does not change a sum). 24 measured best for the sport V's 16 stations (right-hand side in
+// does not change the loads' sums; the Jacobian's partial sums are added block by block, so
+// its last bits do). 24 measured best for the sport V's 16 stations (right-hand side in
 // double 192 ns, 207 with 32, 256 with 8; on Jets 545 ns, 585 with 32, 610 with 16).
 constexpr int kBlock = 24;
 // The Jacobian's sums over stations run in this many partial sums (8: one AVX-512 register);

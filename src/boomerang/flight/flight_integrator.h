@@ -11,10 +11,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <optional>
 #include <type_traits>
-#include <vector>
 
 #include "boomerang/core/scalar.h"
 #include "boomerang/core/stop_condition.h"
@@ -69,7 +66,7 @@ class FlightIntegrator {
 
   FlightRun<T> Run(const State& x0) {
     if (options_.integrator == IntegratorType::kRk4) {
-      return RunWith(RungeKutta4<T, kStateSize>(), x0);
+      return RunWith(RungeKutta4<T, kStateSize>(options_.time_step), x0);
     }
     return RunWith(DormandPrince5<T, kStateSize>(options_.integrator_tolerance), x0);
   }

@@ -50,16 +50,17 @@ std::optional<ScatterViolation> CheckScatterWithAttitude(const Problem& problem,
   if (!problem.throw_parameters.attitude_zxz) return std::nullopt;
   const struct {
     const char* key;
+    const char* angle;
     double sd;
-  } scatters[] = {{"dispersion.layover_sd_deg", spec.layover_sd},
-                  {"dispersion.pitch_sd_deg", spec.pitch_sd}};
+  } scatters[] = {{"dispersion.layover_sd_deg", "layover", spec.layover_sd},
+                  {"dispersion.pitch_sd_deg", "pitch", spec.pitch_sd}};
   for (const auto& s : scatters) {
     if (s.sd > 0.0) {
       return ScatterViolation{
-          s.key, fmt::format("{} has no effect when the attitude is given by attitude_zxz, so it "
-                             "cannot scatter; set it to 0, or give the attitude by layover_deg "
-                             "and pitch_deg to disperse them",
-                             s.key)};
+          s.key,
+          fmt::format("{} must be 0: with attitude_zxz the {} has no effect, so it cannot "
+                      "scatter; give the attitude by layover_deg and pitch_deg to scatter it",
+                      s.key, s.angle)};
     }
   }
   return std::nullopt;

@@ -13,8 +13,8 @@
 
 namespace boomerang {
 
-// What one trial step tells the loop.
-struct StepTrial {
+// What one trial step tells the loop; ignoring it would ignore a rejection.
+struct [[nodiscard]] StepTrial {
   bool accepted = true;     // The step may be kept (false for a NaN error too).
   double error_norm = 0.0;  // The scaled local error estimate; 0 for a fixed-step method.
   double next_step = 0.0;   // The step size to try next [s].
@@ -32,7 +32,9 @@ struct SystemArchetype {
 //   TryStep(sys, h, x, f, &x_new, &f_new): f = sys(x) on entry; *x_new is the proposed state
 //     after h and *f_new = sys(*x_new), whether or not the step is accepted.
 //   DenseOutput(t0, h, x0, x1, f0, f1, &segment): the last TryStep's continuous solution over
-//     [t0, t0 + h], given its end points and end slopes; valid only right after that TryStep.
+//     [t0, t0 + h], given its end points and end slopes: x0 and f0 exactly as given to that
+//     TryStep, x1 and f1 as it returned them (dopri5 combines them with the stages it kept);
+//     valid only right after that TryStep.
 template <typename S>
 concept DenseOutputStepper =
     requires(S stepper, const S& kept, const internal::SystemArchetype<typename S::Vector>& sys,

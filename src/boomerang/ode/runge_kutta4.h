@@ -18,9 +18,12 @@ class RungeKutta4 {
   using Vector = Eigen::Matrix<T, N, 1>;
   static constexpr int kOrder = 4;
 
-  // Advances x by h. Each step costs four evaluations (the fifth, *f_new, is the next step's
-  // first), and the caller holds both end slopes for the Hermite dense output. The next step is
-  // the same size: the fixed step is the caller's to choose.
+  // step_s: the fixed step [s] that every TryStep proposes next.
+  explicit RungeKutta4(double step_s) : step_s_(step_s) {}
+
+  // Advances x by h (step_s, or less where the caller must end a step early). Each step costs
+  // four evaluations (the fifth, *f_new, is the next step's first), and the caller holds both end
+  // slopes for the Hermite dense output.
   template <typename System>
   StepTrial TryStep(const System& sys, double h, const Vector& x, const Vector& f, Vector* x_new,
                     Vector* f_new) const {
@@ -31,7 +34,7 @@ class RungeKutta4 {
     sys(Vector(x + th * k3), &k4);
     *x_new = x + (th / T(6)) * (f + T(2) * k2 + T(2) * k3 + k4);
     sys(*x_new, f_new);
-    return {true, 0.0, h};
+    return {true, 0.0, step_s_};
   }
 
   // The cubic Hermite interpolant through the step's ends, which keeps RK4's fourth order.
@@ -39,6 +42,9 @@ class RungeKutta4 {
                    const Vector& f1, DenseSegment<T, N>* segment) const {
     segment->SetHermite(t0, h, x0, x1, f0, f1);
   }
+
+ private:
+  double step_s_;
 };
 
 static_assert(DenseOutputStepper<RungeKutta4<double, 3>>);

@@ -66,8 +66,8 @@ bool FamilyOptions::IsValid(std::string* error) const {
                             dispersion_samples));
   }
   if (!(return_tolerance_m > 0.0) || !std::isfinite(return_tolerance_m)) {
-    return fail(
-        fmt::format("return_tolerance_m must be positive and finite, not {}", return_tolerance_m));
+    return fail(fmt::format("the family's return_tolerance_m must be positive and finite, not {}",
+                            return_tolerance_m));
   }
   if (!(max_time_s > 0.0)) {
     return fail(fmt::format("the family's max_time_s must be positive (inf: no limit), not {}",

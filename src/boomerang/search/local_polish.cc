@@ -105,15 +105,21 @@ class ProgressCallback : public ceres::IterationCallback {
 };
 
 constexpr int kRobustMaxConsecutiveRejections = 3;
-constexpr double kFunctionTolerance = 1e-4;
+constexpr double kNominalFunctionTolerance = 1e-4;
 constexpr double kRobustShareOfSamplingError = 0.01;
 
 }  // namespace
 
+double PolishFunctionTolerance(int robust_samples) {
+  if (robust_samples <= 0) return kNominalFunctionTolerance;
+  return std::max(kNominalFunctionTolerance,
+                  kRobustShareOfSamplingError / std::sqrt(static_cast<double>(robust_samples)));
+}
+
 LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vector<double>& start,
                                  int max_iterations, const StopCondition& stop,
                                  const std::function<bool(double)>& on_iteration, int num_threads,
-                                 double stop_cost) {
+                                 double stop_cost, std::optional<double> function_tolerance) {
   std::vector<double> free_values = start;
   for (size_t k = 0; k < free_values.size(); ++k) {
     free_values[k] =
@@ -141,24 +147,9 @@ LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vec
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.max_num_iterations = max_iterations;
-  // A polish whose cost falls by less than a part in 10^4 in an iteration ends there. Towards an
-  // exact return the cost falls by large factors, so a nominal polish that slows so much has
-  // stalled where no throw returns (a minimum held by a bound or a constraint's hinge), and its
-  // remaining iterations (each a Jacobian flight) would be spent on it. A robust objective's
-  // minimum is not zero: near it, the flights' integration noise (a part in 10^4 of the mean
-  // squared miss at the local stage's tolerance) makes LM reject step after step, and a part in
-  // 10^4 of the cost is a twentieth of a millimetre on a metre of RMS miss (docs/performance.md).
-  // The robust objective is a K-sample mean (common random numbers): it is itself an estimate,
-  // whose relative sampling error is about 1/sqrt(K) (a squared miss scatters by about its own
-  // mean; 25 % at K = 16). Its optimum is that of the samples, not of the scatter, and a decrease
-  // below a hundredth of that error in an iteration refines the sample's optimum beyond anything
-  // the samples can tell: the polish ends there (2.5e-3 of the cost at K = 16).
+  // PolishFunctionTolerance says why a part in 10^4, or 0.01 / sqrt(K) with K robust samples.
   const int robust_samples = objective.num_robust_samples();
-  options.function_tolerance =
-      robust_samples > 0
-          ? std::max(kFunctionTolerance,
-                     kRobustShareOfSamplingError / std::sqrt(static_cast<double>(robust_samples)))
-          : kFunctionTolerance;
+  options.function_tolerance = function_tolerance.value_or(PolishFunctionTolerance(robust_samples));
   options.gradient_tolerance = 1e-16;
   options.parameter_tolerance = 1e-12;
   options.logging_type = ceres::SILENT;

@@ -5,6 +5,7 @@
 #define BOOMERANG_SEARCH_LOCAL_POLISH_H_
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,12 +32,24 @@ struct LocalPolishResult {
 // simulated clock governs the polish too. `on_iteration(miss)` is called after each iteration and
 // returns false to stop; a stopped polish keeps the best point it reached. It ends successfully
 // as soon as the cost is at most stop_cost (0: only Ceres' own rules end it;
-// OptimizerOptions::StopCost() for the optimizer). A robust objective's samples are evaluated on
-// up to num_threads threads (the result does not depend on it).
+// OptimizerOptions::StopCost() for the optimizer). An iteration that lowers the cost by less than
+// function_tolerance of it ends the polish too (unset: PolishFunctionTolerance of the objective's
+// robust samples). A robust objective's samples are evaluated on up to num_threads threads (the
+// result does not depend on it).
 LocalPolishResult RunLocalPolish(const ThrowObjective& objective, const std::vector<double>& start,
                                  int max_iterations, const StopCondition& stop,
                                  const std::function<bool(double)>& on_iteration,
-                                 int num_threads = 1, double stop_cost = 0.0);
+                                 int num_threads = 1, double stop_cost = 0.0,
+                                 std::optional<double> function_tolerance = std::nullopt);
+
+// The relative decrease in an iteration below which a polish ends. A nominal polish (no robust
+// samples) converging on a return falls by large factors, so a part in 10^4 means it has stalled
+// where no throw returns (a minimum held by a bound or a constraint's hinge). A robust objective
+// over K samples is itself an estimate, with a relative sampling error of about 1/sqrt(K) (a
+// squared miss scatters by about its own mean: 25 % at K = 16); its optimum is the samples', and
+// an iteration gaining less than a hundredth of that error refines it beyond anything the
+// samples can tell about the scatter: max(1e-4, 0.01 / sqrt(K)).
+double PolishFunctionTolerance(int robust_samples);
 
 // The residuals and their Jacobian (row-major, num_residuals x num_free) at `free_values`, by
 // automatic differentiation: the quantity the local stage uses, exposed for tests and for the

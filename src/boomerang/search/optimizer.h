@@ -28,8 +28,8 @@ bool IsValidForOptimization(const Problem& problem, const DispersionSpec& disper
 // search, it takes what two objectives need: `dispersion`, the scatter objective.robust
 // optimises over and judges by (and objective.prefer = most_forgiving judges the family's
 // members by), and `family`, how the family stage traces the family of returns
-// (objective.prefer other than first_found; its tolerance, num_threads, clock, interrupt and
-// progress are replaced by the optimizer's own, and its max_time_s is cut to what is left of
+// (objective.prefer other than first_found; its return_tolerance_m, num_threads, clock, interrupt
+// and progress are replaced by the optimizer's own, and its max_time_s is cut to what is left of
 // the searches' share of options.max_time_s). Neither is read for a nominal problem.
 // Preconditions: IsValidForOptimization(problem, dispersion, family) and options.IsValid();
 // throws std::invalid_argument with the reason otherwise. Everything else (no return found,
