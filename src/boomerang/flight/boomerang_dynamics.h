@@ -30,8 +30,19 @@
 
 // The right-hand side is inlined whole into itself (its Eigen expressions and Jet operations):
 // left to itself, GCC calls an out-of-line Eigen loop for the derivative part of every Jet
-// product, a fifth of the derivative flight's time (docs/performance.md, issue 13).
-#if defined(__GNUC__)
+// product, a fifth of the derivative flight's time (docs/performance.md, issue 13). Not under
+// AddressSanitizer: instrumenting the whole flattened Jet right-hand side took GCC 12 over a
+// quarter of an hour and 4 GB for search/local_polish.cc at -O1, and a sanitized build checks
+// memory, not speed.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define BOOMERANG_ADDRESS_SANITIZER 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define BOOMERANG_ADDRESS_SANITIZER 1
+#endif
+#if defined(__GNUC__) && !defined(BOOMERANG_ADDRESS_SANITIZER)
 #define BOOMERANG_FLATTEN __attribute__((flatten))
 #else
 #define BOOMERANG_FLATTEN
