@@ -30,17 +30,25 @@ Problem FiveSecondProblem() {
   return p;
 }
 
+// Times one right-hand side of `dynamics` at x, in x's scalar type. x is taken by value: a
+// local that DoNotOptimize may treat as changed on every pass, as the benchmarks had it.
+template <typename T>
+void TimeRightHandSide(benchmark::State& state, const BoomerangDynamics& dynamics,
+                       StateVector<T> x) {
+  StateVector<T> dxdt;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    dynamics.operator()<T>(x, &dxdt);
+    benchmark::DoNotOptimize(dxdt);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 void BM_RightHandSide(benchmark::State& state) {
   const Problem p = FiveSecondProblem();
   const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
   StateVector<double> x = InitialState(p.throw_parameters);
-  StateVector<double> dxdt;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    dynamics.operator()<double>(x, &dxdt);
-    benchmark::DoNotOptimize(dxdt);
-  }
-  state.SetItemsProcessed(state.iterations());
+  TimeRightHandSide(state, dynamics, x);
 }
 BENCHMARK(BM_RightHandSide);
 
@@ -96,16 +104,17 @@ void BM_BladeElementRightHandSide(benchmark::State& state) {
       static_cast<int>(state.range(0)));
   const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
   StateVector<double> x = InitialState(p.throw_parameters);
-  StateVector<double> dxdt;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    dynamics.operator()<double>(x, &dxdt);
-    benchmark::DoNotOptimize(dxdt);
-  }
-  state.SetItemsProcessed(state.iterations());
+  TimeRightHandSide(state, dynamics, x);
 }
 // 0: resolved; n > 0: averaged over n spin phases.
 BENCHMARK(BM_BladeElementRightHandSide)->Arg(0)->Arg(8)->ArgName("averaged_phases");
+
+// The realistic benchmarks' state: the sport V's release with a wake under way.
+StateVector<double> RealisticState(const Problem& p) {
+  StateVector<double> x = InitialState(p.throw_parameters, p.boomerang.handedness);
+  InflowStates(x) = Eigen::Vector3d(0.3, 0.05, -0.02);
+  return x;
+}
 
 // The realistic right-hand side (problems/sport_v.toml: the built-in section, 8 stations per
 // arm) with each inflow model, with and without the tip loss: what the wake and the lifting line
@@ -116,15 +125,7 @@ void BM_RealisticRightHandSide(benchmark::State& state) {
   p.aerodynamics.inflow = static_cast<InflowModel>(state.range(0));
   p.aerodynamics.tip_loss = state.range(1) != 0;
   const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
-  StateVector<double> x = InitialState(p.throw_parameters, p.boomerang.handedness);
-  InflowStates(x) = Eigen::Vector3d(0.3, 0.05, -0.02);  // a wake under way
-  StateVector<double> dxdt;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    dynamics.operator()<double>(x, &dxdt);
-    benchmark::DoNotOptimize(dxdt);
-  }
-  state.SetItemsProcessed(state.iterations());
+  TimeRightHandSide(state, dynamics, RealisticState(p));
 }
 BENCHMARK(BM_RealisticRightHandSide)
     ->ArgsProduct({{0, 1, 2}, {0, 1}})
@@ -135,10 +136,11 @@ BENCHMARK(BM_RealisticRightHandSide)
 // the derivative flight costs (BM_ResidualJacobian/sport_v in optimizer_benchmark).
 void BM_RealisticRightHandSideJet(benchmark::State& state) {
   using Jet = ceres::Jet<double, 4>;
-  const Problem p = testing::LoadShippedProblem("sport_v.toml");
+  Problem p = testing::LoadShippedProblem("sport_v.toml");
+  p.aerodynamics.inflow = InflowModel::kDynamic;
+  p.aerodynamics.tip_loss = true;
   const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
-  StateVector<double> xd = InitialState(p.throw_parameters, p.boomerang.handedness);
-  InflowStates(xd) = Eigen::Vector3d(0.3, 0.05, -0.02);
+  const StateVector<double> xd = RealisticState(p);
   StateVector<Jet> x;
   std::mt19937 random(7);
   std::uniform_real_distribution<double> derivative(-1.0, 1.0);
@@ -146,13 +148,7 @@ void BM_RealisticRightHandSideJet(benchmark::State& state) {
     x(i) = Jet(xd(i));
     for (int k = 0; k < 4; ++k) x(i).v(k) = derivative(random);
   }
-  StateVector<Jet> dxdt;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(x);
-    dynamics.operator()<Jet>(x, &dxdt);
-    benchmark::DoNotOptimize(dxdt);
-  }
-  state.SetItemsProcessed(state.iterations());
+  TimeRightHandSide(state, dynamics, x);
 }
 BENCHMARK(BM_RealisticRightHandSideJet);
 
@@ -166,8 +162,7 @@ struct RealisticLoadsCase {
   Eigen::Vector3d v, w;
   InducedInflow<double> inflow;
   RealisticLoadsCase() {
-    x = InitialState(p.throw_parameters, p.boomerang.handedness);
-    InflowStates(x) = Eigen::Vector3d(0.3, 0.05, -0.02);  // as BM_RealisticRightHandSide
+    x = RealisticState(p);
     v = RotationBodyFromInertial<double>(AttitudeQuaternion(x)) * VelocityInertial(x);
     w = OmegaBody(x);
     inflow = dynamics.InflowAt(x);

@@ -25,7 +25,7 @@ StateVector<double> StateAt(double z, double vz) {
 }
 
 // The segment that interpolates linearly between x0 at t0 and x1 at t0 + h: its roots are those
-// of straight lines, which the bracketing locator finds to its bracket width.
+// of straight lines, which the bracketing locator finds to its width (EventTimeWidth).
 DenseSegment<double, kStateSize> Linear(double t0, double h, const StateVector<double>& x0,
                                         const StateVector<double>& x1) {
   DenseSegment<double, kStateSize> s;
@@ -59,7 +59,7 @@ TEST(EventWatcher, AnExactZeroAtAStepEndIsCrossedOnceInTheNextStep) {
   ASSERT_EQ(count, 1);
   EXPECT_EQ(events[0].kind, EventKind::kGround);
   EXPECT_EQ(events[0].sign_before, 1.0);
-  EXPECT_NEAR(events[0].time, 1.0, 1e-12);
+  EXPECT_NEAR(events[0].time, 1.0, internal::EventTimeWidth(1.0));
   EXPECT_FALSE(watcher.Crossed(StateAt(-2.0, -1.0))) << "the crossing was consumed";
 }
 
@@ -75,19 +75,11 @@ TEST(EventWatcher, LocatesTheCrossingsOfAStepInTimeOrder) {
   const int count = watcher.Locate(Linear(2.0, 0.5, x0, x1), 2.0, 2.5, events);
   // The distance rate to C, (X - 10) V_X + Z V_Z, stays negative.
   ASSERT_EQ(count, 2);
-  for (int i = 1; i < count; ++i) EXPECT_LE(events[i - 1].time, events[i].time);
-  bool saw_ground = false, saw_apex = false;
-  for (int i = 0; i < count; ++i) {
-    if (events[i].kind == EventKind::kGround) {
-      saw_ground = true;
-      EXPECT_NEAR(events[i].time, 2.0 + 0.3 * 0.5, 1e-12);
-    }
-    if (events[i].kind == EventKind::kApex) {
-      saw_apex = true;
-      EXPECT_NEAR(events[i].time, 2.0 + 0.7 * 0.5, 1e-12);
-    }
-  }
-  EXPECT_TRUE(saw_ground && saw_apex);
+  // The apex is watched before the ground (EventKind's order), so time order puts it second.
+  EXPECT_EQ(events[0].kind, EventKind::kGround);
+  EXPECT_NEAR(events[0].time, 2.0 + 0.3 * 0.5, internal::EventTimeWidth(0.5));
+  EXPECT_EQ(events[1].kind, EventKind::kApex);
+  EXPECT_NEAR(events[1].time, 2.0 + 0.7 * 0.5, internal::EventTimeWidth(0.5));
 }
 
 // A function that starts at exactly zero takes its slope's sign: the distance rate when the
@@ -104,7 +96,7 @@ TEST(EventWatcher, AFunctionStartingAtZeroTakesItsSlopesSign) {
     ++asked;
     return f;
   });
-  EXPECT_GE(asked, 1);
+  EXPECT_EQ(asked, 2) << "once for each function at zero: the distance rate and the apex (V_Z = 0)";
   // Moving away a step later: (P - C)·V > 0, no crossing.
   StateVector<double> later = x;
   later(0) += 0.2;
@@ -129,7 +121,7 @@ TEST(EventWatcher, AFunctionStartingAtZeroWithANegativeSlopeStartsNegative) {
   ASSERT_EQ(count, 1);
   EXPECT_EQ(events[0].kind, EventKind::kApex);
   EXPECT_EQ(events[0].sign_before, -1.0);
-  EXPECT_NEAR(events[0].time, 0.15, 1e-12);
+  EXPECT_NEAR(events[0].time, 0.15, internal::EventTimeWidth(0.1));
 }
 
 // The return counts once the distance has fallen by kReturnDistanceDrop of the largest peak.

@@ -24,7 +24,6 @@ constexpr double kEndTime = 1.0;
 struct FixedStepRun {
   State end;
   State mid_step;  // dense output half way through the last step
-  State at_last_step_start;
 };
 
 // Integrates with n fixed steps of either stepper, keeping every step whatever its error.
@@ -37,7 +36,6 @@ FixedStepRun Integrate(const BoomerangDynamics& dynamics, const State& x0, int n
   DenseSegment<double, kStateSize> segment;
   FixedStepRun run;
   for (int k = 0; k < n; ++k) {
-    run.at_last_step_start = x;
     State x_new, f_new;
     (void)stepper.TryStep(sys, h, x, f, &x_new, &f_new);  // every step kept, whatever its error
     stepper.DenseOutput(k * h, h, x, x_new, f, f_new, &segment);

@@ -36,6 +36,9 @@ constexpr int kBlock = 24;
 constexpr int kLanes = 8;
 static_assert(kBlock % kLanes == 0);
 
+// n rounded up to a whole number of lanes.
+constexpr int RoundUpToLanes(int n) { return (n + kLanes - 1) / kLanes * kLanes; }
+
 // Below this |u|^2 [m^2/s^2] a station is at rest in the air: it carries no load, and alpha is
 // undefined there.
 constexpr double kStationAtRest = 1e-20;
@@ -213,7 +216,7 @@ inline AerodynamicLoads<double> SumStationLoadsAndJacobian(const BladeStationArr
     // over the stations in kLanes partial sums (whole vectors), then those in a fixed order.
     // Accumulated into `jacobian` station by station instead, the compiler kept every entry in
     // memory, scalar: two thirds of the loads' Jacobian (docs/performance.md, issue 13).
-    const int padded_n = (n + kLanes - 1) / kLanes * kLanes;
+    const int padded_n = RoundUpToLanes(n);
     for (int i = 0; i < 6; ++i) {
       for (int j = n; j < padded_n; ++j) block.by_chord[i][j] = block.by_normal[i][j] = 0.0;
     }
@@ -275,7 +278,7 @@ BladeStationArrays ToArrays(const std::vector<BladeStation>& stations) {
   }
   // u_c = u . chord with u = v + omega x r + (v_0 + g . r) z, and (omega x r) . chord =
   // omega . (r x chord).
-  a.padded_count = (a.count + kLanes - 1) / kLanes * kLanes;
+  a.padded_count = RoundUpToLanes(a.count);
   a.chord_gradient.assign(static_cast<std::size_t>(kBladeLoadInputs) * a.padded_count, 0.0);
   a.normal_gradient.assign(a.chord_gradient.size(), 0.0);
   for (int k = 0; k < a.count; ++k) {

@@ -121,14 +121,12 @@ class BoomerangDynamics {
     AttitudeQuaternion(*dxdt) = QuaternionRate<T>(q, omega_body);
     const Vector3<T> gyroscopic_body = omega_body.cross(ConstantTimes<T>(inertia_, omega_body));
     const DiscAir<T> air = AirAt<T>(x, r_bi);
-    const bool dynamic_inflow =
-        model_ == AerodynamicModel::kBladeElement && inflow_model_ == InflowModel::kDynamic;
+    const bool dynamic_inflow = UsesDynamicInflow();
     PittPetersDamping<T> damping;
     if (dynamic_inflow) {
-      const Vector3<T>& u = air.v_air_body;
       const auto y = InflowStates(x);
       damping = PittPetersWakeDamping<T>(PittPetersInputs{disc_radius(), environment_.air_density},
-                                         u(0) * u(0) + u(1) * u(1), u(2), y(0), y(1), y(2));
+                                         air.in_plane_squared, air.v_air_body(2), y(0), y(1), y(2));
     }
     const AerodynamicLoads<T> loads = LoadsInAir<T>(x, air);
     VelocityInertial(*dxdt) =
@@ -200,17 +198,28 @@ class BoomerangDynamics {
   // The air at the disc, as the loads meet it: computed once per right-hand side.
   template <typename T>
   struct DiscAir {
-    Vector3<T> v_air_body;         // G's velocity relative to the air, body axes
-    Vector3<T> downwind, lateral;  // DiscAxes of v_air_body (dynamic inflow only)
+    Vector3<T> v_air_body;  // G's velocity relative to the air, body axes
+    // Dynamic inflow only: |U_in|^2, the squared in-plane part of v_air_body [m^2/s^2], and the
+    // DiscAxes of v_air_body.
+    T in_plane_squared = T(0);
+    Vector3<T> downwind, lateral;
   };
+
+  // The blade elements with Pitt-Peters' inflow states: the only model whose rates and loads need
+  // the disc's axes and the wake's damping.
+  bool UsesDynamicInflow() const {
+    return model_ == AerodynamicModel::kBladeElement && inflow_model_ == InflowModel::kDynamic;
+  }
 
   template <typename T>
   DiscAir<T> AirAt(const StateVector<T>& x, const Matrix3<T>& r_bi) const {
     DiscAir<T> air;
     const Vector3<T> wind = WindAt<T>(PositionInertial(x)(2));
     air.v_air_body = r_bi * (VelocityInertial(x) - wind);
-    if (model_ == AerodynamicModel::kBladeElement && inflow_model_ == InflowModel::kDynamic) {
-      DiscAxes<T>(air.v_air_body, &air.downwind, &air.lateral);
+    if (UsesDynamicInflow()) {
+      const Vector3<T>& u = air.v_air_body;
+      air.in_plane_squared = u(0) * u(0) + u(1) * u(1);
+      DiscAxes<T>(u, air.in_plane_squared, &air.downwind, &air.lateral);
     }
     return air;
   }
@@ -248,10 +257,10 @@ class BoomerangDynamics {
   // axial flow, fade out there instead of jumping.
   static constexpr double kDiscAxesAirspeed = 0.1;  // [m/s]
   template <typename T>
-  static void DiscAxes(const Vector3<T>& u, Vector3<T>* downwind, Vector3<T>* lateral) {
+  static void DiscAxes(const Vector3<T>& u, const T& in_plane_squared, Vector3<T>* downwind,
+                       Vector3<T>* lateral) {
     using std::sqrt;
-    const T scale =
-        T(1) / sqrt(u(0) * u(0) + u(1) * u(1) + T(kDiscAxesAirspeed * kDiscAxesAirspeed));
+    const T scale = T(1) / sqrt(in_plane_squared + T(kDiscAxesAirspeed * kDiscAxesAirspeed));
     *downwind = Vector3<T>(-u(0) * scale, -u(1) * scale, T(0));
     *lateral = Vector3<T>(-(*downwind)(1), (*downwind)(0), T(0));
   }

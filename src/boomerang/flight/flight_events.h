@@ -85,6 +85,10 @@ inline double EventRate(EventKind kind, const StateVector<double>& x, const Stat
   return 0.0;
 }
 
+// The width to which an event time is located inside a step of h [s]: a part in 10^13 of the
+// step, above rounding of the step's times.
+inline double EventTimeWidth(double h) { return 1e-13 * h + 1e-15; }
+
 // A located sign change: which function, when, and its sign before.
 struct LocatedEvent {
   EventKind kind;
@@ -144,7 +148,7 @@ class EventWatcher {
         // The start value may be an exact zero carried over from the previous step's end.
         const double v0 = value_[k] == 0.0 ? sign_[k] * 1e-300 : value_[k];
         const double time =
-            FindBracketedRoot(g, t0, t1, v0, end_value_[k], 1e-13 * (t1 - t0) + 1e-15);
+            FindBracketedRoot(g, t0, t1, v0, end_value_[k], EventTimeWidth(t1 - t0));
         events[count++] = {kind, time, sign_[k]};
       }
     }
