@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "boomerang/core/units.h"
 #include "boomerang/dispersion/dispersion_sampler.h"
@@ -94,8 +95,10 @@ TEST(Dispersion, ZeroScatterGivesTheNominalFlightExactly) {
   const DispersionResult r = RunDispersion(problem, spec);
   // The dispersion flies at its own tolerance, not the problem's: the same throw flown so.
   Problem at_dispersion_tolerance = problem;
-  at_dispersion_tolerance.simulation.integrator_tolerance = spec.integrator_tolerance;
-  ASSERT_NE(spec.integrator_tolerance, problem.simulation.integrator_tolerance);
+  at_dispersion_tolerance.simulation.integrator_tolerance =
+      DispersionIntegratorTolerance(problem, spec);
+  ASSERT_NE(at_dispersion_tolerance.simulation.integrator_tolerance,
+            problem.simulation.integrator_tolerance);
   const FlightResult nominal = Simulate(at_dispersion_tolerance, ReturnOnly());
   EXPECT_EQ(r.nominal_return.position, nominal.return_point.position);
   ASSERT_EQ(r.samples.size(), 4u);
@@ -141,26 +144,95 @@ TEST(Dispersion, OneAndTwoThreadsGiveIdenticalResults) {
   EXPECT_EQ(c.samples[59].return_point.position, a.samples[59].return_point.position);
 }
 
-// The dispersion's default tolerance is chosen for catch statistics, which need centimetres: on
-// the blade-element sport V, with the throwers' scatter, every sample's return point lies within
-// 1 cm of the same throw flown at the problem's 1e-8 (whose own error is below 0.1 mm,
-// docs/performance.md). A looser default, or one that the run ignored, would show here.
-TEST(Dispersion, TheDefaultToleranceKeepsEachReturnWithinACentimetre) {
+// Unset, the dispersion's tolerance is the model's default; a spec's own value wins.
+TEST(Dispersion, TheToleranceIsTheSpecsOrTheModelsDefault) {
+  const Problem paper = testing::PaperStandardProblem();
+  const Problem blade_elements = testing::LoadShippedProblem("sport_v.toml");
+  ASSERT_EQ(blade_elements.aerodynamics.model, AerodynamicModel::kBladeElement);
+  DispersionSpec spec;
+  EXPECT_EQ(DispersionIntegratorTolerance(paper, spec),
+            DispersionSpec::kSmoothLoadsIntegratorTolerance);
+  EXPECT_EQ(DispersionIntegratorTolerance(blade_elements, spec),
+            DispersionSpec::kBladeElementIntegratorTolerance);
+  Problem averaged = blade_elements;
+  averaged.aerodynamics.model = AerodynamicModel::kAveraged;
+  EXPECT_EQ(DispersionIntegratorTolerance(averaged, spec),
+            DispersionSpec::kSmoothLoadsIntegratorTolerance);
+  spec.integrator_tolerance = 1e-7;
+  EXPECT_EQ(DispersionIntegratorTolerance(blade_elements, spec), 1e-7);
+  EXPECT_EQ(DispersionIntegratorTolerance(paper, spec), 1e-7);
+}
+
+// The default tolerance is chosen for the dispersion's figures, which are statistics: the bias
+// that the integration adds to the mean return point and to the RMS miss must stay below a
+// tenth of their sampling error at 10 000 samples (docs/dispersion.md). On the blade-element
+// sport V under the throwers' scatter, the samples of a run at the default are flown again at
+// the problem's 1e-8 (whose own error is below 0.1 mm, docs/performance.md), and the bias is
+// estimated from the paired differences: their mean, with its own standard error from n
+// samples. The test fails when the estimate exceeds the bound by more than three of its
+// standard errors (a bias clearly above it), so a looser default, one the run ignored, or a
+// sample's return jumping to another closest approach shows here, while the sampling of n
+// samples cannot.
+TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSamplingError) {
   const Problem problem = testing::LoadShippedProblem("sport_v.toml");
   ASSERT_LE(problem.simulation.integrator_tolerance, 1e-8);
   DispersionSpec spec = testing::SportThrowersScatter();
-  spec.samples = 12;
+  spec.samples = 48;
   const DispersionResult r = RunDispersion(problem, spec);
   ASSERT_EQ(r.flown_samples, spec.samples);
-  for (const DispersionSampleOutcome& s : r.samples) {
+  ASSERT_EQ(r.used_samples, spec.samples);
+  // The run flew at the model's default: its first sample, flown again so, to the bit.
+  Problem at_default = problem;
+  at_default.throw_parameters = r.samples[0].throw_parameters;
+  at_default.environment = ScatteredProblem(problem, DrawScatter(spec, spec.seed, 0)).environment;
+  at_default.simulation.integrator_tolerance = DispersionSpec::kBladeElementIntegratorTolerance;
+  EXPECT_EQ(Simulate(at_default, ReturnOnly()).return_point.position,
+            r.samples[0].return_point.position);
+
+  const int n = spec.samples;
+  std::vector<Eigen::Vector3d> reference(n), difference(n);
+  std::vector<double> miss_squared_difference(n);
+  Eigen::Vector3d reference_mean = Eigen::Vector3d::Zero(), bias = Eigen::Vector3d::Zero();
+  double reference_mean_square = 0.0, miss_squared_bias = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const DispersionSampleOutcome& s = r.samples[k];
     Problem exact = problem;
     exact.throw_parameters = s.throw_parameters;
-    exact.environment =
-        ScatteredProblem(problem, DrawScatter(spec, spec.seed, s.index)).environment;
-    const FlightResult reference = Simulate(exact, ReturnOnly());
-    ASSERT_EQ(reference.return_point.kind, s.return_point.kind) << s.index;
-    EXPECT_LT((reference.return_point.position - s.return_point.position).norm(), 0.01) << s.index;
+    exact.environment = ScatteredProblem(problem, DrawScatter(spec, spec.seed, k)).environment;
+    const ReturnPoint p = Simulate(exact, ReturnOnly()).return_point;
+    ASSERT_EQ(p.kind, s.return_point.kind) << k;
+    reference[k] = p.position;
+    difference[k] = s.return_point.position - p.position;
+    miss_squared_difference[k] =
+        s.return_point.miss_vector.squaredNorm() - p.miss_vector.squaredNorm();
+    reference_mean += p.position / n;
+    bias += difference[k] / n;
+    reference_mean_square += p.miss_vector.squaredNorm() / n;
+    miss_squared_bias += miss_squared_difference[k] / n;
   }
+  Eigen::Vector3d spread_variance = Eigen::Vector3d::Zero(),
+                  difference_variance = Eigen::Vector3d::Zero();
+  double miss_squared_variance = 0.0, miss_squared_difference_variance = 0.0;
+  for (int k = 0; k < n; ++k) {
+    spread_variance += (reference[k] - reference_mean).cwiseAbs2() / (n - 1);
+    difference_variance += (difference[k] - bias).cwiseAbs2() / (n - 1);
+    const Eigen::Vector3d m = reference[k] - problem.CatchPoint();
+    const double d = m.squaredNorm() - reference_mean_square;
+    miss_squared_variance += d * d / (n - 1);
+    const double e = miss_squared_difference[k] - miss_squared_bias;
+    miss_squared_difference_variance += e * e / (n - 1);
+  }
+  constexpr double kLargeRun = 10'000;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double bound = 0.1 * std::sqrt(spread_variance(axis) / kLargeRun);
+    const double estimate_error = std::sqrt(difference_variance(axis) / n);
+    EXPECT_LT(std::abs(bias(axis)), bound + 3.0 * estimate_error) << axis;
+  }
+  // The RMS miss by the delta method: d(RMS) = d(mean square) / (2 RMS).
+  const double rms = std::sqrt(reference_mean_square);
+  const double rms_bound = 0.1 * std::sqrt(miss_squared_variance / kLargeRun) / (2.0 * rms);
+  const double rms_estimate_error = std::sqrt(miss_squared_difference_variance / n) / (2.0 * rms);
+  EXPECT_LT(std::abs(miss_squared_bias / (2.0 * rms)), rms_bound + 3.0 * rms_estimate_error);
 }
 
 // A stop (Ctrl-C's flag here, raised by the progress callback after ten samples on one thread)

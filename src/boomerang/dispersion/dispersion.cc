@@ -100,6 +100,13 @@ bool IsValidForDispersion(const Problem& problem, const DispersionSpec& spec, st
   return true;
 }
 
+double DispersionIntegratorTolerance(const Problem& problem, const DispersionSpec& spec) {
+  return spec.integrator_tolerance.value_or(problem.aerodynamics.model ==
+                                                    AerodynamicModel::kBladeElement
+                                                ? DispersionSpec::kBladeElementIntegratorTolerance
+                                                : DispersionSpec::kSmoothLoadsIntegratorTolerance);
+}
+
 DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionSpec& spec,
                                const DispersionOptions& options) {
   const Clock& clock = options.clock != nullptr ? *options.clock : SteadyClock();
@@ -109,10 +116,11 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
     throw std::invalid_argument("RunDispersion: " + error);
   }
   // Every flight of the run, the nominal included, at the dispersion's own tolerance: the
-  // statistics need centimetres (DispersionSpec::integrator_tolerance), and the nominal is then
-  // flown as the samples are, so that zero scatter gives back the nominal return to the bit.
+  // statistics need their sampling error, not micrometres (DispersionSpec::integrator_tolerance),
+  // and the nominal is then flown as the samples are, so that zero scatter gives back the
+  // nominal return to the bit.
   Problem problem = nominal_problem;
-  problem.simulation.integrator_tolerance = spec.integrator_tolerance;
+  problem.simulation.integrator_tolerance = DispersionIntegratorTolerance(nominal_problem, spec);
   // simulation.max_wall_time bounds the whole run: every sample shares one deadline (each
   // Simulate below would otherwise give its own flight the whole limit).
   DispersionOptions run_options = options;

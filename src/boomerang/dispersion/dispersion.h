@@ -131,8 +131,12 @@ struct DispersionResult {
 // or pitch scatter while the attitude is given by attitude_zxz (they would have no effect).
 bool IsValidForDispersion(const Problem& problem, const DispersionSpec& spec, std::string* error);
 
+// The integrator tolerance of every flight of a dispersion of problem: spec's, or unset, the
+// default for problem's aerodynamic model (DispersionSpec::integrator_tolerance).
+double DispersionIntegratorTolerance(const Problem& problem, const DispersionSpec& spec);
+
 // Flies spec.samples throws of problem's [throw] scattered by spec, each to its return point,
-// every flight (the nominal's too) at spec.integrator_tolerance instead of
+// every flight (the nominal's too) at DispersionIntegratorTolerance(problem, spec) instead of
 // problem.simulation.integrator_tolerance. Preconditions:
 // IsValidForDispersion and options.IsValid(); throws std::invalid_argument otherwise.
 DispersionResult RunDispersion(const Problem& problem, const DispersionSpec& spec,

@@ -447,9 +447,9 @@ std::vector<KeySpec> MakeSchema() {
               [](P& p, const V& v) { p.dispersion.seed = static_cast<std::uint64_t>(v.integer); }),
           Number("dispersion", "catch_radius_m", "m", AboveZero(100), 2.0,
                  [](P& p, const V& v) { p.dispersion.catch_radius = v.number; }),
-          Number("dispersion", "integrator_tolerance", "",
-                 Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 3e-6,
-                 [](P& p, const V& v) { p.dispersion.integrator_tolerance = v.number; }),
+          OptionalNumber("dispersion", "integrator_tolerance", "",
+                         Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance),
+                         [](P& p, const V& v) { p.dispersion.integrator_tolerance = v.number; }),
 
           // [family]: how `boomerang family` and objective.prefer trace the family of returns
           // (docs/optimizer.md). Steps in box units: each free parameter scaled to [0, 1] over its

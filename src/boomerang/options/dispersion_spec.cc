@@ -47,9 +47,9 @@ bool DispersionSpec::IsValid(std::string* error) const {
   if (!std::isfinite(catch_radius) || !(catch_radius > 0.0)) {
     return fail(fmt::format("dispersion catch_radius = {} m must be finite and > 0", catch_radius));
   }
-  if (!IsValidIntegratorTolerance(integrator_tolerance)) {
+  if (integrator_tolerance && !IsValidIntegratorTolerance(*integrator_tolerance)) {
     return fail(fmt::format("dispersion integrator_tolerance = {} must be in [{}, {}]",
-                            integrator_tolerance, kMinIntegratorTolerance,
+                            *integrator_tolerance, kMinIntegratorTolerance,
                             kMaxIntegratorTolerance));
   }
   return true;

@@ -6,6 +6,7 @@
 #define BOOMERANG_OPTIONS_DISPERSION_SPEC_H_
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "boomerang/core/integrator_tolerance.h"
@@ -39,17 +40,23 @@ struct DispersionSpec {
   // caught.
   double catch_radius = 2.0;
   // The dopri5 relative and absolute tolerance per step of every flight of a dispersion (the
-  // nominal, the samples, the sensitivity flights), in place of simulation.tolerance. The catch
-  // statistics need no more than a centimetre per throw: at 3e-6 the return points of the
-  // shipped sport boomerangs under a thrower's scatter are within 5 mm of the same throws flown
-  // at 1e-10 (1e-5 gives 2 cm; docs/performance.md), at a fifth of the right-hand-side
-  // evaluations of 1e-8. Not used with RK4 (its step is fixed).
-  double integrator_tolerance = 3e-6;
+  // nominal, the samples, the sensitivity flights), in place of simulation.tolerance. Its
+  // figures are statistics, so the integration error need only be small against their sampling
+  // error: unset, it is the loosest tolerance (in half decades) that moves the mean return point
+  // and the RMS miss of the shipped sport boomerangs by less than a tenth of their standard
+  // errors at 10 000 samples and changes no sample's verdict (docs/dispersion.md); it depends on
+  // the model as the global stage's does (OptimizerOptions): the blade elements' loads pulse twice
+  // a turn and keep the steps short, so kBladeElementIntegratorTolerance; the paper's and the
+  // averaged loads are smooth, the steps grow long, so kSmoothLoadsIntegratorTolerance. Resolved by
+  // DispersionIntegratorTolerance (dispersion.h). Not used with RK4 (its step is fixed).
+  std::optional<double> integrator_tolerance;
+  static constexpr double kBladeElementIntegratorTolerance = 3e-5;
+  static constexpr double kSmoothLoadsIntegratorTolerance = 1e-5;
 
   // True when at least one standard deviation is positive.
   bool HasScatter() const;
   // The standard deviations finite and >= 0, 1 <= samples <= kMaxDispersionSamples, catch
-  // radius finite and > 0, integrator_tolerance in [kMinIntegratorTolerance,
+  // radius finite and > 0, integrator_tolerance unset or in [kMinIntegratorTolerance,
   // kMaxIntegratorTolerance].
   bool IsValid(std::string* error) const;
 };
