@@ -16,6 +16,14 @@ option(BOOMERANG_BUILD_TESTS "Build the tests" ON)
 option(BOOMERANG_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(BOOMERANG_WERROR "Treat warnings in boomerang's own code as errors" ON)
 include(cmake/BoomerangCcache.cmake)
+# The blade elements' station loops and the right-hand side are compiled once per instruction set
+# (GCC's target_clones; the processor's best is chosen at start-up). Only the AVX2 and AVX-512
+# clones could contract a * b + c into one FMA, which rounds once instead of twice: nothing is
+# contracted anywhere, so every clone gives the same bits as the baseline build, and a Jet's
+# value part the same bits as the double flight (which takes the same steps).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-ffp-contract=off)
+endif()
 # e.g. -DBOOMERANG_SANITIZE=address,undefined: every target of this tree is built and linked with
 # those sanitizers, and undefined behaviour aborts instead of being reported and ignored.
 set(BOOMERANG_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")

@@ -34,6 +34,15 @@
 // AddressSanitizer: instrumenting the whole flattened Jet right-hand side took GCC 12 over a
 // quarter of an hour and 4 GB for search/local_polish.cc at -O1, and a sanitized build checks
 // memory, not speed.
+//
+// On Jets it is moreover compiled once per instruction set and the processor's best taken when
+// the program starts (target_clones, as the blade elements' loops are): a Jet<double, 4>'s
+// derivative part fills one AVX2 register where SSE2 needs two, and the derivative flight takes
+// an eighth less time (docs/performance.md, fourth round). The clones are AVX2 and AVX-512F,
+// neither of which brings FMA, so that no clone can fuse a * b + c (GCC 12's vectoriser forms
+// fused add-subtract instructions even under -ffp-contract=off): every clone rounds as the
+// baseline does, and a Jet's values stay the double flight's bits. The double right-hand side is
+// left alone: its clones measured no faster (the flight 2 % slower, the call no longer inlined).
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
 #define BOOMERANG_ADDRESS_SANITIZER 1
@@ -46,6 +55,13 @@
 #define BOOMERANG_FLATTEN __attribute__((flatten))
 #else
 #define BOOMERANG_FLATTEN
+#endif
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(BOOMERANG_ADDRESS_SANITIZER)
+#define BOOMERANG_FLATTEN_PER_INSTRUCTION_SET \
+  __attribute__((target_clones("default", "avx2", "avx512f"), flatten))
+#else
+#define BOOMERANG_FLATTEN_PER_INSTRUCTION_SET BOOMERANG_FLATTEN
 #endif
 
 namespace boomerang {
@@ -98,7 +114,24 @@ class BoomerangDynamics {
 
   // dx/dt at state x. Time does not appear: the air is steady.
   template <typename T>
-  BOOMERANG_FLATTEN void operator()(const StateVector<T>& x, StateVector<T>* dxdt) const {
+  void operator()(const StateVector<T>& x, StateVector<T>* dxdt) const {
+    if constexpr (std::is_same_v<T, double>) {
+      Rates<T>(x, dxdt);
+    } else {
+      RatesPerInstructionSet<T>(x, dxdt);
+    }
+  }
+
+ private:
+  // The right-hand side on derivative scalars: Rates, compiled per instruction set.
+  template <typename T>
+  BOOMERANG_FLATTEN_PER_INSTRUCTION_SET void RatesPerInstructionSet(const StateVector<T>& x,
+                                                                    StateVector<T>* dxdt) const {
+    Rates<T>(x, dxdt);
+  }
+
+  template <typename T>
+  BOOMERANG_FLATTEN void Rates(const StateVector<T>& x, StateVector<T>* dxdt) const {
     const Quaternion4<T> q = AttitudeQuaternion(x);
     // [7] is used on Q as it stands, without dividing by |Q|^2. The exact flow keeps |Q| = 1
     // (dQ/dt = 1/2 Omega Q is norm-preserving), and there [7] is exact; the integrator
@@ -135,6 +168,7 @@ class BoomerangDynamics {
     if (dynamic_inflow) DynamicInflowRates<T>(air, loads, damping, dxdt);
   }
 
+ public:
   // The induced inflow the arms meet at state x (zero for the paper and averaged models and
   // inflow = "none"; the states of x for "dynamic"; the momentum solution for "uniform").
   template <typename T>
