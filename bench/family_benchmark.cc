@@ -3,8 +3,9 @@
 // blade-element sport V (problems/sport_v_wind.toml, its curve through the start),
 // the paper's from the optimizer's answer, the sport V's from its [throw], without scatter (the
 // members' own flights and sensitivities only), on both cores. A member costs its Newton
-// corrections (flights with the Jacobian on ceres::Jet) plus one re-flight and one sensitivity
-// evaluation. Run: build/bench/family_benchmark  (figures in docs/performance.md).
+// corrections (flights with the Jacobian on ceres::Jet) plus one re-flight and two flights per
+// free parameter for its sensitivities (central differences). Run: build/bench/family_benchmark
+// (figures in docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <limits>
@@ -27,7 +28,7 @@ void RunFamilyBenchmark(benchmark::State& state, const ProblemFile& file, int ma
   options.max_members = max_members;
   options.dispersion_samples = 0;
   options.num_threads = 2;
-  long members = 0, flights = 0, jacobian_flights = 0;
+  long members = 0, flights = 0, jacobian_flights = 0, sensitivity_flights = 0;
   for (auto _ : state) {
     const ReturnFamilySummary family = TraceReturnFamily(problem, options);
     if (!family.HasMembers()) {
@@ -37,6 +38,7 @@ void RunFamilyBenchmark(benchmark::State& state, const ProblemFile& file, int ma
     members += static_cast<long>(family.members.size());
     flights += family.flights;
     jacobian_flights += family.jacobian_flights;
+    sensitivity_flights += family.sensitivity_flights;
   }
   const double iterations = static_cast<double>(state.iterations());
   state.counters["members_per_s"] =
@@ -44,6 +46,7 @@ void RunFamilyBenchmark(benchmark::State& state, const ProblemFile& file, int ma
   state.counters["members"] = static_cast<double>(members) / iterations;
   state.counters["flights"] = static_cast<double>(flights) / iterations;
   state.counters["jacobian_flights"] = static_cast<double>(jacobian_flights) / iterations;
+  state.counters["sensitivity_flights"] = static_cast<double>(sensitivity_flights) / iterations;
 }
 
 // The paper's boomerang in wind: its whole curve (about 30-60 members).

@@ -78,6 +78,10 @@ TEST(FamilyCli, JsonCsvAndPictureDescribeTheSameMembersAndEachReturns) {
     EXPECT_LT(member, static_cast<int>(members.size())) << prefer;
   }
   EXPECT_EQ(j.at("preferred").at("first_found"), j.at("start_member"));
+  // Each member's own flight, and two for each of its three free parameters' sensitivities.
+  const nlohmann::json& evaluations = j.at("evaluations");
+  EXPECT_EQ(evaluations.at("member_flights").get<size_t>(), members.size());
+  EXPECT_EQ(evaluations.at("sensitivity_flights").get<size_t>(), 2 * 3 * members.size());
   // One CSV row per member, in the same order, with the same numbers (17 digits).
   const std::vector<std::string> rows = Lines(FileBytes(csv.string()));
   ASSERT_EQ(rows.size(), members.size() + 1);

@@ -11,6 +11,7 @@
 
 #include "boomerang/core/units.h"
 #include "boomerang/dispersion/dispersion_sampler.h"
+#include "boomerang/flight/return_point_shift.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/search/optimizer.h"
 #include "boomerang/search/throw_objective.h"
@@ -20,13 +21,6 @@
 
 namespace boomerang {
 namespace {
-
-FlightRunOptions ReturnOnly() {
-  FlightRunOptions run;
-  run.record_samples = false;
-  run.stop_at_return = true;
-  return run;
-}
 
 // Scatter of every kind that the paper's attitude_zxz throw allows.
 DispersionSpec EveryThrowAndAirScatter(double scale) {
@@ -96,7 +90,7 @@ TEST(Dispersion, ZeroScatterGivesTheNominalFlightExactly) {
   Problem at_dispersion_tolerance = problem;
   at_dispersion_tolerance.simulation.integrator_tolerance = spec.integrator_tolerance;
   ASSERT_NE(spec.integrator_tolerance, problem.simulation.integrator_tolerance);
-  const FlightResult nominal = Simulate(at_dispersion_tolerance, ReturnOnly());
+  const FlightResult nominal = Simulate(at_dispersion_tolerance, ReturnPointOnly({}));
   EXPECT_EQ(r.nominal_return.position, nominal.return_point.position);
   ASSERT_EQ(r.samples.size(), 4u);
   for (const DispersionSampleOutcome& s : r.samples) {
@@ -157,7 +151,7 @@ TEST(Dispersion, TheDefaultToleranceKeepsEachReturnWithinACentimetre) {
     exact.throw_parameters = s.throw_parameters;
     exact.environment =
         ScatteredProblem(problem, DrawScatter(spec, spec.seed, s.index)).environment;
-    const FlightResult reference = Simulate(exact, ReturnOnly());
+    const FlightResult reference = Simulate(exact, ReturnPointOnly({}));
     ASSERT_EQ(reference.return_point.kind, s.return_point.kind) << s.index;
     EXPECT_LT((reference.return_point.position - s.return_point.position).norm(), 0.01) << s.index;
   }
@@ -240,8 +234,8 @@ TEST(Dispersion, SmallScatterCovarianceMatchesTheLinearisedOne) {
     plus[source] = h;
     minus[source] = -h;
     const Eigen::Vector3d derivative =
-        (Simulate(ScatteredProblem(problem, plus), ReturnOnly()).return_point.position -
-         Simulate(ScatteredProblem(problem, minus), ReturnOnly()).return_point.position) /
+        (Simulate(ScatteredProblem(problem, plus), ReturnPointOnly({})).return_point.position -
+         Simulate(ScatteredProblem(problem, minus), ReturnPointOnly({})).return_point.position) /
         (2.0 * h);
     linear += sd * sd * derivative * derivative.transpose();
   }
@@ -355,7 +349,7 @@ TEST(RobustObjective, IsTheMeanOverTheCommonSamples) {
   for (int k = 0; k < 5; ++k) {
     const Problem p = ScatteredProblem(
         nominal_problem, DrawScatter(file.dispersion, RobustSampleSeed(file.dispersion.seed), k));
-    const FlightResult flight = Simulate(p, ReturnOnly());
+    const FlightResult flight = Simulate(p, ReturnPointOnly({}));
     sum += flight.return_point.miss_vector.squaredNorm();
   }
   EXPECT_NEAR(e.mean_squared_miss, sum / 5.0, 1e-9 * sum);

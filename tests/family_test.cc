@@ -2,8 +2,10 @@
 // when flown again; in calm air the family is the circle of azimuths; traces from different
 // starts on one curve, and in either direction, lie on the same curve; the curve ends where its
 // rules say; the preferences pick what they promise; time limits, interrupts and the member cap
-// end the tracing with the members so far. Bounds come from the corrector's tolerance, the step
-// control's limits and the problem's own tolerances, never from a run.
+// end the tracing with the members so far; a member's sensitivities are the central differences
+// of its return point that define them, and agree with the Jet Jacobian on a smooth model to
+// their truncation error. Bounds come from the corrector's tolerance, the step control's limits,
+// the problem's own tolerances and the difference method's order, never from a run.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -12,6 +14,7 @@
 
 #include "boomerang/core/units.h"
 #include "boomerang/family/family_choice.h"
+#include "boomerang/family/miss_sensitivities.h"
 #include "boomerang/family/return_conditions.h"
 #include "boomerang/family/return_family.h"
 #include "boomerang/flight/simulation.h"
@@ -460,10 +463,12 @@ TEST(ReturnFamily, WithScatterEveryMemberHasACatchProbability) {
   }
 }
 
-// A member's sensitivities are the first-order change of its miss, per file unit: central
-// differences of one degree (or m/s) of each free parameter agree to the second-order term,
-// bounded by the change of the first-order term over the step.
-TEST(ReturnFamily, TheSensitivitiesArePerFileUnitOfEachFreeParameter) {
+// The definition: a member's sensitivity to a parameter is the central difference of its return
+// point over +-a tenth of the parameter's file unit, each throw flown whole with the problem's own
+// settings, per file unit, in the plane normal to its return velocity. Flown here by hand with
+// Simulate: the same flights (stopping at the return point changes no step before it), so they
+// agree to the rounding of the arithmetic.
+TEST(ReturnFamily, AMembersSensitivitiesAreCentralDifferencesOfItsReturnPoint) {
   const ProblemFile file = WindProblemNearItsAnswer();
   const Problem& p = file.problem;
   FamilyOptions o = OptionsFor(file);
@@ -471,20 +476,129 @@ TEST(ReturnFamily, TheSensitivitiesArePerFileUnitOfEachFreeParameter) {
   const ReturnFamilySummary f = TraceReturnFamily(p, o);
   ASSERT_EQ(f.members.size(), 1u);
   const ReturnFamilyMember& m = f.members[0];
-  ThrowObjective objective(p, p.simulation);
-  const std::vector<double> x = objective.FreeValues(ToThrowVector(m.throw_parameters));
-  std::vector<double> residuals, jacobian;
-  internal::EvaluateResidualJacobian(objective, x, &residuals, &jacobian);
-  for (size_t c = 0; c < m.forgiveness.sensitivities.size(); ++c) {
+  ASSERT_EQ(m.forgiveness.sensitivities.size(), f.free_parameters.size());
+  EXPECT_EQ(f.sensitivity_flights, 2 * static_cast<long>(f.free_parameters.size()));
+  Problem member = p;
+  member.throw_parameters = m.throw_parameters;
+  const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(m.flight.return_point.velocity);
+  double sum = 0.0;
+  for (size_t c = 0; c < f.free_parameters.size(); ++c) {
     const MissSensitivity& s = m.forgiveness.sensitivities[c];
+    EXPECT_EQ(s.parameter, f.free_parameters[c]);
     const double unit = FileUnitOf(s.parameter).si_per_unit;
-    for (int r = 0; r < 3; ++r) {
-      // The miss Jacobian less its component along V, which is the miss times the change of
-      // V's direction, |miss| |dV/dp| / |V|: bounded with |dV/dp| / |V| below 1000 per unit,
-      // far above any flight's (of order 1 per rad).
-      EXPECT_NEAR(s.miss_per_unit(r), jacobian[r * 3 + c] * unit,
-                  1e-9 + 1e3 * m.flight.return_point.miss_distance * unit)
-          << ThrowParameterKey(s.parameter) << " " << r;
+    const double h = 0.1 * unit;
+    const Eigen::Vector3d shift =
+        Simulate(internal::MovedThrow(member, s.parameter, h)).return_point.position -
+        Simulate(internal::MovedThrow(member, s.parameter, -h)).return_point.position;
+    const Eigen::Vector3d expected = b * b.transpose() * shift / (2 * h) * unit;
+    EXPECT_NEAR((s.miss_per_unit - expected).norm(), 0.0, 1e-12 * (1 + expected.norm()))
+        << ThrowParameterKey(s.parameter);
+    EXPECT_DOUBLE_EQ(s.horizontal_miss_per_unit, s.miss_per_unit.head<2>().norm());
+    sum += s.horizontal_miss_per_unit * s.horizontal_miss_per_unit;
+  }
+  EXPECT_DOUBLE_EQ(m.forgiveness.linearized_miss, std::sqrt(sum));
+}
+
+// On the paper model (constant coefficients: the flight is a smooth function of the throw) at a
+// tolerance of 1e-12, where the flights' noise and the steps' dependence on the throw are not
+// felt (the Jet Jacobian agrees with central differences of 1e-4 to 1e-5 there, above), a central
+// difference over +-h differs from the derivative by its truncation error, c h^2 + O(h^4). Halving
+// the step takes three quarters of the leading term off, so that term is 4/3 |D(h) - D(h/2)|
+// (Richardson), and D(h) - D(h/2) itself falls by four when the step halves again. Twice the
+// estimate, plus the Jet check's 1e-5, bounds the difference from the Jet Jacobian.
+TEST(MissSensitivities, AgreeWithTheJetJacobianToTheirTruncationErrorOnASmoothModel) {
+  ProblemFile file = WindProblemNearItsAnswer();
+  Problem& p = file.problem;
+  p.simulation.integrator_tolerance = 1e-12;
+  const FlightResult flight = Simulate(p);
+  const internal::MissSensitivities s =
+      internal::ComputeMissSensitivities(p, flight.return_point.velocity, {}, 2);
+  EXPECT_EQ(s.jacobian_flights, 0);
+  ThrowObjective objective(p, p.simulation);
+  std::vector<double> residuals, jacobian;
+  internal::EvaluateResidualJacobian(
+      objective, objective.FreeValues(ToThrowVector(p.throw_parameters)), &residuals, &jacobian);
+  const int n = objective.num_free();
+  ASSERT_EQ(static_cast<int>(s.sensitivities.size()), n);
+  const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(flight.return_point.velocity);
+  const Eigen::Matrix3d onto_miss_plane = b * b.transpose();
+  for (int c = 0; c < n; ++c) {
+    const ThrowParameter q = s.sensitivities[c].parameter;
+    const double unit = FileUnitOf(q).si_per_unit;
+    const double h = internal::SensitivityStep(q);
+    EXPECT_EQ(h, 0.1 * unit);
+    const auto difference = [&](double step) -> Eigen::Vector3d {
+      return onto_miss_plane *
+             (Simulate(internal::MovedThrow(p, q, step)).return_point.position -
+              Simulate(internal::MovedThrow(p, q, -step)).return_point.position) /
+             (2 * step) * unit;
+    };
+    const Eigen::Vector3d half = difference(h / 2), quarter = difference(h / 4);
+    const Eigen::Vector3d jet =
+        onto_miss_plane * Eigen::Vector3d(jacobian[c], jacobian[n + c], jacobian[2 * n + c]) * unit;
+    const Eigen::Vector3d& full = s.sensitivities[c].miss_per_unit;
+    const double truncation = 4.0 / 3.0 * (full - half).norm();
+    EXPECT_LE((full - jet).norm(), 2 * truncation + 1e-5 * (1 + jet.norm()))
+        << ThrowParameterKey(q) << ": " << full.transpose() << " against " << jet.transpose();
+    // Second order: the estimate falls by four (2 to 8 for the O(h^4) term and rounding).
+    const double ratio = (full - half).norm() / (half - quarter).norm();
+    EXPECT_GE(ratio, 2.0) << ThrowParameterKey(q);
+    EXPECT_LE(ratio, 8.0) << ThrowParameterKey(q);
+  }
+}
+
+// A flight of the central difference that fails (here the throw moved below the ground) has no
+// return point: its column is the Jet Jacobian's, one Jacobian flight for the member.
+TEST(MissSensitivities, AColumnWhoseFlightFailsIsTheJetJacobians) {
+  Problem p = testing::PaperStandardProblem();
+  p.throw_parameters.release_height = 0.05;  // 0.1 m lower is below the ground
+  p.optimization.bounds[static_cast<int>(ThrowParameter::kReleaseHeight)] = ParameterBounds{0, 3};
+  p.optimization.bounds[static_cast<int>(ThrowParameter::kSpeed)] = ParameterBounds{10, 30};
+  ASSERT_EQ(Simulate(internal::MovedThrow(p, ThrowParameter::kReleaseHeight, -0.1)).end_reason,
+            FlightEndReason::kReleasedBelowGround);
+  const FlightResult flight = Simulate(p);
+  const internal::MissSensitivities s =
+      internal::ComputeMissSensitivities(p, flight.return_point.velocity, {}, 1);
+  EXPECT_EQ(s.jacobian_flights, 1);
+  EXPECT_EQ(s.flights, 4);
+  ASSERT_EQ(s.sensitivities.size(), 2u);
+  Problem pinned = p;
+  pinned.objective.catch_point = p.CatchPoint();
+  ThrowObjective objective(pinned, pinned.simulation);
+  std::vector<double> residuals, jacobian;
+  internal::EvaluateResidualJacobian(
+      objective, objective.FreeValues(ToThrowVector(p.throw_parameters)), &residuals, &jacobian);
+  const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(flight.return_point.velocity);
+  // The release height comes first in ThrowParameter order; its file unit is the metre.
+  EXPECT_EQ(s.sensitivities[0].parameter, ThrowParameter::kReleaseHeight);
+  const Eigen::Vector3d jet =
+      b * b.transpose() * Eigen::Vector3d(jacobian[0], jacobian[2], jacobian[4]);
+  EXPECT_NEAR((s.sensitivities[0].miss_per_unit - jet).norm(), 0.0, 1e-12 * (1 + jet.norm()));
+  EXPECT_TRUE(s.sensitivities[1].miss_per_unit.allFinite());
+}
+
+// Each member's flights write only its own results: the sensitivities are the same bits on one
+// thread and on two, whether the members share the threads (three) or one member's parameters do.
+TEST(ReturnFamily, TheSensitivitiesDoNotDependOnTheNumberOfThreads) {
+  const ProblemFile file = WindProblemNearItsAnswer();
+  for (const int members : {1, 3}) {
+    SCOPED_TRACE(members);
+    FamilyOptions o = OptionsFor(file);
+    o.max_members = members;
+    o.num_threads = 1;
+    const ReturnFamilySummary one = TraceReturnFamily(file.problem, o);
+    o.num_threads = 2;
+    const ReturnFamilySummary two = TraceReturnFamily(file.problem, o);
+    ASSERT_EQ(one.members.size(), two.members.size());
+    ASSERT_FALSE(one.members.empty());
+    for (size_t k = 0; k < one.members.size(); ++k) {
+      const MemberForgiveness& a = one.members[k].forgiveness;
+      const MemberForgiveness& b = two.members[k].forgiveness;
+      ASSERT_EQ(a.sensitivities.size(), b.sensitivities.size());
+      for (size_t c = 0; c < a.sensitivities.size(); ++c) {
+        EXPECT_EQ(a.sensitivities[c].miss_per_unit, b.sensitivities[c].miss_per_unit) << k;
+      }
+      EXPECT_EQ(a.linearized_miss, b.linearized_miss) << k;
     }
   }
 }

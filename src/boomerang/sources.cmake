@@ -68,6 +68,7 @@ set(boomerang_simulation_sources
   flight/boomerang_dynamics.cc
   flight/energy_check.cc
   flight/flight_result.cc
+  flight/return_point_shift.cc
   flight/simulation.cc
   io/problem_file.cc
   io/problem_messages.cc
@@ -92,6 +93,7 @@ set(boomerang_search_sources
   family/family_csv.cc
   family/family_stage.cc
   family/family_summary.cc
+  family/miss_sensitivities.cc
   family/return_conditions.cc
   family/return_family.cc
 )

@@ -283,8 +283,9 @@ std::string FamilyText(const ReturnFamilySummary& f) {
   s += ".\n";
   for (const std::string& note : f.notes) s += "Note: " + note + ".\n";
   s += fmt::format(
-      "Cost: {} flights, {} with their Jacobian, {} for the members' figures; {:.2f} s.\n",
-      f.flights, f.jacobian_flights, f.forgiveness_flights, f.wall_time_s);
+      "Cost: {} flights, {} with their Jacobian, {} for the members' figures, {} for their "
+      "sensitivities; {:.2f} s.\n",
+      f.flights, f.jacobian_flights, f.member_flights, f.sensitivity_flights, f.wall_time_s);
   return s;
 }
 
@@ -397,7 +398,8 @@ nlohmann::ordered_json FamilyJson(const ReturnFamilySummary& f) {
   j["notes"] = f.notes;
   j["evaluations"] = {{"flights", f.flights},
                       {"jacobian_flights", f.jacobian_flights},
-                      {"member_flights", f.forgiveness_flights}};
+                      {"member_flights", f.member_flights},
+                      {"sensitivity_flights", f.sensitivity_flights}};
   j["wall_time_s"] = f.wall_time_s;
   j["time_limit_reached"] = f.time_limit_reached;
   return j;

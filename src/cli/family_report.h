@@ -38,8 +38,9 @@ std::string FamilyText(const ReturnFamilySummary& family);
 // units}, first_member, members, ends [{kind, description, parameter, bound, constraint}] x 2}],
 // turning_points [{curve, after_member, parameter, extreme, value}], branch_points [{curve,
 // after_member, throw, smallest_singular_value}], preferred {first_found, most_forgiving,
-// gentlest_catch, typical_throw}, notes, evaluations {flights, jacobian_flights, member_flights},
-// wall_time_s, time_limit_reached}. SI units except where a key names its unit (file units).
+// gentlest_catch, typical_throw}, notes, evaluations {flights, jacobian_flights, member_flights,
+// sensitivity_flights}, wall_time_s, time_limit_reached}. SI units except where a key names its
+// unit (file units).
 nlohmann::ordered_json FamilyJson(const ReturnFamilySummary& family);
 
 // The picture's data: the first traced axis (the direction from the wind when the azimuth is

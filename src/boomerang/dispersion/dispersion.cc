@@ -10,21 +10,13 @@
 
 #include "boomerang/core/parallel_for.h"
 #include "boomerang/core/units.h"
+#include "boomerang/flight/return_point_shift.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/search_box_rules.h"
 #include "boomerang/model/state.h"
 
 namespace boomerang {
 namespace {
-
-// Only the return point matters: stop there, record nothing.
-FlightRunOptions ReturnOnly(const StopCondition& stop) {
-  FlightRunOptions run;
-  run.record_samples = false;
-  run.stop_at_return = true;
-  run.stop = stop;
-  return run;
-}
 
 bool CutShort(FlightEndReason reason) {
   return reason == FlightEndReason::kDeadlinePassed || reason == FlightEndReason::kInterrupted;
@@ -128,7 +120,7 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
   r.nominal_throw = problem.throw_parameters;
   r.catch_point = problem.CatchPoint();
   r.num_threads = options.num_threads;
-  r.nominal_return = Simulate(problem, ReturnOnly(run_options.stop)).return_point;
+  r.nominal_return = Simulate(problem, ReturnPointOnly(run_options.stop)).return_point;
 
   r.samples.resize(static_cast<std::size_t>(spec.samples));
   std::mutex progress_mutex;
@@ -144,7 +136,7 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
       return;
     }
     const Problem p = ScatteredProblem(problem, DrawScatter(spec, spec.seed, k));
-    const FlightResult flight = Simulate(p, ReturnOnly(run_options.stop));
+    const FlightResult flight = Simulate(p, ReturnPointOnly(run_options.stop));
     s.throw_parameters = p.throw_parameters;
     s.air_velocity_inertial = p.environment.WindVelocityInertial();
     s.end_reason = flight.end_reason;
@@ -222,13 +214,10 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
       ScatterDraw plus, minus;
       plus[s.source] = s.standard_deviation;
       minus[s.source] = -s.standard_deviation;
-      const Eigen::Vector3d p_plus =
-          Simulate(ScatteredProblem(problem, plus), ReturnOnly(run_options.stop))
-              .return_point.position;
-      const Eigen::Vector3d p_minus =
-          Simulate(ScatteredProblem(problem, minus), ReturnOnly(run_options.stop))
-              .return_point.position;
-      s.shift_per_sigma = 0.5 * (p_plus - p_minus);
+      s.shift_per_sigma =
+          0.5 * FlyReturnPointShift(ScatteredProblem(problem, plus),
+                                    ScatteredProblem(problem, minus), run_options.stop)
+                    .shift;
       s.horizontal_variance = s.shift_per_sigma.head<2>().squaredNorm();
     });
     double total = 0.0;

@@ -48,7 +48,8 @@ void RunFamilyStage(const Problem& problem, const OptimizerOptions& options,
   choice.members = static_cast<long>(traced.members.size());
   choice.family_termination = traced.termination_type;
   choice.family_message = traced.message;
-  choice.flights = traced.flights + traced.jacobian_flights + traced.forgiveness_flights;
+  choice.flights =
+      traced.flights + traced.jacobian_flights + traced.member_flights + traced.sensitivity_flights;
   choice.wall_time_s = traced.wall_time_s;
   summary->time_limit_reached = summary->time_limit_reached || traced.time_limit_reached;
   if (traced.termination_type == FamilyTermination::kInterrupted) {

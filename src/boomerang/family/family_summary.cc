@@ -64,8 +64,10 @@ std::string ReturnFamilySummary::FullReport() const {
         b.smallest_singular_value);
   }
   for (const std::string& note : notes) s += "Note: " + note + "\n";
-  s += fmt::format("Cost: {} flights, {} with their Jacobian, {} for the members; {:.3f} s\n",
-                   flights, jacobian_flights, forgiveness_flights, wall_time_s);
+  s += fmt::format(
+      "Cost: {} flights, {} with their Jacobian, {} for the members, {} for their "
+      "sensitivities; {:.3f} s\n",
+      flights, jacobian_flights, member_flights, sensitivity_flights, wall_time_s);
   return s;
 }
 

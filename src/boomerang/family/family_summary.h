@@ -49,7 +49,9 @@ struct FamilyCurveEnd {
 };
 
 // The first-order change of the miss vector with one free parameter, per unit of its file key
-// (m, m/s, deg, rev/s): a column of the miss Jacobian.
+// (m, m/s, deg, rev/s): a column of the miss Jacobian, from the central difference of the return
+// point over +-a tenth of a unit, flown at the problem's [simulation] settings, in the plane
+// normal to the return velocity (family/miss_sensitivities.h).
 struct MissSensitivity {
   ThrowParameter parameter = ThrowParameter::kSpeed;
   Eigen::Vector3d miss_per_unit = Eigen::Vector3d::Zero();  // [m per file unit]
@@ -126,9 +128,12 @@ struct ReturnFamilySummary {
   std::vector<FamilyBranchPoint> branch_points;
   std::vector<std::string> notes;  // mesh curves that could not be started, and why
 
-  long flights = 0;              // of the return conditions alone (double)
-  long jacobian_flights = 0;     // with their Jacobian (ceres::Jet)
-  long forgiveness_flights = 0;  // re-flights, sensitivities and dispersion samples
+  long flights = 0;  // of the return conditions alone (double)
+  // With their Jacobian (ceres::Jet): the tracing's and its starts' (Newton, the local stage),
+  // and one per member whose sensitivity flights failed (its miss Jacobian then stands in).
+  long jacobian_flights = 0;
+  long member_flights = 0;       // the members' own flights and their dispersion samples (double)
+  long sensitivity_flights = 0;  // two per member and free parameter (double)
   double wall_time_s = 0.0;
   bool time_limit_reached = false;
 

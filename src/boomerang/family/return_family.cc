@@ -13,6 +13,7 @@
 #include "boomerang/core/parallel_for.h"
 #include "boomerang/dispersion/dispersion.h"
 #include "boomerang/family/curve_continuation.h"
+#include "boomerang/family/miss_sensitivities.h"
 #include "boomerang/family/return_conditions.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/throw_parameter_units.h"
@@ -268,14 +269,6 @@ FamilyCurveEnd EndOf(const CurveTrace& trace, const ReturnConditions& conditions
   return end;
 }
 
-// A traced point's member (its flight and forgiveness come later), and what the details need.
-struct TracedMember {
-  ReturnFamilyMember member;
-  Eigen::MatrixXd box_jacobian;  // F' at the point (2 x 3, box units)
-  std::vector<double> widths;    // the traced parameters' bound widths
-  bool all_free_traced = true;
-};
-
 ThrowParameters ThrowAt(const ReturnConditions& conditions, const Eigen::VectorXd& u) {
   const std::vector<double> free = conditions.FreeValues(u);
   ThrowParameters t = conditions.objective().problem().throw_parameters;
@@ -286,7 +279,7 @@ ThrowParameters ThrowAt(const ReturnConditions& conditions, const Eigen::VectorX
 // How one traced curve ended and what it holds.
 struct TracedCurve {
   FamilyCurve curve;
-  std::vector<TracedMember> members;
+  std::vector<ReturnFamilyMember> members;         // their flights and forgiveness come later
   std::vector<FamilyTurningPoint> turning_points;  // after_member counted within the curve
   std::vector<FamilyBranchPoint> branch_points;
   long flights = 0, jacobian_flights = 0;
@@ -298,10 +291,9 @@ struct TracedCurve {
 // reversed, then the forward one.
 TracedCurve TraceBothWays(const ReturnConditions& conditions, const CurvePoint& start,
                           const std::vector<ThrowParameter>& traced, const Held& held,
-                          bool all_free_traced, int max_points_per_direction,
-                          const FamilyOptions& options, const FamilyLimits& limits,
-                          FamilyReporter& reporter, std::atomic<long>& traced_so_far,
-                          int curve_index) {
+                          int max_points_per_direction, const FamilyOptions& options,
+                          const FamilyLimits& limits, FamilyReporter& reporter,
+                          std::atomic<long>& traced_so_far, int curve_index) {
   internal::ContinuationOptions continuation = ContinuationOptionsOf(options);
   continuation.max_points = max_points_per_direction;
   std::array<CurveTrace, 2> traces;  // [0] backward, [1] forward
@@ -331,14 +323,11 @@ TracedCurve TraceBothWays(const ReturnConditions& conditions, const CurvePoint& 
   // The merged index of point k of trace d.
   const auto index = [&](int d, int k) { return d == 0 ? backward - 1 - k : backward - 1 + k; };
   const auto add = [&](const CurvePoint& p, double sign) {
-    TracedMember m;
-    m.member.curve = curve_index;
-    m.member.arclength = sign * p.arclength;
-    m.member.throw_parameters = ThrowAt(conditions, p.x);
-    m.member.smallest_singular_value = p.smallest_singular_value;
-    m.box_jacobian = p.jacobian;
-    for (int i = 0; i < conditions.dimension(); ++i) m.widths.push_back(conditions.Width(i));
-    m.all_free_traced = all_free_traced;
+    ReturnFamilyMember m;
+    m.curve = curve_index;
+    m.arclength = sign * p.arclength;
+    m.throw_parameters = ThrowAt(conditions, p.x);
+    m.smallest_singular_value = p.smallest_singular_value;
     result.members.push_back(std::move(m));
   };
   for (int k = backward - 1; k >= 1; --k) add(traces[0].points[k], -1.0);
@@ -379,74 +368,31 @@ TracedCurve TraceBothWays(const ReturnConditions& conditions, const CurvePoint& 
   return result;
 }
 
-// The miss Jacobian (3 x n, SI per SI) over every free parameter at a member.
-Eigen::MatrixXd MissJacobian(const Problem& nominal, const TracedMember& traced,
-                             const FlightResult& flight, const StopCondition& stop,
-                             long* jacobian_flights) {
-  // A point the continuation located on a margin (a bound or a constraint, by regula falsi) or
-  // took as its start may carry no F' of its own: it then gets the objective's Jacobian below.
-  const bool has_box_jacobian =
-      traced.box_jacobian.rows() == 2 &&
-      traced.box_jacobian.cols() == static_cast<Eigen::Index>(traced.widths.size()) &&
-      traced.box_jacobian.allFinite() && traced.box_jacobian.squaredNorm() > 0.0;
-  if (traced.all_free_traced && has_box_jacobian) {
-    // B F' D^-1 = B B^T J: the miss Jacobian less its component along V, which vanishes on the
-    // family ((P - C) . V = 0 at every closest approach, and P - C = 0 on the family).
-    const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(flight.return_point.velocity);
-    Eigen::MatrixXd j = b * traced.box_jacobian;
-    for (int c = 0; c < j.cols(); ++c) j.col(c) /= traced.widths[c];
-    return j;
-  }
-  ThrowObjective objective(nominal, nominal.simulation);
-  objective.set_stop_condition(stop);
-  const std::vector<double> free =
-      objective.FreeValues(ToThrowVector(traced.member.throw_parameters));
-  std::vector<double> residuals, jacobian;
-  internal::EvaluateResidualJacobian(objective, free, &residuals, &jacobian);
-  ++*jacobian_flights;
-  const int n = objective.num_free();
-  Eigen::MatrixXd j(3, n);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < n; ++c) j(r, c) = jacobian[r * n + c];
-  }
-  return j;
-}
-
 // Each member flown whole, its sensitivities, and its catch probability under [dispersion].
 void CompleteMembers(const Problem& nominal, const DispersionSpec& dispersion,
-                     std::vector<TracedMember>* traced, const FamilyOptions& options,
-                     const FamilyLimits& limits, FamilyReporter& reporter,
-                     ReturnFamilySummary* summary) {
-  const int count = static_cast<int>(traced->size());
-  std::vector<ThrowParameter> free;
-  for (int i = 0; i < kThrowParameterCount; ++i) {
-    if (nominal.optimization.bounds[i]) free.push_back(static_cast<ThrowParameter>(i));
-  }
+                     const FamilyOptions& options, const FamilyLimits& limits,
+                     FamilyReporter& reporter, ReturnFamilySummary* summary) {
+  std::vector<ReturnFamilyMember>& members = summary->members;
+  const int count = static_cast<int>(members.size());
   const bool scatter = dispersion.HasScatter() && options.dispersion_samples > 0;
   DispersionSpec spec = dispersion;
   spec.samples = std::min(spec.samples, options.dispersion_samples);
-  std::atomic<long> done{0}, flights{0}, jacobian_flights{0};
+  // The members run in parallel; a family of fewer members than threads gives each member's
+  // sensitivity flights the rest.
+  const int threads_per_member = std::max(1, options.num_threads / std::max(count, 1));
+  std::atomic<long> done{0}, member_flights{0}, sensitivity_flights{0}, jacobian_flights{0};
   internal::RunParallel(count, options.num_threads, [&](int k) {
-    TracedMember& t = (*traced)[k];
-    ReturnFamilyMember& m = t.member;
+    ReturnFamilyMember& m = members[k];
     Problem p = nominal;
     p.throw_parameters = m.throw_parameters;
     FlightRunOptions run;
     run.record_samples = false;
     run.stop = limits.answer;
     m.flight = Simulate(p, run);
-    long jacobians = 0;
-    const Eigen::MatrixXd j = MissJacobian(nominal, t, m.flight, limits.answer, &jacobians);
-    double sum = 0.0;
-    for (size_t c = 0; c < free.size(); ++c) {
-      MissSensitivity s;
-      s.parameter = free[c];
-      s.miss_per_unit = j.col(static_cast<int>(c)) * FileUnitOf(free[c]).si_per_unit;
-      s.horizontal_miss_per_unit = s.miss_per_unit.head<2>().norm();
-      sum += s.horizontal_miss_per_unit * s.horizontal_miss_per_unit;
-      m.forgiveness.sensitivities.push_back(s);
-    }
-    m.forgiveness.linearized_miss = std::sqrt(sum);
+    const internal::MissSensitivities sensitivities = internal::ComputeMissSensitivities(
+        p, m.flight.return_point.velocity, limits.answer, threads_per_member);
+    m.forgiveness.sensitivities = sensitivities.sensitivities;
+    m.forgiveness.linearized_miss = sensitivities.linearized_miss;
     long flown = 1;
     if (scatter) {
       DispersionOptions d;
@@ -459,11 +405,13 @@ void CompleteMembers(const Problem& nominal, const DispersionSpec& dispersion,
       m.forgiveness.rms_miss = r.rms_miss;
       flown += r.flown_samples;
     }
-    flights += flown;
-    jacobian_flights += jacobians;
+    member_flights += flown;
+    sensitivity_flights += sensitivities.flights;
+    jacobian_flights += sensitivities.jacobian_flights;
     reporter.Report(FamilyStage::kMembers, ++done, count, m.curve);
   });
-  summary->forgiveness_flights += flights;
+  summary->member_flights += member_flights;
+  summary->sensitivity_flights += sensitivity_flights;
   summary->jacobian_flights += jacobian_flights;
 }
 
@@ -497,9 +445,8 @@ ReturnFamilySummary IsolatedReturn(const Problem& nominal, const DispersionSpec&
     ++summary.flights;
   }
   if (!returns(e)) return summary;
-  TracedMember t;
-  SetFromThrowVector(judge.FullThrow(free.data()), &t.member.throw_parameters);
-  t.all_free_traced = false;
+  ReturnFamilyMember member;
+  SetFromThrowVector(judge.FullThrow(free.data()), &member.throw_parameters);
   FamilyCurve curve;
   for (ThrowParameter p : judge.free_parameters()) curve.traced.push_back(p);
   curve.member_count = 1;
@@ -508,9 +455,8 @@ ReturnFamilySummary IsolatedReturn(const Problem& nominal, const DispersionSpec&
     end.description = "with fewer than three free parameters the returns are isolated points";
   }
   summary.curves.push_back(curve);
-  std::vector<TracedMember> members = {t};
-  CompleteMembers(nominal, dispersion, &members, options, limits, reporter, &summary);
-  summary.members.push_back(members[0].member);
+  summary.members.push_back(member);
+  CompleteMembers(nominal, dispersion, options, limits, reporter, &summary);
   summary.start_member = 0;
   return summary;
 }
@@ -612,10 +558,9 @@ ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOption
   if (traced.size() < 3) {
     summary = IsolatedReturn(nominal, dispersion, start, options, limits, reporter);
   } else {
-    const bool all_free_traced = traced.size() == free.size();
     const std::vector<Held> plans =
         CurvePlans(problem, start, traced, options.mesh_values, options.mesh_spacing, symmetric);
-    std::vector<TracedMember> members;
+    std::vector<ReturnFamilyMember> members;
     std::atomic<long> traced_so_far{0};
     const internal::ContinuationOptions continuation = ContinuationOptionsOf(options);
     const double slack = kConstraintSlack * options.return_tolerance_m;
@@ -660,12 +605,12 @@ ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOption
         continue;
       }
       if (c == 0) summary.start_member = 0;  // set below to its merged index
-      TracedCurve curve = TraceBothWays(conditions, point, traced, plans[c], all_free_traced,
-                                        1 + (remaining - 1) / 2, options, limits, reporter,
-                                        traced_so_far, static_cast<int>(summary.curves.size()));
+      TracedCurve curve =
+          TraceBothWays(conditions, point, traced, plans[c], 1 + (remaining - 1) / 2, options,
+                        limits, reporter, traced_so_far, static_cast<int>(summary.curves.size()));
       if (c == 0) {
         for (int k = 0; k < curve.curve.member_count; ++k) {
-          if (curve.members[k].member.arclength == 0.0) summary.start_member = k;
+          if (curve.members[k].arclength == 0.0) summary.start_member = k;
         }
       }
       const int first = static_cast<int>(members.size());
@@ -677,7 +622,7 @@ ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOption
                                     curve.turning_points.end());
       summary.branch_points.insert(summary.branch_points.end(), curve.branch_points.begin(),
                                    curve.branch_points.end());
-      for (TracedMember& m : curve.members) members.push_back(std::move(m));
+      for (ReturnFamilyMember& m : curve.members) members.push_back(std::move(m));
       summary.flights += curve.flights;
       summary.jacobian_flights += curve.jacobian_flights;
       summary.time_limit_reached =
@@ -688,10 +633,8 @@ ReturnFamilySummary TraceReturnFamily(const Problem& problem, const FamilyOption
     // may have been the limit.
     summary.time_limit_reached =
         summary.time_limit_reached || limits.trace.Check() == StopReason::kDeadline;
-    if (!members.empty()) {
-      CompleteMembers(nominal, dispersion, &members, options, limits, reporter, &summary);
-      for (TracedMember& m : members) summary.members.push_back(std::move(m.member));
-    }
+    summary.members = std::move(members);
+    CompleteMembers(nominal, dispersion, options, limits, reporter, &summary);
   }
 
   summary.problem = problem;

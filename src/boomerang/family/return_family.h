@@ -42,8 +42,9 @@ std::vector<ThrowParameter> TracedParameters(const Problem& problem);
 // returns: the start is corrected onto the family by Newton's method, and kNoStart is the answer
 // when that fails). problem.objective.robust is ignored: the members return when thrown exactly.
 // With fewer than three free parameters the returns are isolated: the family is the corrected start
-// alone. Each member's forgiveness: its linearised sensitivities and, when `dispersion` has scatter
-// and options.dispersion_samples > 0, its catch probability under that scatter (the file's
+// alone. Each member's forgiveness: its linearised sensitivities (central differences of its
+// return point, miss_sensitivities.h) and, when `dispersion` has scatter and
+// options.dispersion_samples > 0, its catch probability under that scatter (the file's
 // [dispersion]; the default scatters nothing).
 // Preconditions: IsValidForFamily(problem, dispersion) and options.IsValid(); throws
 // std::invalid_argument with the reason otherwise.

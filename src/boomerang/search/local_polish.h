@@ -53,8 +53,10 @@ double PolishFunctionTolerance(int robust_samples);
 
 // The residuals and their Jacobian (row-major, num_residuals x num_free) at `free_values`, by
 // automatic differentiation: the quantity the local stage uses, exposed for tests and for the
-// family tracer (return_family.h), which also takes the flight's summary from the same run
-// (`flight`, may be null; in robust mode robust sample 0's, as in ThrowObjective::Residuals).
+// family tracer: its return conditions (return_conditions.h), which also take the flight's
+// summary from the same run (`flight`, may be null; in robust mode robust sample 0's, as in
+// ThrowObjective::Residuals), and a member's sensitivities where a flight of their central
+// differences fails (miss_sensitivities.h).
 void EvaluateResidualJacobian(const ThrowObjective& objective,
                               const std::vector<double>& free_values,
                               std::vector<double>* residuals, std::vector<double>* jacobian,

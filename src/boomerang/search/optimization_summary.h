@@ -79,7 +79,7 @@ struct FamilyChoice {
   long members = 0;                // in the traced family
   FamilyTermination family_termination = FamilyTermination::kNoStart;
   std::string family_message;
-  long flights = 0;  // the family's: with and without Jacobians, and the members' own
+  long flights = 0;  // every flight of the family (the sum of ReturnFamilySummary's four counts)
   double wall_time_s = 0.0;
 };
 
