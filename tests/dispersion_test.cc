@@ -12,6 +12,7 @@
 
 #include "boomerang/core/units.h"
 #include "boomerang/dispersion/dispersion_sampler.h"
+#include "boomerang/flight/return_point_shift.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/search/optimizer.h"
 #include "boomerang/search/throw_objective.h"
@@ -21,13 +22,6 @@
 
 namespace boomerang {
 namespace {
-
-FlightRunOptions ReturnOnly() {
-  FlightRunOptions run;
-  run.record_samples = false;
-  run.stop_at_return = true;
-  return run;
-}
 
 // Scatter of every kind that the paper's attitude_zxz throw allows.
 DispersionSpec EveryThrowAndAirScatter(double scale) {
@@ -99,7 +93,7 @@ TEST(Dispersion, ZeroScatterGivesTheNominalFlightExactly) {
       DispersionIntegratorTolerance(problem, spec);
   ASSERT_NE(at_dispersion_tolerance.simulation.integrator_tolerance,
             problem.simulation.integrator_tolerance);
-  const FlightResult nominal = Simulate(at_dispersion_tolerance, ReturnOnly());
+  const FlightResult nominal = Simulate(at_dispersion_tolerance, ReturnPointOnly({}));
   EXPECT_EQ(r.nominal_return.position, nominal.return_point.position);
   ASSERT_EQ(r.samples.size(), 4u);
   for (const DispersionSampleOutcome& s : r.samples) {
@@ -186,7 +180,7 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
   at_default.throw_parameters = r.samples[0].throw_parameters;
   at_default.environment = ScatteredProblem(problem, DrawScatter(spec, spec.seed, 0)).environment;
   at_default.simulation.integrator_tolerance = DispersionSpec::kBladeElementIntegratorTolerance;
-  EXPECT_EQ(Simulate(at_default, ReturnOnly()).return_point.position,
+  EXPECT_EQ(Simulate(at_default, ReturnPointOnly({})).return_point.position,
             r.samples[0].return_point.position);
 
   const int n = spec.samples;
@@ -199,7 +193,7 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
     Problem exact = problem;
     exact.throw_parameters = s.throw_parameters;
     exact.environment = ScatteredProblem(problem, DrawScatter(spec, spec.seed, k)).environment;
-    const ReturnPoint p = Simulate(exact, ReturnOnly()).return_point;
+    const ReturnPoint p = Simulate(exact, ReturnPointOnly({})).return_point;
     ASSERT_EQ(p.kind, s.return_point.kind) << k;
     reference[k] = p.position;
     difference[k] = s.return_point.position - p.position;
@@ -312,8 +306,8 @@ TEST(Dispersion, SmallScatterCovarianceMatchesTheLinearisedOne) {
     plus[source] = h;
     minus[source] = -h;
     const Eigen::Vector3d derivative =
-        (Simulate(ScatteredProblem(problem, plus), ReturnOnly()).return_point.position -
-         Simulate(ScatteredProblem(problem, minus), ReturnOnly()).return_point.position) /
+        (Simulate(ScatteredProblem(problem, plus), ReturnPointOnly({})).return_point.position -
+         Simulate(ScatteredProblem(problem, minus), ReturnPointOnly({})).return_point.position) /
         (2.0 * h);
     linear += sd * sd * derivative * derivative.transpose();
   }
@@ -427,7 +421,7 @@ TEST(RobustObjective, IsTheMeanOverTheCommonSamples) {
   for (int k = 0; k < 5; ++k) {
     const Problem p = ScatteredProblem(
         nominal_problem, DrawScatter(file.dispersion, RobustSampleSeed(file.dispersion.seed), k));
-    const FlightResult flight = Simulate(p, ReturnOnly());
+    const FlightResult flight = Simulate(p, ReturnPointOnly({}));
     sum += flight.return_point.miss_vector.squaredNorm();
   }
   EXPECT_NEAR(e.mean_squared_miss, sum / 5.0, 1e-9 * sum);
