@@ -16,11 +16,13 @@ option(BOOMERANG_BUILD_TESTS "Build the tests" ON)
 option(BOOMERANG_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(BOOMERANG_WERROR "Treat warnings in boomerang's own code as errors" ON)
 include(cmake/BoomerangCcache.cmake)
-# The blade elements' station loops and the right-hand side are compiled once per instruction set
-# (GCC's target_clones; the processor's best is chosen at start-up). Only the AVX2 and AVX-512
-# clones could contract a * b + c into one FMA, which rounds once instead of twice: nothing is
-# contracted anywhere, so every clone gives the same bits as the baseline build, and a Jet's
-# value part the same bits as the double flight (which takes the same steps).
+# The blade elements' station loops and the Jet right-hand side are compiled once per instruction
+# set (GCC's target_clones; the processor's best is chosen at start-up). A clone for a processor
+# with FMA could contract a * b + c into one instruction, which rounds once instead of twice, and
+# the results would depend on the processor: nothing is contracted anywhere (no effect on
+# baseline x86-64, which has no FMA). GCC 12's vectoriser still formed fused add-subtracts in an
+# x86-64-v3 clone of the right-hand side, which is therefore cloned for AVX2 without FMA; a test
+# (tests/CMakeLists.txt) checks that the library holds no fused instruction at all.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-ffp-contract=off)
 endif()

@@ -60,6 +60,18 @@ add_test(NAME LibraryLayering
          COMMAND ${CMAKE_COMMAND} -DBOOMERANG_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${PROJECT_SOURCE_DIR}/cmake/CheckLibraryLayering.cmake)
 
+# No fused multiply-add anywhere in the library (CMakeLists.txt, -ffp-contract=off): the
+# instruction-set clones of the station loops and of the right-hand side must round as the
+# baseline does, so that a flight's bits do not depend on the processor it runs on. objdump comes
+# with the compiler (binutils).
+find_program(BOOMERANG_OBJDUMP objdump)
+if(BOOMERANG_OBJDUMP AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_test(NAME LibraryHasNoFusedMultiplyAdd
+           COMMAND sh -c "! '${BOOMERANG_OBJDUMP}' -d --no-show-raw-insn \
+                          '$<TARGET_FILE:boomerang_simulation>' '$<TARGET_FILE:boomerang>' \
+                          | grep -E 'vfn?m(add|sub)'")
+endif()
+
 # The ~50-line example of docs/examples, built in this tree and run...
 add_executable(hello_optimize ${PROJECT_SOURCE_DIR}/docs/examples/hello_optimize.cpp)
 target_link_libraries(hello_optimize PRIVATE boomerang::boomerang)

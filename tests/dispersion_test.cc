@@ -157,16 +157,17 @@ TEST(Dispersion, TheToleranceIsTheSpecsOrTheModelsDefault) {
   EXPECT_EQ(DispersionIntegratorTolerance(paper, spec), 1e-7);
 }
 
-// The default tolerance is chosen for the dispersion's figures, which are statistics: the bias
-// that the integration adds to the mean return point and to the RMS miss must stay below a
-// tenth of their sampling error at 10 000 samples (docs/dispersion.md). On the blade-element
-// sport V under the throwers' scatter, the samples of a run at the default are flown again at
-// the problem's 1e-8 (whose own error is below 0.1 mm, docs/performance.md), and the bias is
-// estimated from the paired differences: their mean, with its own standard error from n
-// samples. The test fails when the estimate exceeds the bound by more than three of its
-// standard errors (a bias clearly above it), so a looser default, one the run ignored, or a
-// sample's return jumping to another closest approach shows here, while the sampling of n
-// samples cannot.
+// The default tolerance is chosen for the dispersion's figures, which are statistics
+// (docs/dispersion.md): the integration must change no sample's verdict, and what it adds to the
+// mean return point and to the RMS miss must stay below a tenth of their sampling error at
+// 10 000 samples. On the blade-element sport V under the throwers' scatter, the samples of a run
+// at the default are flown again at the problem's 1e-8 (whose own error is below 0.1 mm,
+// docs/performance.md) and paired. The errors' mean is the bias: it is estimated with its own
+// standard error from n samples, and the test fails when the estimate exceeds the bound by more
+// than three of those (a bias clearly above it). The errors' scatter moves the mean of N
+// samples by sd(error) / sqrt(N), against the sampling error sd(spread) / sqrt(N): a tenth of it
+// whatever N, so sd(error) <= sd(spread) / 10 per axis. That is what a return jumping to another
+// closest approach, metres away, breaks even in one sample of 48.
 TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSamplingError) {
   const Problem problem = testing::LoadShippedProblem("sport_v.toml");
   ASSERT_LE(problem.simulation.integrator_tolerance, 1e-8);
@@ -195,6 +196,9 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
     exact.environment = ScatteredProblem(problem, DrawScatter(spec, spec.seed, k)).environment;
     const ReturnPoint p = Simulate(exact, ReturnPointOnly({})).return_point;
     ASSERT_EQ(p.kind, s.return_point.kind) << k;
+    EXPECT_EQ(p.miss_distance <= spec.catch_radius && p.kind == ReturnKind::kClosestApproach,
+              s.caught)
+        << k;
     reference[k] = p.position;
     difference[k] = s.return_point.position - p.position;
     miss_squared_difference[k] =
@@ -221,6 +225,7 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
     const double bound = 0.1 * std::sqrt(spread_variance(axis) / kLargeRun);
     const double estimate_error = std::sqrt(difference_variance(axis) / n);
     EXPECT_LT(std::abs(bias(axis)), bound + 3.0 * estimate_error) << axis;
+    EXPECT_LE(std::sqrt(difference_variance(axis)), 0.1 * std::sqrt(spread_variance(axis))) << axis;
   }
   // The RMS miss by the delta method: d(RMS) = d(mean square) / (2 RMS).
   const double rms = std::sqrt(reference_mean_square);

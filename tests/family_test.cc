@@ -540,10 +540,13 @@ TEST(MissSensitivities, AgreeWithTheJetJacobianToTheirTruncationErrorOnASmoothMo
     const double truncation = 4.0 / 3.0 * (full - half).norm();
     EXPECT_LE((full - jet).norm(), 2 * truncation + 1e-5 * (1 + jet.norm()))
         << ThrowParameterKey(q) << ": " << full.transpose() << " against " << jet.transpose();
-    // Second order: the estimate falls by four (2 to 8 for the O(h^4) term and rounding).
+    // Second order: with D(h) = D + c h^2 + d h^4, (D(h) - D(h/2)) / (D(h/2) - D(h/4)) =
+    // 4 (1 + 5e/4) / (1 + 5e/16), e = d h^2 / c. In the asymptotic range that the bound above
+    // takes for granted (the h^4 term at most a quarter of the h^2 term, |e| <= 1/4) that is
+    // between 4 (11/16) / (59/64) = 2.98 and 4 (21/16) / (69/64) = 4.87.
     const double ratio = (full - half).norm() / (half - quarter).norm();
-    EXPECT_GE(ratio, 2.0) << ThrowParameterKey(q);
-    EXPECT_LE(ratio, 8.0) << ThrowParameterKey(q);
+    EXPECT_GE(ratio, 4.0 * (11.0 / 16.0) / (59.0 / 64.0)) << ThrowParameterKey(q);
+    EXPECT_LE(ratio, 4.0 * (21.0 / 16.0) / (69.0 / 64.0)) << ThrowParameterKey(q);
   }
 }
 
@@ -575,6 +578,34 @@ TEST(MissSensitivities, AColumnWhoseFlightFailsIsTheJetJacobians) {
       b * b.transpose() * Eigen::Vector3d(jacobian[0], jacobian[2], jacobian[4]);
   EXPECT_NEAR((s.sensitivities[0].miss_per_unit - jet).norm(), 0.0, 1e-12 * (1 + jet.norm()));
   EXPECT_TRUE(s.sensitivities[1].miss_per_unit.allFinite());
+}
+
+// Flights cut short by the time limit say nothing about the throw: the member's forgiveness is
+// then unknown (NaN), not the zero that the failure penalty's flat derivative would give, and
+// most_forgiving never prefers such a member to one whose forgiveness is known.
+TEST(MissSensitivities, FlightsCutShortByTheTimeLimitLeaveTheForgivenessUnknown) {
+  const ProblemFile file = WindProblemNearItsAnswer();
+  const Problem& p = file.problem;
+  const FlightResult flight = Simulate(p);
+  testing::SimulatedClock clock;
+  StopCondition passed;
+  passed.clock = &clock;
+  passed.deadline_s = clock.Peek() - 1.0;
+  const internal::MissSensitivities s =
+      internal::ComputeMissSensitivities(p, flight.return_point.velocity, passed, 1);
+  EXPECT_FALSE(s.known);
+  EXPECT_TRUE(std::isnan(s.linearized_miss));
+  for (const MissSensitivity& m : s.sensitivities) EXPECT_TRUE(m.miss_per_unit.hasNaN());
+
+  ReturnFamilySummary f;
+  f.problem = p;
+  f.members.resize(3);
+  f.members[0].forgiveness.linearized_miss = s.linearized_miss;
+  f.members[1].forgiveness.linearized_miss = 2.0;
+  f.members[2].forgiveness.linearized_miss = 1.5;
+  EXPECT_EQ(PreferredMember(f, FamilyPreference::kMostForgiving), 2);
+  std::swap(f.members[0], f.members[2]);
+  EXPECT_EQ(PreferredMember(f, FamilyPreference::kMostForgiving), 0);
 }
 
 // Each member's flights write only its own results: the sensitivities are the same bits on one

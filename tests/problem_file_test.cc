@@ -844,6 +844,7 @@ gust_vertical_sd_m_per_s = 0.2
 samples = 500
 seed = 42
 catch_radius_m = 1.5
+integrator_tolerance = 2e-7
 )");
   ASSERT_TRUE(parsed.ok) << parsed.error;
   const DispersionSpec& d = parsed.file.dispersion;
@@ -861,6 +862,7 @@ catch_radius_m = 1.5
   EXPECT_EQ(d.samples, 500);
   EXPECT_EQ(d.seed, 42u);
   EXPECT_EQ(d.catch_radius, 1.5);
+  EXPECT_EQ(d.integrator_tolerance, 2e-7);
   EXPECT_TRUE(parsed.file.problem.objective.robust);
   EXPECT_EQ(parsed.file.problem.objective.robust_samples, 24);
   EXPECT_EQ(parsed.file.problem.objective.robust_measure, RobustMeasure::kCatchProbability);
@@ -875,6 +877,7 @@ TEST(ProblemFile, DispersionDefaultsAreTheLibrarys) {
   EXPECT_EQ(d.samples, defaults.samples);
   EXPECT_EQ(d.seed, defaults.seed);
   EXPECT_EQ(d.catch_radius, defaults.catch_radius);
+  EXPECT_FALSE(d.integrator_tolerance.has_value());  // the model's default (dispersion.h)
   EXPECT_EQ(parsed.file.problem.objective.robust, Objective{}.robust);
   EXPECT_EQ(parsed.file.problem.objective.robust_samples, Objective{}.robust_samples);
   EXPECT_EQ(parsed.file.problem.objective.robust_measure, RobustMeasure::kMeanSquaredMiss);

@@ -43,7 +43,10 @@ bool IsPreferred(const Problem& problem, FamilyPreference preference, const Retu
       const auto& pa = a.forgiveness.catch_probability;
       const auto& pb = b.forgiveness.catch_probability;
       if (pa && pb && pa->estimate != pb->estimate) return pa->estimate > pb->estimate;
-      return a.forgiveness.linearized_miss < b.forgiveness.linearized_miss;
+      // An unknown (NaN) linearised miss loses to every known one.
+      const double ma = a.forgiveness.linearized_miss, mb = b.forgiveness.linearized_miss;
+      if (std::isnan(mb)) return !std::isnan(ma);
+      return ma < mb;
     }
     case FamilyPreference::kGentlestCatch:
       return a.flight.return_point.ground_speed < b.flight.return_point.ground_speed;

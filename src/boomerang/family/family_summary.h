@@ -62,7 +62,9 @@ struct MemberForgiveness {
   // One per free parameter, in ThrowParameter order.
   std::vector<MissSensitivity> sensitivities;
   // sqrt(sum of horizontal_miss_per_unit^2): the horizontal miss of independent errors of one
-  // file unit in every free parameter, to first order [m]. Smaller is more forgiving.
+  // file unit in every free parameter, to first order [m]. Smaller is more forgiving. NaN (and
+  // the sensitivities' entries too) when the time limit or an interrupt cut its flights short
+  // (miss_sensitivities.h): such a member is never the most forgiving by it.
   double linearized_miss = 0.0;
   // Under the DispersionSpec TraceReturnFamily was given, when it has any and dispersion_samples >
   // 0.

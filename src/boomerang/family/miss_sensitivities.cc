@@ -1,6 +1,7 @@
 #include "boomerang/family/miss_sensitivities.h"
 
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "boomerang/core/parallel_for.h"
@@ -14,16 +15,21 @@
 namespace boomerang::internal {
 namespace {
 
+constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+
 // dP/dx (3 x n, SI per SI) of the discretised flight by automatic differentiation (ceres::Jet),
-// the catch point pinned as MovedThrow pins it.
-Eigen::MatrixXd JetMissJacobian(const Problem& problem, const StopCondition& stop) {
+// the catch point pinned as MovedThrow pins it; nothing when that flight is not physical (its
+// residuals are then the failure penalty, whose derivative is zero, not the flight's).
+std::optional<Eigen::MatrixXd> JetMissJacobian(const Problem& problem, const StopCondition& stop) {
   Problem pinned = problem;
   pinned.objective.catch_point = problem.CatchPoint();
   ThrowObjective objective(pinned, pinned.simulation);
   objective.set_stop_condition(stop);
   const std::vector<double> free = objective.FreeValues(ToThrowVector(pinned.throw_parameters));
   std::vector<double> residuals, jacobian;
-  EvaluateResidualJacobian(objective, free, &residuals, &jacobian);
+  FlightResult flight;
+  EvaluateResidualJacobian(objective, free, &residuals, &jacobian, &flight);
+  if (!flight.IsPhysical()) return std::nullopt;
   const int n = objective.num_free();
   Eigen::MatrixXd j(3, n);
   for (int r = 0; r < 3; ++r) {  // the first three residuals are the miss P(t*) - C
@@ -79,21 +85,29 @@ MissSensitivities ComputeMissSensitivities(const Problem& problem,
   // catch.
   const Eigen::Matrix<double, 3, 2> b = MissPlaneBasis(return_velocity);
   const Eigen::Matrix3d onto_miss_plane = b * b.transpose();
-  std::optional<Eigen::MatrixXd> jet;
+  std::optional<std::optional<Eigen::MatrixXd>> jet;  // outer: tried; inner: it flew
   double sum = 0.0;
   for (int c = 0; c < n; ++c) {
-    Eigen::Vector3d per_si;
-    if (shifts[c].physical) {
+    Eigen::Vector3d per_si = Eigen::Vector3d::Constant(kUnknown);
+    if (shifts[c].stopped) {
+      // The time limit or an interrupt, not the throw: the column is not known (and a Jet
+      // flight under the same stop would be cut short too).
+      result.known = false;
+    } else if (shifts[c].IsComparable()) {
       per_si = shifts[c].shift / (2.0 * SensitivityStep(free[c]));
     } else {
-      // A flight that the numerics (or the time limit) cut short has no return point to take a
-      // difference of; a throw that lands first still has one (its landing point), and counts.
-      // The derivative of the member's own discretised flight stands in for this column.
+      // A flight that the numerics cut short has no return point to take a difference of, and a
+      // landing on one side against a closest approach on the other no smooth difference: the
+      // derivative of the member's own discretised flight stands in for this column.
       if (!jet) {
         jet = JetMissJacobian(problem, stop);
         result.jacobian_flights = 1;
       }
-      per_si = jet->col(c);
+      if (*jet) {
+        per_si = (**jet).col(c);
+      } else {
+        result.known = false;
+      }
     }
     MissSensitivity s;
     s.parameter = free[c];
@@ -102,7 +116,7 @@ MissSensitivities ComputeMissSensitivities(const Problem& problem,
     sum += s.horizontal_miss_per_unit * s.horizontal_miss_per_unit;
     result.sensitivities.push_back(s);
   }
-  result.linearized_miss = std::sqrt(sum);
+  result.linearized_miss = result.known ? std::sqrt(sum) : kUnknown;
   return result;
 }
 

@@ -31,17 +31,23 @@ Problem MovedThrow(const Problem& problem, ThrowParameter parameter, double delt
 struct MissSensitivities {
   // One per free parameter of the problem ([optimize.bounds]), in ThrowParameter order.
   std::vector<MissSensitivity> sensitivities;
-  double linearized_miss = 0.0;  // sqrt(sum of horizontal_miss_per_unit^2) [m]
-  long flights = 0;              // two per free parameter (double)
-  long jacobian_flights = 0;     // 1 when a column fell back on the Jet Jacobian, else 0
+  // sqrt(sum of horizontal_miss_per_unit^2) [m]; NaN when not known.
+  double linearized_miss = 0.0;
+  // False when a column could not be had: a flight of it was cut short by `stop` (a deadline or
+  // an interrupt), or it fell back on the Jet Jacobian and that flight failed too. Its entries
+  // are then NaN, and so is linearized_miss.
+  bool known = true;
+  long flights = 0;           // two per free parameter (double)
+  long jacobian_flights = 0;  // 1 when a column fell back on the Jet Jacobian, else 0
 };
 
 // At problem.throw_parameters, a member whose own flight came back with the velocity
 // `return_velocity` (V(t*)): for each free parameter (P(+h) - P(-h)) / 2h of MovedThrow's throws
 // flown to their return points under `stop`, h = SensitivityStep, onto the plane normal to V,
-// per file unit. A column whose flights are not both physical (FlightResult::IsPhysical) is the
-// Jet Jacobian's instead. The parameters' flights run on up to `num_threads` threads; the result
-// does not depend on it.
+// per file unit. A column whose two flights do not come back alike (ReturnPointShift::IsComparable:
+// one failed, or one lands first and the other comes back) is the Jet Jacobian's instead; one cut
+// short by `stop` is unknown (MissSensitivities::known). The parameters' flights run on up to
+// `num_threads` threads; the result does not depend on it.
 MissSensitivities ComputeMissSensitivities(const Problem& problem,
                                            const Eigen::Vector3d& return_velocity,
                                            const StopCondition& stop, int num_threads);

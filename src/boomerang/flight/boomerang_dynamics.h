@@ -38,11 +38,12 @@
 // On Jets it is moreover compiled once per instruction set and the processor's best taken when
 // the program starts (target_clones, as the blade elements' loops are): a Jet<double, 4>'s
 // derivative part fills one AVX2 register where SSE2 needs two, and the derivative flight takes
-// an eighth less time (docs/performance.md, fourth round). The clones are AVX2 and AVX-512F,
-// neither of which brings FMA, so that no clone can fuse a * b + c (GCC 12's vectoriser forms
-// fused add-subtract instructions even under -ffp-contract=off): every clone rounds as the
-// baseline does, and a Jet's values stay the double flight's bits. The double right-hand side is
-// left alone: its clones measured no faster (the flight 2 % slower, the call no longer inlined).
+// a seventh less time (docs/performance.md, fourth round). The one clone is AVX2 without FMA:
+// with FMA available (x86-64-v3, AVX-512F) GCC 12's vectoriser formed fused add-subtract
+// instructions even under -ffp-contract=off, and the results then depended on the processor.
+// So every clone rounds as the baseline does (a test checks the library for fused instructions,
+// tests/CMakeLists.txt). The double right-hand side is left alone: cloned, it measured no faster
+// (the flight 2 % slower, the call through the ifunc no longer inlined into the stepper).
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
 #define BOOMERANG_ADDRESS_SANITIZER 1
@@ -59,7 +60,7 @@
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(BOOMERANG_ADDRESS_SANITIZER)
 #define BOOMERANG_FLATTEN_PER_INSTRUCTION_SET \
-  __attribute__((target_clones("default", "avx2", "avx512f"), flatten))
+  __attribute__((target_clones("default", "avx2"), flatten))
 #else
 #define BOOMERANG_FLATTEN_PER_INSTRUCTION_SET BOOMERANG_FLATTEN
 #endif

@@ -19,7 +19,14 @@ ReturnPointShift FlyReturnPointShift(const Problem& plus, const Problem& minus,
   const FlightResult m = Simulate(minus, ReturnPointOnly(stop));
   ReturnPointShift s;
   s.shift = p.return_point.position - m.return_point.position;
+  s.plus_kind = p.return_point.kind;
+  s.minus_kind = m.return_point.kind;
   s.physical = p.IsPhysical() && m.IsPhysical();
+  const auto stopped = [](const FlightResult& f) {
+    return f.end_reason == FlightEndReason::kDeadlinePassed ||
+           f.end_reason == FlightEndReason::kInterrupted;
+  };
+  s.stopped = stopped(p) || stopped(m);
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "boomerang/core/stop_condition.h"
+#include "boomerang/flight/flight_result.h"
 #include "boomerang/flight/flight_run_options.h"
 #include "boomerang/model/problem.h"
 
@@ -19,11 +20,23 @@ FlightRunOptions ReturnPointOnly(const StopCondition& stop);
 
 struct ReturnPointShift {
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // P(plus) - P(minus) [m], inertial
-  // Both flights ended for a physical reason (FlightResult::IsPhysical): a throw that lands
-  // before it comes back counts, its landing point standing in for the return point (model.md
-  // §8), as does one still flying at the time limit (its last state); one that the numerics or
-  // the stop condition cut short does not, and its shift means nothing.
+  // How each throw's return point was found (model.md §8).
+  ReturnKind plus_kind = ReturnKind::kEndedFirst;
+  ReturnKind minus_kind = ReturnKind::kEndedFirst;
+  // Both flights ended for a physical reason (FlightResult::IsPhysical); false when the numerics
+  // or the stop condition cut one short.
   bool physical = false;
+  // One of them was cut short by the stop condition (a deadline or an interrupt): not a property
+  // of the throws, and flying again later could give the shift.
+  bool stopped = false;
+
+  // A difference of like points: both flights physical and both return points of the same kind,
+  // a closest approach or a landing point (not the last state of a flight that ended before
+  // either). A closest approach on one side and a landing on the other is continuous in the
+  // throw but not smooth, so their difference is no central difference of one smooth function.
+  bool IsComparable() const {
+    return physical && plus_kind == minus_kind && plus_kind != ReturnKind::kEndedFirst;
+  }
 };
 
 // Flies `plus` and `minus` (in that order) with ReturnPointOnly(stop). Precondition: IsValid for

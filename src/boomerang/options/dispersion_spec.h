@@ -47,7 +47,8 @@ struct DispersionSpec {
   // errors at 10 000 samples and changes no sample's verdict (docs/dispersion.md); it depends on
   // the model as the global stage's does (OptimizerOptions): the blade elements' loads pulse twice
   // a turn and keep the steps short, so kBladeElementIntegratorTolerance; the paper's and the
-  // averaged loads are smooth, the steps grow long, so kSmoothLoadsIntegratorTolerance. Resolved by
+  // averaged loads are smooth, the steps grow long, so kSmoothLoadsIntegratorTolerance (measured
+  // on the paper model; no shipped problem uses the averaged one). Resolved by
   // DispersionIntegratorTolerance (dispersion.h). Not used with RK4 (its step is fixed).
   std::optional<double> integrator_tolerance;
   static constexpr double kBladeElementIntegratorTolerance = 3e-5;
