@@ -334,6 +334,31 @@ TEST(Dispersion, SmallScatterCovarianceMatchesTheLinearisedOne) {
   }
 }
 
+// A source whose -1 sd throw cannot fly (the release moved below the ground) has no central
+// difference: it is listed as not measured, with no shift, and the others share the variance.
+TEST(Dispersion, ASourceWhoseFlightFailsIsNotMeasured) {
+  const Problem problem = WindyPaperProblem();
+  DispersionSpec spec;
+  spec.speed_sd = 0.5;
+  spec.release_height_sd = problem.throw_parameters.release_height + 0.5;
+  spec.samples = 4;
+  const DispersionResult r = RunDispersion(problem, spec);
+  ASSERT_EQ(r.sensitivities.size(), 2u);
+  double shares = 0.0;
+  for (const ScatterSensitivity& s : r.sensitivities) {
+    if (s.source == ScatterSource::kReleaseHeight) {
+      EXPECT_FALSE(s.measured);
+      EXPECT_EQ(s.shift_per_sigma, Eigen::Vector3d::Zero());
+      EXPECT_EQ(s.share, 0.0);
+    } else {
+      EXPECT_TRUE(s.measured);
+      EXPECT_GT(s.horizontal_variance, 0.0);
+    }
+    shares += s.share;
+  }
+  EXPECT_DOUBLE_EQ(shares, 1.0);
+}
+
 TEST(Dispersion, EllipseAxesAndOrientationOfARotatedCovariance) {
   const double angle = DegreesToRadians(30.0);
   Eigen::Matrix2d rotation;

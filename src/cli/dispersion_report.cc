@@ -107,6 +107,11 @@ std::string DispersionText(const Problem& problem, const DispersionResult& r) {
         "and its share of the linearised variance):\n";
     for (const ScatterSensitivity& s : r.sensitivities) {
       const auto [sd, unit] = InFileUnits(s.source, s.standard_deviation);
+      if (!s.measured) {
+        text += fmt::format("  {:<15} sd {:>7.3g} {:<6} not measured: a flight at +-1 sd failed\n",
+                            ToString(s.source), sd, unit);
+        continue;
+      }
       text += fmt::format("  {:<15} sd {:>7.3g} {:<6} {:>8.3g} m  {:>6}\n", ToString(s.source), sd,
                           unit, std::sqrt(s.horizontal_variance), Percent(s.share));
     }
@@ -156,7 +161,8 @@ nlohmann::ordered_json DispersionJson(const DispersionResult& r) {
                            {"standard_deviation", s.standard_deviation},
                            {"shift_per_sigma", Vector(s.shift_per_sigma)},
                            {"horizontal_variance", s.horizontal_variance},
-                           {"share", s.share}});
+                           {"share", s.share},
+                           {"measured", s.measured}});
   }
   j["sensitivity"] = sensitivity;
   j["threads"] = r.num_threads;

@@ -19,8 +19,8 @@ std::string DispersionText(const Problem& problem, const DispersionResult& resul
 // covariance (3x3), rms_miss, ellipses [{sigma, gaussian_probability, center, semi_major,
 // semi_minor, orientation_deg}], catch_probability {estimate, lower, upper, confidence,
 // caught, samples}, sensitivity [{source, standard_deviation, shift_per_sigma,
-// horizontal_variance, share}], threads, wall_time_s. SI units; angles in degrees where the key
-// says so.
+// horizontal_variance, share, measured}], threads, wall_time_s. SI units; angles in degrees where
+// the key says so.
 nlohmann::ordered_json DispersionJson(const DispersionResult& result);
 
 // Nominal and robust throw side by side (a few lines), for `optimize` with objective.robust.

@@ -222,10 +222,12 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
       ScatterDraw plus, minus;
       plus[s.source] = s.standard_deviation;
       minus[s.source] = -s.standard_deviation;
-      s.shift_per_sigma =
-          0.5 * FlyReturnPointShift(ScatteredProblem(problem, plus),
-                                    ScatteredProblem(problem, minus), run_options.stop)
-                    .shift;
+      const ReturnPointShift shift = FlyReturnPointShift(
+          ScatteredProblem(problem, plus), ScatteredProblem(problem, minus), run_options.stop);
+      // A landing point against a closest approach still counts: the statistics above take a
+      // landing point for the return point of a throw that lands first.
+      s.measured = shift.physical;
+      s.shift_per_sigma = s.measured ? Eigen::Vector3d(0.5 * shift.shift) : Eigen::Vector3d::Zero();
       s.horizontal_variance = s.shift_per_sigma.head<2>().squaredNorm();
     });
     double total = 0.0;

@@ -90,6 +90,10 @@ struct ScatterSensitivity {
   Eigen::Vector3d shift_per_sigma = Eigen::Vector3d::Zero();
   double horizontal_variance = 0.0;  // |shift_per_sigma in X, Y|^2 [m^2]
   double share = 0.0;                // of the sum of horizontal_variance over the sources
+  // False when one of the two flights was cut short by the numerics (FlightResult::IsPhysical;
+  // e.g. a release moved below the ground): no return point to take a difference of, so the
+  // shift, the variance and the share are 0 and the source is left out of J Sigma J^T.
+  bool measured = true;
 };
 
 struct DispersionResult {
