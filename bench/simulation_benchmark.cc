@@ -12,6 +12,7 @@
 #include "boomerang/core/units.h"
 #include "boomerang/flight/boomerang_dynamics.h"
 #include "boomerang/flight/flight_integrator.h"
+#include "boomerang/flight/return_point_shift.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/state.h"
 #include "boomerang/model/throw_state.h"
@@ -283,10 +284,7 @@ FlightResult FlyToReturn(const Problem& p, const BoomerangDynamics& dynamics,
                          const StateVector<double>& x0, double tolerance) {
   SimulationOptions simulation = p.simulation;
   simulation.integrator_tolerance = tolerance;
-  FlightRunOptions run;
-  run.record_samples = false;
-  run.stop_at_return = true;
-  FlightIntegrator<double> integrator(dynamics, p.CatchPoint(), simulation, run);
+  FlightIntegrator<double> integrator(dynamics, p.CatchPoint(), simulation, ReturnPointOnly({}));
   return integrator.Run(x0).result;
 }
 

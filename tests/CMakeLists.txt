@@ -67,9 +67,8 @@ add_test(NAME LibraryLayering
 find_program(BOOMERANG_OBJDUMP objdump)
 if(BOOMERANG_OBJDUMP AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_test(NAME LibraryHasNoFusedMultiplyAdd
-           COMMAND sh -c "! '${BOOMERANG_OBJDUMP}' -d --no-show-raw-insn \
-                          '$<TARGET_FILE:boomerang_simulation>' '$<TARGET_FILE:boomerang>' \
-                          | grep -E 'vfn?m(add|sub)'")
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_fused_multiply_add.sh ${BOOMERANG_OBJDUMP}
+                   $<TARGET_FILE:boomerang_simulation> $<TARGET_FILE:boomerang>)
 endif()
 
 # The ~50-line example of docs/examples, built in this tree and run...

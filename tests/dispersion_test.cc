@@ -177,9 +177,7 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
   ASSERT_EQ(r.flown_samples, spec.samples);
   ASSERT_EQ(r.used_samples, spec.samples);
   // The run flew at the model's default: its first sample, flown again so, to the bit.
-  Problem at_default = problem;
-  at_default.throw_parameters = r.samples[0].throw_parameters;
-  at_default.environment = ScatteredProblem(problem, DrawScatter(spec, spec.seed, 0)).environment;
+  Problem at_default = ScatteredProblem(problem, DrawScatter(spec, spec.seed, 0));
   at_default.simulation.integrator_tolerance = DispersionSpec::kBladeElementIntegratorTolerance;
   EXPECT_EQ(Simulate(at_default, ReturnPointOnly({})).return_point.position,
             r.samples[0].return_point.position);
@@ -191,9 +189,7 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
   double reference_mean_square = 0.0, miss_squared_bias = 0.0;
   for (int k = 0; k < n; ++k) {
     const DispersionSampleOutcome& s = r.samples[k];
-    Problem exact = problem;
-    exact.throw_parameters = s.throw_parameters;
-    exact.environment = ScatteredProblem(problem, DrawScatter(spec, spec.seed, k)).environment;
+    const Problem exact = ScatteredProblem(problem, DrawScatter(spec, spec.seed, s.index));
     const ReturnPoint p = Simulate(exact, ReturnPointOnly({})).return_point;
     ASSERT_EQ(p.kind, s.return_point.kind) << k;
     EXPECT_EQ(p.miss_distance <= spec.catch_radius && p.kind == ReturnKind::kClosestApproach,
@@ -224,6 +220,8 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
   for (int axis = 0; axis < 2; ++axis) {
     const double bound = 0.1 * std::sqrt(spread_variance(axis) / kLargeRun);
     const double estimate_error = std::sqrt(difference_variance(axis) / n);
+    // The check has the power to see a bias at the bound only if its own allowance is smaller.
+    ASSERT_LT(3.0 * estimate_error, bound) << axis;
     EXPECT_LT(std::abs(bias(axis)), bound + 3.0 * estimate_error) << axis;
     EXPECT_LE(std::sqrt(difference_variance(axis)), 0.1 * std::sqrt(spread_variance(axis))) << axis;
   }
@@ -231,6 +229,7 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
   const double rms = std::sqrt(reference_mean_square);
   const double rms_bound = 0.1 * std::sqrt(miss_squared_variance / kLargeRun) / (2.0 * rms);
   const double rms_estimate_error = std::sqrt(miss_squared_difference_variance / n) / (2.0 * rms);
+  ASSERT_LT(3.0 * rms_estimate_error, rms_bound);
   EXPECT_LT(std::abs(miss_squared_bias / (2.0 * rms)), rms_bound + 3.0 * rms_estimate_error);
 }
 
@@ -340,19 +339,21 @@ TEST(Dispersion, ASourceWhoseFlightFailsIsNotMeasured) {
   const Problem problem = WindyPaperProblem();
   DispersionSpec spec;
   spec.speed_sd = 0.5;
+  spec.elevation_sd = DegreesToRadians(1.0);
   spec.release_height_sd = problem.throw_parameters.release_height + 0.5;
   spec.samples = 4;
   const DispersionResult r = RunDispersion(problem, spec);
-  ASSERT_EQ(r.sensitivities.size(), 2u);
+  ASSERT_EQ(r.sensitivities.size(), 3u);
   double shares = 0.0;
   for (const ScatterSensitivity& s : r.sensitivities) {
     if (s.source == ScatterSource::kReleaseHeight) {
       EXPECT_FALSE(s.measured);
       EXPECT_EQ(s.shift_per_sigma, Eigen::Vector3d::Zero());
+      EXPECT_EQ(s.horizontal_variance, 0.0);
       EXPECT_EQ(s.share, 0.0);
     } else {
       EXPECT_TRUE(s.measured);
-      EXPECT_GT(s.horizontal_variance, 0.0);
+      EXPECT_GT(s.share, 0.0);
     }
     shares += s.share;
   }

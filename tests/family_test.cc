@@ -595,6 +595,7 @@ TEST(MissSensitivities, FlightsCutShortByTheTimeLimitLeaveTheForgivenessUnknown)
       internal::ComputeMissSensitivities(p, flight.return_point.velocity, passed, 1);
   EXPECT_FALSE(s.known);
   EXPECT_TRUE(std::isnan(s.linearized_miss));
+  ASSERT_EQ(s.sensitivities.size(), 3u);
   for (const MissSensitivity& m : s.sensitivities) EXPECT_TRUE(m.miss_per_unit.hasNaN());
 
   ReturnFamilySummary f;

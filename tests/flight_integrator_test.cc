@@ -137,9 +137,7 @@ TEST(FlightIntegrator, MaxWallTimeBoundsOneFlight) {
 TEST(FlightIntegrator, TheReturnIsTheSameEventAtALooseAndATightTolerance) {
   const Problem sport_v = testing::LoadShippedProblem("sport_v.toml");
   const DispersionSpec scatter = testing::SportThrowersScatter();
-  FlightRunOptions to_return;
-  to_return.record_samples = false;
-  to_return.stop_at_return = true;
+  const FlightRunOptions to_return = ReturnPointOnly({});
   for (int k = 0; k < 40; ++k) {
     Problem tight = ScatteredProblem(sport_v, DrawScatter(scatter, /*seed=*/1, k));
     tight.simulation.integrator_tolerance = 1e-8;

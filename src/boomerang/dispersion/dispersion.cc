@@ -93,8 +93,7 @@ bool IsValidForDispersion(const Problem& problem, const DispersionSpec& spec, st
 }
 
 double DispersionIntegratorTolerance(const Problem& problem, const DispersionSpec& spec) {
-  return spec.integrator_tolerance.value_or(problem.aerodynamics.model ==
-                                                    AerodynamicModel::kBladeElement
+  return spec.integrator_tolerance.value_or(HasPulsingLoads(problem.aerodynamics.model)
                                                 ? DispersionSpec::kBladeElementIntegratorTolerance
                                                 : DispersionSpec::kSmoothLoadsIntegratorTolerance);
 }

@@ -127,13 +127,17 @@ Environment ScatteredEnvironment(const Environment& nominal, const ScatterDraw& 
   return e;
 }
 
-Problem ScatteredProblem(const Problem& nominal, const ScatterDraw& draw) {
+Problem WithThrowError(const Problem& nominal, const ThrowVector<double>& error) {
   Problem p = nominal;
   p.objective.catch_point = nominal.CatchPoint();
   ThrowVector<double> t = ToThrowVector(nominal.throw_parameters);
-  const ThrowVector<double> e = ThrowError(draw);
-  for (int i = 0; i < kThrowParameterCount; ++i) t[i] += e[i];
+  for (int i = 0; i < kThrowParameterCount; ++i) t[i] += error[i];
   SetFromThrowVector(t, &p.throw_parameters);
+  return p;
+}
+
+Problem ScatteredProblem(const Problem& nominal, const ScatterDraw& draw) {
+  Problem p = WithThrowError(nominal, ThrowError(draw));
   p.environment = ScatteredEnvironment(nominal.environment, draw);
   return p;
 }

@@ -54,8 +54,11 @@ ScatterDraw DrawScatter(const DispersionSpec& spec, std::uint64_t seed, std::int
 ThrowVector<double> ThrowError(const ScatterDraw& draw);
 // The environment of one throw: wind speed and direction moved, the gust added.
 Environment ScatteredEnvironment(const Environment& nominal, const ScatterDraw& draw);
-// The nominal problem with one sample's throw and air. The catch point stays where the nominal
-// problem has it (the hand that catches does not move with the release height's error).
+// The nominal problem with `error` (SI units, radians) added to its throw. The catch point stays
+// where the nominal problem has it (the hand that catches does not move with the release height's
+// error).
+Problem WithThrowError(const Problem& nominal, const ThrowVector<double>& error);
+// The nominal problem with one sample's throw (WithThrowError) and air.
 Problem ScatteredProblem(const Problem& nominal, const ScatterDraw& draw);
 
 // The seed of the robust optimizer's common random samples: a stream of its own, so that the

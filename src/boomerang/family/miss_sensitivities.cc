@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "boomerang/core/parallel_for.h"
+#include "boomerang/dispersion/dispersion_sampler.h"
 #include "boomerang/family/return_conditions.h"
 #include "boomerang/flight/return_point_shift.h"
 #include "boomerang/model/throw_parameter_units.h"
@@ -41,12 +42,9 @@ std::optional<Eigen::MatrixXd> JetMissJacobian(const Problem& problem, const Sto
 }  // namespace
 
 Problem MovedThrow(const Problem& problem, ThrowParameter parameter, double delta) {
-  Problem p = problem;
-  p.objective.catch_point = problem.CatchPoint();
-  ThrowVector<double> v = ToThrowVector(problem.throw_parameters);
-  v[static_cast<int>(parameter)] += delta;
-  SetFromThrowVector(v, &p.throw_parameters);
-  return p;
+  ThrowVector<double> error{};
+  error[static_cast<int>(parameter)] = delta;
+  return WithThrowError(problem, error);
 }
 
 // A tenth of a unit keeps both errors of a central difference small. The truncation error,

@@ -77,6 +77,14 @@ enum class AerodynamicModel {
   kBladeElement,  // model.md §6: Gauss-Legendre stations on every arm, polars over +-180 deg.
   kAveraged,      // The blade-element loads averaged over one revolution (docs/physics.md).
 };
+// The blade elements' loads pulse twice a turn, which keeps an adaptive integrator's steps short
+// whatever its tolerance; the paper's and the averaged model's are smooth, and the steps grow
+// long. The stages that loosen the integrator tolerance for speed choose it by this
+// (OptimizerOptions::global_stage_integrator_tolerance, DispersionSpec::integrator_tolerance).
+inline bool HasPulsingLoads(AerodynamicModel model) {
+  return model == AerodynamicModel::kBladeElement;
+}
+
 enum class LiftCurve {
   kConstant,  // C_L = lift_coefficient whatever the angle of attack (the paper's runs).
   kHess,      // C_L = lift_coefficient + 2 pi sin(alpha) (Hess 1975, model.md [15]).

@@ -135,7 +135,7 @@ NominalObjectives MakeNominalObjectives(const Problem& problem, const OptimizerO
   SimulationOptions global_simulation = problem.simulation;
   const double global_stage_integrator_tolerance =
       options.global_stage_integrator_tolerance.value_or(
-          global_problem.aerodynamics.model == AerodynamicModel::kBladeElement
+          HasPulsingLoads(global_problem.aerodynamics.model)
               ? OptimizerOptions::kBladeElementGlobalStageIntegratorTolerance
               : OptimizerOptions::kSmoothLoadsGlobalStageIntegratorTolerance);
   global_simulation.integrator_tolerance =
