@@ -5,7 +5,7 @@ find_package(GTest REQUIRED)
 # src/boomerang/aero/blade_element_aerodynamics.cc is.
 add_executable(simulation_benchmark simulation_benchmark.cc reference_loads.cc)
 set_source_files_properties(reference_loads.cc PROPERTIES
-                            COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+                            COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 target_link_libraries(simulation_benchmark PRIVATE boomerang boomerang_warnings
                       benchmark::benchmark_main GTest::gtest)
 # The reference problems of the tests (tests/test_problems.h), so both measure the same flights.

@@ -7,12 +7,13 @@ list(TRANSFORM boomerang_search_sources PREPEND boomerang/)
 # The built-in section polars: the shipped files compiled in (builtin_polars.h).
 include(${PROJECT_SOURCE_DIR}/cmake/BoomerangBuiltinPolars.cmake)
 boomerang_add_builtin_polars(boomerang_simulation_sources)
-# The blade elements' station loops vectorise only without errno and trap semantics (sqrt and the
-# selects of fast_atan2.h), and round alike in all their instruction-set clones only without
-# contracting a * b + c into FMA (blade_element_aerodynamics.cc). Neither changes a result:
-# nothing reads errno or the floating-point flags.
+# The blade elements' station loops vectorise only without errno (the whole tree has
+# -fno-math-errno) and trap semantics (sqrt and the selects of fast_atan2.h), and round alike in
+# all their instruction-set clones only without contracting a * b + c into FMA
+# (blade_element_aerodynamics.cc). Neither changes a result: nothing reads errno or the
+# floating-point flags.
 set_source_files_properties(boomerang/aero/blade_element_aerodynamics.cc PROPERTIES
-                            COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+                            COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 
 # Two layers, each a target, so that the build enforces the layering (docs/architecture.md):
 #   boomerang_simulation  problem files, physics, integrators, flights. Neither Ceres nor NLopt:

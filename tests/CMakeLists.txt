@@ -19,6 +19,7 @@ add_executable(boomerang_tests
   flight_events_test.cc
   flight_integrator_test.cc
   fuzz_regression_test.cc
+  induced_inflow_test.cc
   integrator_order_test.cc
   interrupt_test.cc
   optimizer_test.cc

@@ -28,13 +28,17 @@ namespace {
 // Stations are taken this many at a time: the per-station results of a block sit in arrays on
 // the stack (the vectorised part), and are then summed in station order (so the block's size
 // does not change the loads' sums; the Jacobian's partial sums are added block by block, so
-// its last bits do). 24 measured best for the sport V's 16 stations (right-hand side in
-// double 192 ns, 207 with 32, 256 with 8; on Jets 545 ns, 585 with 32, 610 with 16).
-constexpr int kBlock = 24;
+// its last bits do). Measured on the sport V's 16 stations (bench/simulation_benchmark): the
+// loads in double take 16 at a time (the right-hand side 183-184 ns against 185-186 with 24,
+// 207 with 32, 256 with 8: a block whose stations fit it, of a size known to the compiler; the
+// tri-blade's 24 stations, 16 + 8, fly as fast as in one block of 24); the loads with their
+// derivatives 24 (on Jets 545 ns, 585 with 32, 610 with 16).
+constexpr int kValueBlock = 16;
+constexpr int kDerivativeBlock = 24;
 // The Jacobian's sums over stations run in this many partial sums (8: one AVX-512 register);
-// kBlock is a multiple of it.
+// kDerivativeBlock is a multiple of it.
 constexpr int kLanes = 8;
-static_assert(kBlock % kLanes == 0);
+static_assert(kDerivativeBlock % kLanes == 0);
 
 // n rounded up to a whole number of lanes.
 constexpr int RoundUpToLanes(int n) { return (n + kLanes - 1) / kLanes * kLanes; }
@@ -84,16 +88,18 @@ inline void StationAirspeed(const BladeStationArrays& s, const BladeLoadInputs& 
   *u_normal = ux * s.normal_x[k] + uy * s.normal_y[k] + uz * s.normal_z[k];
 }
 
-// The force and the torque about G of stations [first, first + n), n <= kBlock, into the six
+// The force and the torque about G of stations [first, first + n), n <= kSize, into the six
 // per-station arrays.
+template <int kSize>
 struct BlockLoads {
-  double force[3][kBlock];
-  double torque[3][kBlock];
+  double force[3][kSize];
+  double torque[3][kSize];
 };
 
 template <typename Section>
 inline void StationLoadsBlock(const BladeStationArrays& s, const Section& section,
-                              const BladeLoadInputs& in, int first, int n, BlockLoads* out) {
+                              const BladeLoadInputs& in, int first, int n,
+                              BlockLoads<kValueBlock>* out) {
   for (int j = 0; j < n; ++j) {
     const int k = first + j;
     double u_chord, u_normal, along_chord, along_normal, moment;
@@ -125,9 +131,9 @@ template <typename Section>
 inline AerodynamicLoads<double> SumStationLoads(const BladeStationArrays& s, const Section& section,
                                                 const BladeLoadInputs& in) {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), torque = Eigen::Vector3d::Zero();
-  BlockLoads block;
-  for (int first = 0; first < s.count; first += kBlock) {
-    const int n = std::min(kBlock, s.count - first);
+  BlockLoads<kValueBlock> block;
+  for (int first = 0; first < s.count; first += kValueBlock) {
+    const int n = std::min(kValueBlock, s.count - first);
     StationLoadsBlock(s, section, in, first, n, &block);
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i < 3; ++i) {
@@ -142,9 +148,9 @@ inline AerodynamicLoads<double> SumStationLoads(const BladeStationArrays& s, con
 // The same stations' loads, and the derivatives of each station's force and torque with respect
 // to its u_c (lane 0) and u_n (lane 1).
 struct BlockLoadDerivatives {
-  BlockLoads loads;
-  double by_chord[6][kBlock];
-  double by_normal[6][kBlock];
+  BlockLoads<kDerivativeBlock> loads;
+  double by_chord[6][kDerivativeBlock];
+  double by_normal[6][kDerivativeBlock];
 };
 
 template <typename Section>
@@ -202,8 +208,8 @@ inline AerodynamicLoads<double> SumStationLoadsAndJacobian(const BladeStationArr
     for (int c = 0; c < kBladeLoadInputs; ++c) jacobian[i][c] = 0.0;
   }
   BlockLoadDerivatives block;
-  for (int first = 0; first < s.count; first += kBlock) {
-    const int n = std::min(kBlock, s.count - first);
+  for (int first = 0; first < s.count; first += kDerivativeBlock) {
+    const int n = std::min(kDerivativeBlock, s.count - first);
     StationLoadDerivativesBlock(s, section, in, first, n, &block);
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i < 3; ++i) {
@@ -238,12 +244,6 @@ inline AerodynamicLoads<double> SumStationLoadsAndJacobian(const BladeStationArr
     }
   }
   return {force, torque};
-}
-
-BOOMERANG_STATION_LOOP
-AerodynamicLoads<double> DispatchedLoads(const BladeStationArrays& s, const AirfoilPolar& polar,
-                                         const BladeLoadInputs& in) {
-  return polar.Visit([&](const auto& section) { return SumStationLoads(s, section, in); });
 }
 
 BOOMERANG_STATION_LOOP
@@ -298,6 +298,14 @@ BladeStationArrays ToArrays(const std::vector<BladeStation>& stations) {
 
 }  // namespace
 
+namespace internal {
+BOOMERANG_STATION_LOOP
+AerodynamicLoads<double> StationLoadSum(const BladeStationArrays& s, const AirfoilPolar& polar,
+                                        const BladeLoadInputs& in) {
+  return polar.Visit([&](const auto& section) { return SumStationLoads(s, section, in); });
+}
+}  // namespace internal
+
 BladeElementAerodynamics::BladeElementAerodynamics(const std::vector<AeroStrip>& strips,
                                                    const AirfoilPolar& polar, double air_density,
                                                    int stations_per_strip,
@@ -341,10 +349,6 @@ BladeElementAerodynamics::BladeElementAerodynamics(const std::vector<AeroStrip>&
     }
   }
   arrays_ = ToArrays(stations_);
-}
-
-AerodynamicLoads<double> BladeElementAerodynamics::Loads(const BladeLoadInputs& inputs) const {
-  return DispatchedLoads(arrays_, polar_, inputs);
 }
 
 AerodynamicLoads<double> BladeElementAerodynamics::LoadsAndJacobian(

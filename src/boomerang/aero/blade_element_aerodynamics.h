@@ -79,6 +79,14 @@ struct BladeStationArrays {
   std::vector<double> chord_gradient, normal_gradient;
 };
 
+namespace internal {
+// The loads of the stations s in double: the station loop, compiled per instruction set
+// (blade_element_aerodynamics.cc). Called straight from the inline Loads below, so that the
+// right-hand side pays one call into the clone, not two.
+AerodynamicLoads<double> StationLoadSum(const BladeStationArrays& s, const AirfoilPolar& polar,
+                                        const BladeLoadInputs& in);
+}  // namespace internal
+
 class BladeElementAerodynamics {
  public:
   // Precondition: stations_per_strip in [1, 256], phases in [1, 256], load_line_chord_fraction
@@ -127,7 +135,9 @@ class BladeElementAerodynamics {
   }
 
   // The loads in double, and with their Jacobian (what Loads uses for a Jet).
-  AerodynamicLoads<double> Loads(const BladeLoadInputs& inputs) const;
+  AerodynamicLoads<double> Loads(const BladeLoadInputs& inputs) const {
+    return internal::StationLoadSum(arrays_, polar_, inputs);
+  }
   AerodynamicLoads<double> LoadsAndJacobian(const BladeLoadInputs& inputs,
                                             BladeLoadJacobian* jacobian) const;
 

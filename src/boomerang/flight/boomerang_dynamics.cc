@@ -120,6 +120,7 @@ BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
                                environment.wind_speed != 0.0),
       mean_wind_(environment.MeanWindInertial()),
       wind_at_reference_(environment.WindVelocityInertial()),
+      pitt_peters_disc_(planform_.tip_radius(), environment.air_density),
       inverse_mass_(1.0 / planform_.mass()),
       inertia_(planform_.inertia_body()),
       inverse_inertia_(inertia_.inverse()) {

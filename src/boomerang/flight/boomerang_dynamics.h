@@ -159,8 +159,8 @@ class BoomerangDynamics {
     PittPetersDamping<T> damping;
     if (dynamic_inflow) {
       const auto y = InflowStates(x);
-      damping = PittPetersWakeDamping<T>(PittPetersInputs{disc_radius(), environment_.air_density},
-                                         air.in_plane_squared, air.v_air_body(2), y(0), y(1), y(2));
+      damping = PittPetersWakeDamping<T>(pitt_peters_disc_, air.in_plane_squared, air.v_air_body(2),
+                                         y(0), y(1), y(2));
     }
     const AerodynamicLoads<T> loads = LoadsInAir<T>(x, air);
     VelocityInertial(*dxdt) =
@@ -276,14 +276,14 @@ class BoomerangDynamics {
     const Vector3<T>& downwind = air.downwind;
     const Vector3<T>& lateral = air.lateral;
     // The thrust's first moment about G, over R: Q = (-tau_y, tau_x) for in-plane stations.
-    const double inverse_radius = 1.0 / disc_radius();
+    const double inverse_radius = pitt_peters_disc_.inverse_radius;
     const T q_x = -loads.torque_body(1) * inverse_radius;
     const T q_y = loads.torque_body(0) * inverse_radius;
     const T f_fa = q_x * downwind(0) + q_y * downwind(1);
     const T f_lat = q_x * lateral(0) + q_y * lateral(1);
     T dv0, dv_fa, dv_lat;
-    PittPetersRates<T>({disc_radius(), environment_.air_density}, loads.force_body(2), f_fa, f_lat,
-                       damping, &dv0, &dv_fa, &dv_lat);
+    PittPetersRates<T>(pitt_peters_disc_, loads.force_body(2), f_fa, f_lat, damping, &dv0, &dv_fa,
+                       &dv_lat);
     InflowStates(*dxdt) = Vector3<T>(dv0, dv_fa, dv_lat);
   }
 
@@ -369,7 +369,7 @@ class BoomerangDynamics {
             const auto y = InflowStates(x);
             inflow.uniform = y(0);
             inflow.gradient_body =
-                (air.downwind * y(1) + air.lateral * y(2)) * (1.0 / disc_radius());
+                (air.downwind * y(1) + air.lateral * y(2)) * pitt_peters_disc_.inverse_radius;
             break;
           }
         }
@@ -398,6 +398,7 @@ class BoomerangDynamics {
   bool wind_varies_with_height_;
   Eigen::Vector3d mean_wind_;
   Eigen::Vector3d wind_at_reference_;
+  PittPetersDisc pitt_peters_disc_;
   double inverse_mass_;
   Eigen::Matrix3d inertia_;
   Eigen::Matrix3d inverse_inertia_;
