@@ -31,6 +31,7 @@ add_executable(boomerang_tests
   plot_cli_test.cc
   plot_test.cc
   property_test.cc
+  return_point_shift_test.cc
   problem_file_test.cc
   progress_line_test.cc
   spelling_suggestion_test.cc

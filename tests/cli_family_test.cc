@@ -12,8 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "boomerang/search/throw_objective.h"
 #include "cli_runner.h"
 #include "plot_test_support.h"
+#include "test_problems.h"
 
 namespace boomerang {
 namespace {
@@ -65,10 +67,14 @@ TEST(FamilyCli, JsonCsvAndPictureDescribeTheSameMembersAndEachReturns) {
   EXPECT_EQ(j.at("start"), "the [throw], which returns");
   const nlohmann::json& members = j.at("members");
   ASSERT_GE(members.size(), 3u);
+  // The file's free parameters, as the optimizer counts them (a range with lower < upper).
+  const Problem wind = testing::LoadShippedProblem("paper_wind.toml");
+  const size_t free_count = ThrowObjective(wind, wind.simulation).num_free();
+  EXPECT_EQ(j.at("free_parameters").size(), free_count);
   for (const nlohmann::json& m : members) {
     EXPECT_LE(m.at("flight").at("miss_distance").get<double>(), 0.01);  // optimize.tolerance
     EXPECT_EQ(m.at("flight").at("return_kind"), "closest_approach");
-    EXPECT_EQ(m.at("forgiveness").at("sensitivity").size(), 3u);
+    EXPECT_EQ(m.at("forgiveness").at("sensitivity").size(), free_count);
     EXPECT_TRUE(m.at("forgiveness").at("catch_probability").is_null());  // no [dispersion]
     EXPECT_TRUE(m.at("direction_from_wind_deg").is_number());
   }
@@ -78,10 +84,10 @@ TEST(FamilyCli, JsonCsvAndPictureDescribeTheSameMembersAndEachReturns) {
     EXPECT_LT(member, static_cast<int>(members.size())) << prefer;
   }
   EXPECT_EQ(j.at("preferred").at("first_found"), j.at("start_member"));
-  // Each member's own flight, and two for each of its three free parameters' sensitivities.
+  // Each member's own flight, and two for each of its free parameters' sensitivities.
   const nlohmann::json& evaluations = j.at("evaluations");
   EXPECT_EQ(evaluations.at("member_flights").get<size_t>(), members.size());
-  EXPECT_EQ(evaluations.at("sensitivity_flights").get<size_t>(), 2 * 3 * members.size());
+  EXPECT_EQ(evaluations.at("sensitivity_flights").get<size_t>(), 2 * free_count * members.size());
   // One CSV row per member, in the same order, with the same numbers (17 digits).
   const std::vector<std::string> rows = Lines(FileBytes(csv.string()));
   ASSERT_EQ(rows.size(), members.size() + 1);

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "boomerang/core/units.h"
+#include "boomerang/dispersion/dispersion.h"
 #include "boomerang/flight/simulation.h"
 #include "cli_runner.h"
 #include "test_problems.h"
@@ -426,6 +427,22 @@ TEST(Cli, DispersionJsonIsTheSameOnOneAndTwoThreads) {
     j->erase("wall_time_s");
   }
   EXPECT_EQ(a, b);
+}
+
+// The tolerance the flights flew at depends on the model when the file leaves it unset, so the
+// words and the JSON say which it was: the paper model's default, then the file's own.
+TEST(Cli, DispersionSaysWhichToleranceItFlew) {
+  const std::string command =
+      "dispersion " + ProblemPath("paper_calm_dispersion.toml") + " --set dispersion.samples=4";
+  const CommandResult words = RunCli(command);
+  ASSERT_EQ(words.exit_status, 0) << words.err;
+  EXPECT_NE(words.out.find(fmt::format("integrator tolerance {:g},",
+                                       DispersionSpec::kSmoothLoadsIntegratorTolerance)),
+            std::string::npos)
+      << words.out;
+  const CommandResult own = RunCli(command + " --json --set dispersion.integrator_tolerance=2e-7");
+  ASSERT_EQ(own.exit_status, 0) << own.err;
+  EXPECT_EQ(nlohmann::json::parse(own.out)["integrator_tolerance"].get<double>(), 2e-7);
 }
 
 TEST(Cli, DispersionCsvHasOneRowPerSample) {

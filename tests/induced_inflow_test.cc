@@ -16,22 +16,27 @@ namespace {
 constexpr double kPi = 3.141592653589793;
 
 // Battipede's eq. 8 in the order (v_0, v_fa, v_lat), and V = diag(V_T, V_m, V_m), from the
-// in-plane airspeed squared, U_z and v_0, with the code's regularisation of V_T (1e-6 m^2/s^2).
+// in-plane airspeed squared, U_z and v_0, with the code's regularisation of V_T (1e-6 m^2/s^2)
+// and its V_m (docs/physics.md §11.2). In long double, and with 1 - s in c = K sqrt((1 - s) /
+// (1 + s)) written as (V_T^2 - lambda^2) / (V_T (V_T + |lambda|)): 1 - s itself cancels in axial
+// flow, where it is about 1e-6 / (2 lambda^2), and would put the reference's c 1e-13 off, which
+// in hover is the whole fore-aft damping.
+using Real = long double;
 struct PrintedWake {
-  Eigen::Matrix3d gain;  // L
-  Eigen::Vector3d mass_flow;
+  Eigen::Matrix<Real, 3, 3> gain;  // L
+  Eigen::Matrix<Real, 3, 1> mass_flow;
 };
 
-PrintedWake PrintedPittPeters(double u_in_squared, double u_z, double v0) {
-  const double lambda = u_z + v0;
-  const double v_total = std::sqrt(u_in_squared + lambda * lambda + 1e-6);
-  const double v_mass =
-      (u_in_squared + lambda * lambda + std::abs(lambda) * std::abs(v0)) / v_total;
-  const double s = std::abs(lambda) / v_total;
-  const double c = 15.0 * kPi / 64.0 * std::sqrt((1.0 - s) / (1.0 + s));
+PrintedWake PrintedPittPeters(Real u_in_squared, Real u_z, Real v0) {
+  const Real lambda = u_z + v0;
+  const Real v_total = std::sqrt(u_in_squared + lambda * lambda + Real(1e-6));
+  const Real v_mass = (u_in_squared + lambda * lambda + std::abs(lambda) * std::abs(v0)) / v_total;
+  const Real s = std::abs(lambda) / v_total;
+  const Real one_minus_s = (u_in_squared + Real(1e-6)) / (v_total * (v_total + std::abs(lambda)));
+  const Real c = Real(15.0) * Real(kPi) / Real(64.0) * std::sqrt(one_minus_s / (1 + s));
   PrintedWake w;
-  w.gain << 0.5, -c, 0.0, c, 4.0 * s / (1.0 + s), 0.0, 0.0, 0.0, 4.0 / (1.0 + s);
-  w.mass_flow = Eigen::Vector3d(v_total, v_mass, v_mass);
+  w.gain << Real(0.5), -c, 0, c, 4 * s / (1 + s), 0, 0, 0, 4 / (1 + s);
+  w.mass_flow << v_total, v_mass, v_mass;
   return w;
 }
 
@@ -49,24 +54,35 @@ constexpr Flow kFlows[] = {
     {625.0, -0.3, 0.05, 0.01, 0.02}  // edgewise, nearly no inflow
 };
 
-// The closed form and the matrix inverse are the same formulas rounded differently: L's
-// condition number is below 30 over these flows (its determinant >= 0.27, entries <= 4), and
-// each side takes some ten operations, so they agree to 30 * 10 * 2^-53 ~ 3e-14 of the damping's
-// size; 1e-12 is that with a margin of thirty.
+// Each damping component is sum_j rho A V_k (L^-1)_kj y_j. The code forms it from its closed
+// form of L^-1 in fewer than 16 roundings along any term's chain (the square roots, a product
+// and a sum for D V_T, the reciprocal, two products, the sum, the factor rho A V), so it is
+// within 16 u sum_j |term_kj| of the exact value, u = 2^-53; the long-double reference, with no
+// cancellation left, is within 16 of its own u = 2^-64, a two-thousandth of that. The bound is
+// twice 16 u.
 TEST(PittPeters, TheWakesDampingIsTheGainMatrixInverted) {
   const PittPetersDisc disc(0.25, 1.225);
-  const double rho_a = 1.225 * kPi * 0.25 * 0.25;
+  const Real rho_a = Real(1.225) * Real(kPi) * Real(0.25) * Real(0.25);
+  constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
   for (const Flow& f : kFlows) {
     SCOPED_TRACE(testing::Message() << "|U_in|^2 " << f.u_in_squared << ", U_z " << f.u_z);
     const PrintedWake w = PrintedPittPeters(f.u_in_squared, f.u_z, f.v0);
-    ASSERT_LT(w.gain.inverse().norm() * w.gain.norm(), 30.0);
-    const Eigen::Vector3d y(f.v0, f.v_fa, f.v_lat);
-    const Eigen::Vector3d expected = rho_a * w.mass_flow.cwiseProduct(w.gain.inverse() * y);
+    const Eigen::Matrix<Real, 3, 3> inverse = w.gain.inverse();
+    const Eigen::Matrix<Real, 3, 1> y(f.v0, f.v_fa, f.v_lat);
     const PittPetersDamping<double> d =
         PittPetersWakeDamping<double>(disc, f.u_in_squared, f.u_z, f.v0, f.v_fa, f.v_lat);
-    const Eigen::Vector3d got(d.uniform, d.fore_aft, d.lateral);
-    EXPECT_LE((got - expected).norm(), 1e-12 * expected.norm())
-        << "got " << got.transpose() << ", printed " << expected.transpose();
+    const double got[3] = {d.uniform, d.fore_aft, d.lateral};
+    for (int k = 0; k < 3; ++k) {
+      Real expected = 0, magnitude = 0;
+      for (int j = 0; j < 3; ++j) {
+        const Real term = rho_a * w.mass_flow(k) * inverse(k, j) * y(j);
+        expected += term;
+        magnitude += std::abs(term);
+      }
+      EXPECT_NEAR(got[k], static_cast<double>(expected),
+                  2 * 16 * kUnitRoundoff * static_cast<double>(magnitude))
+          << "component " << k;
+    }
   }
 }
 

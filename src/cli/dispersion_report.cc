@@ -58,10 +58,10 @@ std::string DispersionText(const Problem& problem, const DispersionResult& r) {
   const DispersionSpec& spec = r.spec;
   std::string text;
   text += fmt::format(
-      "{}: {} throws scattered around the nominal one (seed {}, {} thread{}, "
-      "{:.2f} s)\n",
-      problem.name.empty() ? "problem" : problem.name, spec.samples, spec.seed, r.num_threads,
-      r.num_threads == 1 ? "" : "s", r.wall_time_s);
+      "{}: {} throws scattered around the nominal one (seed {}, integrator tolerance {:g}, {} "
+      "thread{}, {:.2f} s)\n",
+      problem.name.empty() ? "problem" : problem.name, spec.samples, spec.seed,
+      r.integrator_tolerance, r.num_threads, r.num_threads == 1 ? "" : "s", r.wall_time_s);
   text += fmt::format("Thrown exactly: {}.\n", ReturnInWords(r.nominal_return));
   if (r.stopped_by != StopReason::kNone) {
     text += fmt::format(
@@ -134,6 +134,7 @@ nlohmann::ordered_json DispersionJson(const DispersionResult& r) {
                   {"landed_first", r.landed_first}};
   j["stopped_early"] = std::string(ToString(r.stopped_by));
   j["seed"] = r.spec.seed;
+  j["integrator_tolerance"] = r.integrator_tolerance;
   j["catch_point"] = Vector(r.catch_point);
   j["catch_radius"] = r.spec.catch_radius;
   j["mean_return_point"] = Vector(r.mean_return_point);

@@ -15,9 +15,9 @@ std::string DispersionText(const Problem& problem, const DispersionResult& resul
 
 // throw (the nominal one, as ThrowJson), nominal_return {point, miss_distance, kind}, samples
 // {total, flown, used, failed, landed_first}, stopped_early ("none", "time_limit",
-// "interrupted"), seed, catch_point, catch_radius, mean_return_point,
-// covariance (3x3), rms_miss, ellipses [{sigma, gaussian_probability, center, semi_major,
-// semi_minor, orientation_deg}], catch_probability {estimate, lower, upper, confidence,
+// "interrupted"), seed, integrator_tolerance (every flight's), catch_point, catch_radius,
+// mean_return_point, covariance (3x3), rms_miss, ellipses [{sigma, gaussian_probability, center,
+// semi_major, semi_minor, orientation_deg}], catch_probability {estimate, lower, upper, confidence,
 // caught, samples}, sensitivity [{source, standard_deviation, shift_per_sigma,
 // horizontal_variance, share, measured}], threads, wall_time_s. SI units; angles in degrees where
 // the key says so.

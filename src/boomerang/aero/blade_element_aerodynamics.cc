@@ -29,10 +29,11 @@ namespace {
 // the stack (the vectorised part), and are then summed in station order (so the block's size
 // does not change the loads' sums; the Jacobian's partial sums are added block by block, so
 // its last bits do). Measured on the sport V's 16 stations (bench/simulation_benchmark): the
-// loads in double take 16 at a time (the right-hand side 183-184 ns against 185-186 with 24,
-// 207 with 32, 256 with 8: a block whose stations fit it, of a size known to the compiler; the
-// tri-blade's 24 stations, 16 + 8, fly as fast as in one block of 24); the loads with their
-// derivatives 24 (on Jets 545 ns, 585 with 32, 610 with 16).
+// loads in double take 16 at a time (the right-hand side 183-184 ns against 185-186 with 24, a
+// block whose stations fit it, of a size known to the compiler; earlier, before other changes,
+// 24 had measured 192 ns against 207 with 32 and 256 with 8; the tri-blade's 24 stations, 16 + 8,
+// fly as fast as in one block of 24); the loads with their derivatives 24 (on Jets 545 ns, 585
+// with 32, 610 with 16).
 constexpr int kValueBlock = 16;
 constexpr int kDerivativeBlock = 24;
 // The Jacobian's sums over stations run in this many partial sums (8: one AVX-512 register);

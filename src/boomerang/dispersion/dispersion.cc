@@ -127,6 +127,7 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
   r.nominal_throw = problem.throw_parameters;
   r.catch_point = problem.CatchPoint();
   r.num_threads = options.num_threads;
+  r.integrator_tolerance = problem.simulation.integrator_tolerance;
   r.nominal_return = Simulate(problem, ReturnPointOnly(run_options.stop)).return_point;
 
   r.samples.resize(static_cast<std::size_t>(spec.samples));

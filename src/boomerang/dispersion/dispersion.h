@@ -101,6 +101,9 @@ struct DispersionResult {
   ReturnPoint nominal_return;  // the exact throw's
   Eigen::Vector3d catch_point = Eigen::Vector3d::Zero();
   DispersionSpec spec;
+  // What every flight flew at, the nominal's too: DispersionIntegratorTolerance(problem, spec),
+  // which depends on the model when spec leaves it unset.
+  double integrator_tolerance = 0.0;
 
   std::vector<DispersionSampleOutcome> samples;  // in index order, spec.samples of them
   long flown_samples = 0;                        // all of them unless stopped_by says why not
