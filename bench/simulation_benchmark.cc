@@ -53,12 +53,13 @@ void BM_RightHandSide(benchmark::State& state) {
 }
 BENCHMARK(BM_RightHandSide);
 
-void RunFlight(benchmark::State& state, const Problem& p, bool record_samples) {
-  FlightRunOptions options;
-  options.record_samples = record_samples;
+// Times fly() (which returns a FlightResult) and reports the last flight's work: its
+// right-hand-side evaluations, its steps and the time per evaluation.
+template <typename Fly>
+void TimeFlights(benchmark::State& state, const Fly& fly) {
   long evaluations = 0, steps = 0;
   for (auto _ : state) {
-    const FlightResult r = Simulate(p, options);
+    const FlightResult r = fly();
     evaluations = r.rhs_evaluations;
     steps = r.steps;
     benchmark::DoNotOptimize(r.return_point.position);
@@ -68,6 +69,12 @@ void RunFlight(benchmark::State& state, const Problem& p, bool record_samples) {
   state.counters["ns_per_evaluation"] =
       benchmark::Counter(static_cast<double>(evaluations) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void RunFlight(benchmark::State& state, const Problem& p, bool record_samples) {
+  FlightRunOptions options;
+  options.record_samples = record_samples;
+  TimeFlights(state, [&] { return Simulate(p, options); });
 }
 
 void BM_FlightDopri5Tolerance1e8(benchmark::State& state) {
@@ -227,16 +234,10 @@ void BM_BladeElementFlightDopri5(benchmark::State& state) {
   const StateVector<double> x0 = InitialState(p.throw_parameters, p.boomerang.handedness);
   FlightRunOptions options;
   options.record_samples = false;
-  long evaluations = 0, steps = 0;
-  for (auto _ : state) {
+  TimeFlights(state, [&] {
     FlightIntegrator<double> integrator(dynamics, p.CatchPoint(), p.simulation, options);
-    const FlightResult r = integrator.Run(x0).result;
-    evaluations = r.rhs_evaluations;
-    steps = r.steps;
-    benchmark::DoNotOptimize(r.return_point.position);
-  }
-  state.counters["rhs_evaluations"] = static_cast<double>(evaluations);
-  state.counters["steps"] = static_cast<double>(steps);
+    return integrator.Run(x0).result;
+  });
 }
 BENCHMARK(BM_BladeElementFlightDopri5)
     ->ArgsProduct({{0, 8, 16}, {8, 6}})

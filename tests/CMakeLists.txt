@@ -15,6 +15,7 @@ add_executable(boomerang_tests
   cli_test.cc
   curve_continuation_test.cc
   dispersion_test.cc
+  family_report_test.cc
   family_test.cc
   flight_events_test.cc
   flight_integrator_test.cc

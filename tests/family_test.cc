@@ -23,6 +23,7 @@
 #include "boomerang/search/local_polish.h"
 #include "boomerang/search/optimizer.h"
 #include "boomerang/search/throw_objective.h"
+#include "jacobian_check.h"
 #include "simulated_clock.h"
 #include "test_problems.h"
 
@@ -58,6 +59,29 @@ ProblemFile CalmCircleProblem() {
 
 double Value(const ThrowParameters& t, ThrowParameter p) {
   return ToThrowVector(t)[static_cast<int>(p)];
+}
+
+constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
+
+// p's return point with q moved by +-step [SI] and the catch point held where p's own throw puts
+// it, as ComputeMissSensitivities means to fly them, but moved here by hand on the throw vector:
+// the shift P(+) - P(-).
+Eigen::Vector3d CentralShift(const Problem& p, ThrowParameter q, double step) {
+  const auto moved = [&](double delta) {
+    Problem m = p;
+    m.objective.catch_point = p.CatchPoint();
+    ThrowVector<double> t = ToThrowVector(p.throw_parameters);
+    t[static_cast<int>(q)] += delta;
+    SetFromThrowVector(t, &m.throw_parameters);
+    return Simulate(m).return_point.position;
+  };
+  return moved(step) - moved(-step);
+}
+
+// The central difference per file unit of q, onto the miss plane, in the library's order.
+Eigen::Vector3d MissPerUnit(const Eigen::Matrix3d& onto_miss_plane, const Eigen::Vector3d& shift,
+                            ThrowParameter q, double step) {
+  return onto_miss_plane * (shift / (2.0 * step)) * FileUnitOf(q).si_per_unit;
 }
 
 // A member's point in box units of the problem's free parameters.
@@ -481,17 +505,18 @@ TEST(ReturnFamily, AMembersSensitivitiesAreCentralDifferencesOfItsReturnPoint) {
   Problem member = p;
   member.throw_parameters = m.throw_parameters;
   const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(m.flight.return_point.velocity);
+  const Eigen::Matrix3d onto_miss_plane = b * b.transpose();
   double sum = 0.0;
   for (size_t c = 0; c < f.free_parameters.size(); ++c) {
     const MissSensitivity& s = m.forgiveness.sensitivities[c];
     EXPECT_EQ(s.parameter, f.free_parameters[c]);
-    const double unit = FileUnitOf(s.parameter).si_per_unit;
-    const double h = 0.1 * unit;
-    const Eigen::Vector3d shift =
-        Simulate(internal::MovedThrow(member, s.parameter, h)).return_point.position -
-        Simulate(internal::MovedThrow(member, s.parameter, -h)).return_point.position;
-    const Eigen::Vector3d expected = b * b.transpose() * shift / (2 * h) * unit;
-    EXPECT_NEAR((s.miss_per_unit - expected).norm(), 0.0, 1e-12 * (1 + expected.norm()))
+    const double h = 0.1 * FileUnitOf(s.parameter).si_per_unit;
+    const Eigen::Vector3d expected =
+        MissPerUnit(onto_miss_plane, CentralShift(member, s.parameter, h), s.parameter, h);
+    // The same flights (a flight stopped at its return point has the whole flight's return
+    // point, return_point_shift_test.cc) and the same few operations after them: rounding only,
+    // a few u of the terms, whose size the projection (norm 1) does not raise.
+    EXPECT_LE((s.miss_per_unit - expected).norm(), 16 * kUnitRoundoff * expected.norm())
         << ThrowParameterKey(s.parameter);
     EXPECT_DOUBLE_EQ(s.horizontal_miss_per_unit, s.miss_per_unit.head<2>().norm());
     sum += s.horizontal_miss_per_unit * s.horizontal_miss_per_unit;
@@ -501,11 +526,15 @@ TEST(ReturnFamily, AMembersSensitivitiesAreCentralDifferencesOfItsReturnPoint) {
 
 // On the paper model (constant coefficients: the flight is a smooth function of the throw) at a
 // tolerance of 1e-12, where the flights' noise and the steps' dependence on the throw are not
-// felt (the Jet Jacobian agrees with central differences of 1e-4 to 1e-5 there, above), a central
-// difference over +-h differs from the derivative by its truncation error, c h^2 + O(h^4). Halving
-// the step takes three quarters of the leading term off, so that term is 4/3 |D(h) - D(h/2)|
-// (Richardson), and D(h) - D(h/2) itself falls by four when the step halves again. Twice the
-// estimate, plus the Jet check's 1e-5, bounds the difference from the Jet Jacobian.
+// felt, a central difference over +-h differs from the derivative by its truncation error,
+// c h^2 + d h^4 + .... Halving the step takes three quarters of the leading term off, so that
+// term is 4/3 |D(h) - D(h/2)| (Richardson), and D(h) - D(h/2) itself falls by four when the step
+// halves again (checked below). With the h^4 term at most a quarter of the h^2 term (the window
+// of that check), the true error is at most 12/11 of the estimate: |1 + e| / |1 + 5e/4| for
+// e = d h^2 / c in [-1/4, 1/4]. Beside it, the Jet Jacobian's own error: testing::CheckedJacobian
+// holds it within 1e-5 (1 + |J|) per entry of central differences of 1e-4 whose error is below
+// the same, so within 2e-5 (sqrt(3) + |J|) per column of three; and the flights' noise, their
+// global error below 1e-10 m at 1e-12 (jacobian_check.h) over the difference's 2h.
 TEST(MissSensitivities, AgreeWithTheJetJacobianToTheirTruncationErrorOnASmoothModel) {
   ProblemFile file = WindProblemNearItsAnswer();
   Problem& p = file.problem;
@@ -515,9 +544,8 @@ TEST(MissSensitivities, AgreeWithTheJetJacobianToTheirTruncationErrorOnASmoothMo
       internal::ComputeMissSensitivities(p, flight.return_point.velocity, {}, 2);
   EXPECT_EQ(s.jacobian_flights, 0);
   ThrowObjective objective(p, p.simulation);
-  std::vector<double> residuals, jacobian;
-  internal::EvaluateResidualJacobian(
-      objective, objective.FreeValues(ToThrowVector(p.throw_parameters)), &residuals, &jacobian);
+  const std::vector<double> jacobian =
+      testing::CheckedJacobian(objective, objective.FreeValues(ToThrowVector(p.throw_parameters)));
   const int n = objective.num_free();
   ASSERT_EQ(static_cast<int>(s.sensitivities.size()), n);
   const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(flight.return_point.velocity);
@@ -528,17 +556,16 @@ TEST(MissSensitivities, AgreeWithTheJetJacobianToTheirTruncationErrorOnASmoothMo
     const double h = internal::SensitivityStep(q);
     EXPECT_EQ(h, 0.1 * unit);
     const auto difference = [&](double step) -> Eigen::Vector3d {
-      return onto_miss_plane *
-             (Simulate(internal::MovedThrow(p, q, step)).return_point.position -
-              Simulate(internal::MovedThrow(p, q, -step)).return_point.position) /
-             (2 * step) * unit;
+      return MissPerUnit(onto_miss_plane, CentralShift(p, q, step), q, step);
     };
     const Eigen::Vector3d half = difference(h / 2), quarter = difference(h / 4);
-    const Eigen::Vector3d jet =
-        onto_miss_plane * Eigen::Vector3d(jacobian[c], jacobian[n + c], jacobian[2 * n + c]) * unit;
+    const Eigen::Vector3d jet_si(jacobian[c], jacobian[n + c], jacobian[2 * n + c]);
+    const Eigen::Vector3d jet = onto_miss_plane * jet_si * unit;
     const Eigen::Vector3d& full = s.sensitivities[c].miss_per_unit;
     const double truncation = 4.0 / 3.0 * (full - half).norm();
-    EXPECT_LE((full - jet).norm(), 2 * truncation + 1e-5 * (1 + jet.norm()))
+    const double jet_error = 2e-5 * (std::sqrt(3.0) + jet_si.norm()) * unit;
+    const double noise = 2 * 1e-10 / (2 * h) * unit;
+    EXPECT_LE((full - jet).norm(), 12.0 / 11.0 * truncation + jet_error + noise)
         << ThrowParameterKey(q) << ": " << full.transpose() << " against " << jet.transpose();
     // Second order: with D(h) = D + c h^2 + d h^4, (D(h) - D(h/2)) / (D(h/2) - D(h/4)) =
     // 4 (1 + 5e/4) / (1 + 5e/16), e = d h^2 / c. In the asymptotic range that the bound above

@@ -112,20 +112,20 @@ std::string ThrowersBandLine(const ReturnFamilySummary& f) {
         "The throwers' 30-70 deg to the {} of the wind: no member; the nearest is #{} ({}).\n",
         ThrowersSide(p), nearest, Direction(p, f.members[nearest].throw_parameters));
   }
-  const ReturnFamilyMember& a = f.members[inside.front()];
-  const ReturnFamilyMember& b = f.members[inside.back()];
+  // The ranges over every member inside the band: along a curve the layover and the elevation
+  // need not be monotone, and the band may hold members of several curves.
+  double layover_min = 1e300, layover_max = -1e300, elevation_min = 1e300, elevation_max = -1e300;
+  for (int k : inside) {
+    const ThrowParameters& t = f.members[k].throw_parameters;
+    layover_min = std::min(layover_min, RadiansToDegrees(t.layover));
+    layover_max = std::max(layover_max, RadiansToDegrees(t.layover));
+    elevation_min = std::min(elevation_min, RadiansToDegrees(t.elevation));
+    elevation_max = std::max(elevation_max, RadiansToDegrees(t.elevation));
+  }
   return fmt::format(
       "The throwers' 30-70 deg to the {} of the wind: {} (layover {:.1f}-{:.1f} deg, elevation "
       "{:.1f}-{:.1f} deg).\n",
-      ThrowersSide(p), Runs(inside),
-      std::min(RadiansToDegrees(a.throw_parameters.layover),
-               RadiansToDegrees(b.throw_parameters.layover)),
-      std::max(RadiansToDegrees(a.throw_parameters.layover),
-               RadiansToDegrees(b.throw_parameters.layover)),
-      std::min(RadiansToDegrees(a.throw_parameters.elevation),
-               RadiansToDegrees(b.throw_parameters.elevation)),
-      std::max(RadiansToDegrees(a.throw_parameters.elevation),
-               RadiansToDegrees(b.throw_parameters.elevation)));
+      ThrowersSide(p), Runs(inside), layover_min, layover_max, elevation_min, elevation_max);
 }
 
 // The columns of the free parameters, direction first.
