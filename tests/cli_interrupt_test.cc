@@ -143,7 +143,8 @@ TEST(CliInterrupt, CtrlCDuringDispersionReportsTheSamplesFlown) {
 }
 
 // A family traced in steps too small to finish (about 10 000 members): Ctrl-C ends the tracing,
-// and the members traced so far are printed and written, each a return, with exit status 1.
+// and the members traced so far are printed and written, each a return, with exit status 1,
+// without the sensitivity flights that the interrupt stops.
 TEST(CliInterrupt, CtrlCDuringFamilyKeepsTheMembersSoFar) {
   const fs::path csv = FreshDirectory("family") / "family.csv";
   std::vector<std::string> arguments = {"family",
@@ -174,6 +175,8 @@ TEST(CliInterrupt, CtrlCDuringFamilyKeepsTheMembersSoFar) {
   EXPECT_LT(members.size(), 100000u);
   for (const nlohmann::json& m : members) {
     EXPECT_LE(m.at("flight").at("miss_distance").get<double>(), 0.01);
+    // Its sensitivity flights stopped with the interrupt: the forgiveness is unknown.
+    EXPECT_TRUE(m.at("forgiveness").at("linearized_miss").is_null()) << m.at("forgiveness");
   }
   std::ifstream in(csv);
   size_t lines = 0;

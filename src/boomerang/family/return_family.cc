@@ -389,8 +389,11 @@ void CompleteMembers(const Problem& nominal, const DispersionSpec& dispersion,
     run.record_samples = false;
     run.stop = limits.answer;
     m.flight = Simulate(p, run);
+    // The member's own flight runs on after a Ctrl-C (its figures are the answer), its
+    // sensitivity flights and dispersion stop with it: ten flights or more a member that the
+    // user asked not to wait for. Its forgiveness is then unknown (docs/family.md).
     const internal::MissSensitivities sensitivities = internal::ComputeMissSensitivities(
-        p, m.flight.return_point.velocity, limits.answer, threads_per_member);
+        p, m.flight.return_point.velocity, limits.members, threads_per_member);
     m.forgiveness.sensitivities = sensitivities.sensitivities;
     m.forgiveness.linearized_miss = sensitivities.linearized_miss;
     long flown = 1;
