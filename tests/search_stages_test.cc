@@ -48,7 +48,7 @@ TEST(GlobalSearch, ASearchCutBackToKEvaluationsIsTheSearchGivenK) {
   EXPECT_EQ(cut.evaluations, 120);
   EXPECT_EQ(cut.best, given.best);
   EXPECT_EQ(cut.best_cost, given.best_cost);
-  EXPECT_EQ(cut.history, given.history);
+  EXPECT_EQ(cut.improvements, given.improvements);
   EXPECT_EQ(cut.termination, "another_start_returned");
 }
 

@@ -112,9 +112,7 @@ double ObjectiveFunction(unsigned n, const double* x, double* gradient, void* da
     r.best.assign(x, x + n);
     r.best_cost = cost;
     r.best_miss = e.miss_distance;
-    r.history.emplace_back(r.evaluations, e.miss_distance);
-    r.history_best.push_back(r.best);
-    r.history_cost.push_back(cost);
+    r.improvements.push_back({r.evaluations, e.miss_distance, cost, r.best});
   }
   if (ctx->shared != nullptr && cost <= ctx->stop_cost) {
     long current = ctx->shared->evaluations.load();
@@ -220,17 +218,16 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
 void TruncateGlobalSearch(long evaluations, GlobalSearchResult* search) {
   if (search->evaluations <= evaluations) return;
   // The improvements made within the first `evaluations`; the first evaluation is always one.
+  std::vector<GlobalImprovement>& improvements = search->improvements;
   size_t kept = 0;
-  while (kept < search->history.size() && search->history[kept].first <= evaluations) ++kept;
-  search->history.resize(kept);
-  search->history_best.resize(kept);
-  search->history_cost.resize(kept);
+  while (kept < improvements.size() && improvements[kept].evaluation <= evaluations) ++kept;
+  improvements.resize(kept);
   search->evaluations = evaluations;
   search->termination = "another_start_returned";
   if (kept > 0) {
-    search->best = search->history_best.back();
-    search->best_cost = search->history_cost.back();
-    search->best_miss = search->history.back().second;
+    search->best = improvements.back().best;
+    search->best_cost = improvements.back().cost;
+    search->best_miss = improvements.back().miss;
   }
 }
 

@@ -14,6 +14,15 @@
 
 namespace boomerang::internal {
 
+// One improvement of a global search's best throw: after how many evaluations, and what it was.
+struct GlobalImprovement {
+  long evaluation = 0;
+  double miss = 0.0;         // its flight's miss distance [m]
+  double cost = 0.0;         // the objective's value
+  std::vector<double> best;  // free parameter values
+  bool operator==(const GlobalImprovement&) const = default;
+};
+
 struct GlobalSearchResult {
   std::vector<double> best;  // Free parameter values of the best throw seen.
   double best_cost = 0.0;
@@ -23,11 +32,9 @@ struct GlobalSearchResult {
   bool forced_stop = false;  // on_evaluation asked to stop
   // What `stop` ended it with (kNone: its own stopping rules did, or the budget).
   StopReason stopped_by = StopReason::kNone;
-  std::vector<std::pair<long, double>> history;  // (evaluation, best miss) at each improvement
-  // The best point and cost after each improvement (parallel to history), so that the search can
-  // be cut back to any evaluation count (TruncateGlobalSearch).
-  std::vector<std::vector<double>> history_best;
-  std::vector<double> history_cost;
+  // Every improvement in order, so that the search can be cut back to any evaluation count
+  // (TruncateGlobalSearch) and its history merged with other starts'.
+  std::vector<GlobalImprovement> improvements;
 };
 
 // Starts searched side by side share one of these: the fewest evaluations after which any start

@@ -205,15 +205,15 @@ void MergeGlobalHistory(const std::vector<internal::GlobalSearchResult>& global,
   double best = std::numeric_limits<double>::infinity();
   long longest = 0;
   for (const auto& g : global) {
-    if (!g.history.empty()) longest = std::max(longest, g.history.back().first);
+    if (!g.improvements.empty()) longest = std::max(longest, g.improvements.back().evaluation);
   }
   std::vector<size_t> next(global.size(), 0);
   for (long e = 1; e <= longest; ++e) {
     for (size_t k = 0; k < global.size(); ++k) {
-      const auto& h = global[k].history;
-      while (next[k] < h.size() && h[next[k]].first == e) {
-        if (h[next[k]].second < best) {
-          best = h[next[k]].second;
+      const auto& h = global[k].improvements;
+      while (next[k] < h.size() && h[next[k]].evaluation == e) {
+        if (h[next[k]].miss < best) {
+          best = h[next[k]].miss;
           history->push_back({OptimizerStage::kGlobal, e * static_cast<long>(global.size()), best});
         }
         ++next[k];
