@@ -27,10 +27,9 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-ffp-contract=off)
 endif()
 # Nothing reads errno after a math function (only after stdio's, strtod's and POSIX calls, which
-# set it regardless),
-# so std::sqrt need not keep a test and a library call for a negative argument beside its one
-# instruction: a branch on the right-hand side's path, and a barrier to vectorising (the results
-# are the same bits; docs/performance.md, issue 13's fifth round).
+# set it regardless), so std::sqrt need not keep a test and a library call for a negative
+# argument beside its one instruction: a branch on the right-hand side's path, and a barrier to
+# vectorising (the results are the same bits; docs/performance.md, issue 13's fifth round).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-fno-math-errno)
 endif()

@@ -67,7 +67,7 @@ TEST(FamilyCli, JsonCsvAndPictureDescribeTheSameMembersAndEachReturns) {
   EXPECT_EQ(j.at("start"), "the [throw], which returns");
   const nlohmann::json& members = j.at("members");
   ASSERT_GE(members.size(), 3u);
-  // The file's free parameters, as the optimizer counts them (a range with lower < upper).
+  // The file's free parameters, as the optimizer counts them (every parameter with a range).
   const Problem wind = testing::LoadShippedProblem("paper_wind.toml");
   const size_t free_count = ThrowObjective(wind, wind.simulation).num_free();
   EXPECT_EQ(j.at("free_parameters").size(), free_count);

@@ -434,15 +434,18 @@ TEST(Cli, DispersionJsonIsTheSameOnOneAndTwoThreads) {
 TEST(Cli, DispersionSaysWhichToleranceItFlew) {
   const std::string command =
       "dispersion " + ProblemPath("paper_calm_dispersion.toml") + " --set dispersion.samples=4";
-  const CommandResult words = RunCli(command);
-  ASSERT_EQ(words.exit_status, 0) << words.err;
-  EXPECT_NE(words.out.find(fmt::format("integrator tolerance {:g},",
-                                       DispersionSpec::kSmoothLoadsIntegratorTolerance)),
-            std::string::npos)
-      << words.out;
-  const CommandResult own = RunCli(command + " --json --set dispersion.integrator_tolerance=2e-7");
-  ASSERT_EQ(own.exit_status, 0) << own.err;
-  EXPECT_EQ(nlohmann::json::parse(own.out)["integrator_tolerance"].get<double>(), 2e-7);
+  for (const double tolerance : {DispersionSpec::kSmoothLoadsIntegratorTolerance, 2e-7}) {
+    const std::string set =
+        tolerance == 2e-7 ? " --set dispersion.integrator_tolerance=2e-7" : std::string();
+    const CommandResult words = RunCli(command + set);
+    ASSERT_EQ(words.exit_status, 0) << words.err;
+    EXPECT_NE(words.out.find(fmt::format("integrator tolerance {:g},", tolerance)),
+              std::string::npos)
+        << words.out;
+    const CommandResult json = RunCli(command + set + " --json");
+    ASSERT_EQ(json.exit_status, 0) << json.err;
+    EXPECT_EQ(nlohmann::json::parse(json.out)["integrator_tolerance"].get<double>(), tolerance);
+  }
 }
 
 TEST(Cli, DispersionCsvHasOneRowPerSample) {

@@ -164,10 +164,11 @@ TEST(Dispersion, TheToleranceIsTheSpecsOrTheModelsDefault) {
 // at the default are flown again at the problem's 1e-8 (whose own error is below 0.1 mm,
 // docs/performance.md) and paired. The errors' mean is the bias: it is estimated with its own
 // standard error from n samples, and the test fails when the estimate exceeds the bound by more
-// than three of those (a bias clearly above it). The errors' scatter moves the mean of N
-// samples by sd(error) / sqrt(N), against the sampling error sd(spread) / sqrt(N): a tenth of it
-// whatever N, so sd(error) <= sd(spread) / 10 per axis. That is what a return jumping to another
-// closest approach, metres away, breaks even in one sample of 48.
+// than three of those (a bias clearly above it). That check can only see a bias at the bound if
+// its own allowance is smaller, 3 sd(error) / sqrt(48) < sd(spread) / 1000 per axis: a
+// requirement on the errors' scatter (sd(error) < 0.0023 sd(spread)), so the test fails too when
+// the errors scatter that much, as one return jumping to another closest approach, metres away,
+// makes them.
 TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSamplingError) {
   const Problem problem = testing::LoadShippedProblem("sport_v.toml");
   ASSERT_LE(problem.simulation.integrator_tolerance, 1e-8);
@@ -183,7 +184,7 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
             r.samples[0].return_point.position);
 
   const int n = spec.samples;
-  std::vector<Eigen::Vector3d> reference(n), difference(n);
+  std::vector<Eigen::Vector3d> reference(n), reference_miss(n), difference(n);
   std::vector<double> miss_squared_difference(n);
   Eigen::Vector3d reference_mean = Eigen::Vector3d::Zero(), bias = Eigen::Vector3d::Zero();
   double reference_mean_square = 0.0, miss_squared_bias = 0.0;
@@ -196,6 +197,7 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
               s.caught)
         << k;
     reference[k] = p.position;
+    reference_miss[k] = p.miss_vector;
     difference[k] = s.return_point.position - p.position;
     miss_squared_difference[k] =
         s.return_point.miss_vector.squaredNorm() - p.miss_vector.squaredNorm();
@@ -210,8 +212,7 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
   for (int k = 0; k < n; ++k) {
     spread_variance += (reference[k] - reference_mean).cwiseAbs2() / (n - 1);
     difference_variance += (difference[k] - bias).cwiseAbs2() / (n - 1);
-    const Eigen::Vector3d m = reference[k] - problem.CatchPoint();
-    const double d = m.squaredNorm() - reference_mean_square;
+    const double d = reference_miss[k].squaredNorm() - reference_mean_square;
     miss_squared_variance += d * d / (n - 1);
     const double e = miss_squared_difference[k] - miss_squared_bias;
     miss_squared_difference_variance += e * e / (n - 1);
@@ -220,10 +221,10 @@ TEST(Dispersion, TheDefaultToleranceBiasesTheStatisticsByLessThanATenthOfTheirSa
   for (int axis = 0; axis < 2; ++axis) {
     const double bound = 0.1 * std::sqrt(spread_variance(axis) / kLargeRun);
     const double estimate_error = std::sqrt(difference_variance(axis) / n);
-    // The check has the power to see a bias at the bound only if its own allowance is smaller.
-    ASSERT_LT(3.0 * estimate_error, bound) << axis;
+    // The power of the check below, which bounds the errors' scatter (see above).
+    EXPECT_LT(3.0 * estimate_error, bound)
+        << "axis " << axis << ": the errors scatter too much for the bias to be bounded";
     EXPECT_LT(std::abs(bias(axis)), bound + 3.0 * estimate_error) << axis;
-    EXPECT_LE(std::sqrt(difference_variance(axis)), 0.1 * std::sqrt(spread_variance(axis))) << axis;
   }
   // The RMS miss by the delta method: d(RMS) = d(mean square) / (2 RMS).
   const double rms = std::sqrt(reference_mean_square);

@@ -61,7 +61,11 @@ double Value(const ThrowParameters& t, ThrowParameter p) {
   return ToThrowVector(t)[static_cast<int>(p)];
 }
 
-constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
+// B B^T for the miss plane's basis B at a return velocity: the projection the sensitivities use.
+Eigen::Matrix3d OntoMissPlane(const Eigen::Vector3d& return_velocity) {
+  const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(return_velocity);
+  return b * b.transpose();
+}
 
 // p's return point with q moved by +-step [SI] and the catch point held where p's own throw puts
 // it, as ComputeMissSensitivities means to fly them, but moved here by hand on the throw vector:
@@ -504,8 +508,7 @@ TEST(ReturnFamily, AMembersSensitivitiesAreCentralDifferencesOfItsReturnPoint) {
   EXPECT_EQ(f.sensitivity_flights, 2 * static_cast<long>(f.free_parameters.size()));
   Problem member = p;
   member.throw_parameters = m.throw_parameters;
-  const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(m.flight.return_point.velocity);
-  const Eigen::Matrix3d onto_miss_plane = b * b.transpose();
+  const Eigen::Matrix3d onto_miss_plane = OntoMissPlane(m.flight.return_point.velocity);
   double sum = 0.0;
   for (size_t c = 0; c < f.free_parameters.size(); ++c) {
     const MissSensitivity& s = m.forgiveness.sensitivities[c];
@@ -514,10 +517,9 @@ TEST(ReturnFamily, AMembersSensitivitiesAreCentralDifferencesOfItsReturnPoint) {
     const Eigen::Vector3d expected =
         MissPerUnit(onto_miss_plane, CentralShift(member, s.parameter, h), s.parameter, h);
     // The same flights (a flight stopped at its return point has the whole flight's return
-    // point, return_point_shift_test.cc) and the same few operations after them: rounding only,
-    // a few u of the terms, whose size the projection (norm 1) does not raise.
-    EXPECT_LE((s.miss_per_unit - expected).norm(), 16 * kUnitRoundoff * expected.norm())
-        << ThrowParameterKey(s.parameter);
+    // point, return_point_shift_test.cc) and the same operations after them, in the same order:
+    // the same bits.
+    EXPECT_EQ(s.miss_per_unit, expected) << ThrowParameterKey(s.parameter);
     EXPECT_DOUBLE_EQ(s.horizontal_miss_per_unit, s.miss_per_unit.head<2>().norm());
     sum += s.horizontal_miss_per_unit * s.horizontal_miss_per_unit;
   }
@@ -530,11 +532,13 @@ TEST(ReturnFamily, AMembersSensitivitiesAreCentralDifferencesOfItsReturnPoint) {
 // c h^2 + d h^4 + .... Halving the step takes three quarters of the leading term off, so that
 // term is 4/3 |D(h) - D(h/2)| (Richardson), and D(h) - D(h/2) itself falls by four when the step
 // halves again (checked below). With the h^4 term at most a quarter of the h^2 term (the window
-// of that check), the true error is at most 12/11 of the estimate: |1 + e| / |1 + 5e/4| for
-// e = d h^2 / c in [-1/4, 1/4]. Beside it, the Jet Jacobian's own error: testing::CheckedJacobian
-// holds it within 1e-5 (1 + |J|) per entry of central differences of 1e-4 whose error is below
-// the same, so within 2e-5 (sqrt(3) + |J|) per column of three; and the flights' noise, their
-// global error below 1e-10 m at 1e-12 (jacobian_check.h) over the difference's 2h.
+// of that check), the true error is at most 20/11 of the estimate: the terms are vectors, c and
+// d not parallel, so |c + e| / |c + 5e/4| for any |e| <= |c| / 4 (e = d h^2), at most
+// (1 + 1/4) / (1 - 5/16); for parallel ones it would be 12/11. Beside it, the Jet Jacobian's own
+// error: testing::CheckedJacobian holds it within 1e-5 (1 + |J|) per entry of central differences
+// of 1e-4 whose error is below the same, so within 2e-5 (sqrt(3) + |J|) per column of three; and
+// the flights' noise, their global error below 1e-10 m at 1e-12 (jacobian_check.h) over the
+// difference's 2h.
 TEST(MissSensitivities, AgreeWithTheJetJacobianToTheirTruncationErrorOnASmoothModel) {
   ProblemFile file = WindProblemNearItsAnswer();
   Problem& p = file.problem;
@@ -548,8 +552,7 @@ TEST(MissSensitivities, AgreeWithTheJetJacobianToTheirTruncationErrorOnASmoothMo
       testing::CheckedJacobian(objective, objective.FreeValues(ToThrowVector(p.throw_parameters)));
   const int n = objective.num_free();
   ASSERT_EQ(static_cast<int>(s.sensitivities.size()), n);
-  const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(flight.return_point.velocity);
-  const Eigen::Matrix3d onto_miss_plane = b * b.transpose();
+  const Eigen::Matrix3d onto_miss_plane = OntoMissPlane(flight.return_point.velocity);
   for (int c = 0; c < n; ++c) {
     const ThrowParameter q = s.sensitivities[c].parameter;
     const double unit = FileUnitOf(q).si_per_unit;
@@ -565,7 +568,7 @@ TEST(MissSensitivities, AgreeWithTheJetJacobianToTheirTruncationErrorOnASmoothMo
     const double truncation = 4.0 / 3.0 * (full - half).norm();
     const double jet_error = 2e-5 * (std::sqrt(3.0) + jet_si.norm()) * unit;
     const double noise = 2 * 1e-10 / (2 * h) * unit;
-    EXPECT_LE((full - jet).norm(), 12.0 / 11.0 * truncation + jet_error + noise)
+    EXPECT_LE((full - jet).norm(), 20.0 / 11.0 * truncation + jet_error + noise)
         << ThrowParameterKey(q) << ": " << full.transpose() << " against " << jet.transpose();
     // Second order: with D(h) = D + c h^2 + d h^4, (D(h) - D(h/2)) / (D(h/2) - D(h/4)) =
     // 4 (1 + 5e/4) / (1 + 5e/16), e = d h^2 / c. In the asymptotic range that the bound above
@@ -598,12 +601,12 @@ TEST(MissSensitivities, AColumnWhoseFlightFailsIsTheJetJacobians) {
   std::vector<double> residuals, jacobian;
   internal::EvaluateResidualJacobian(
       objective, objective.FreeValues(ToThrowVector(p.throw_parameters)), &residuals, &jacobian);
-  const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(flight.return_point.velocity);
-  // The release height comes first in ThrowParameter order; its file unit is the metre.
+  // The release height comes first in ThrowParameter order; its file unit is the metre. The same
+  // Jet flight and the same projection: the same bits.
   EXPECT_EQ(s.sensitivities[0].parameter, ThrowParameter::kReleaseHeight);
-  const Eigen::Vector3d jet =
-      b * b.transpose() * Eigen::Vector3d(jacobian[0], jacobian[2], jacobian[4]);
-  EXPECT_NEAR((s.sensitivities[0].miss_per_unit - jet).norm(), 0.0, 1e-12 * (1 + jet.norm()));
+  const Eigen::Vector3d jet = OntoMissPlane(flight.return_point.velocity) *
+                              Eigen::Vector3d(jacobian[0], jacobian[2], jacobian[4]) * 1.0;
+  EXPECT_EQ(s.sensitivities[0].miss_per_unit, jet);
   EXPECT_TRUE(s.sensitivities[1].miss_per_unit.allFinite());
 }
 

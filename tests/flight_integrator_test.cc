@@ -150,26 +150,5 @@ TEST(FlightIntegrator, TheReturnIsTheSameEventAtALooseAndATightTolerance) {
   }
 }
 
-// A flight to the return point only ends at the whole flight's return point (the steps before it
-// are the same); the shift between two throws is the difference of theirs, physical while both
-// flights are; a throw released below the ground is not.
-TEST(ReturnPointShift, IsTheDifferenceOfTheWholeFlightsReturnPoints) {
-  const Problem p = testing::PaperStandardProblem();
-  Problem faster = p;
-  faster.throw_parameters.speed += 0.1;
-  const FlightResult whole = Simulate(p);
-  const FlightResult to_return = Simulate(p, ReturnPointOnly({}));
-  EXPECT_EQ(to_return.end_reason, FlightEndReason::kStoppedAtReturn);
-  EXPECT_TRUE(to_return.samples.empty());
-  EXPECT_EQ(to_return.return_point.position, whole.return_point.position);
-  const ReturnPointShift shift = FlyReturnPointShift(faster, p, {});
-  EXPECT_TRUE(shift.physical);
-  EXPECT_EQ(shift.shift, Simulate(faster).return_point.position - whole.return_point.position);
-  Problem below = p;
-  below.throw_parameters.release_height = -0.1;
-  EXPECT_FALSE(FlyReturnPointShift(p, below, {}).physical);
-  EXPECT_FALSE(FlyReturnPointShift(below, p, {}).physical);
-}
-
 }  // namespace
 }  // namespace boomerang

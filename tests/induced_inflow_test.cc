@@ -14,6 +14,7 @@ namespace boomerang {
 namespace {
 
 constexpr double kPi = 3.141592653589793;
+constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // u = 2^-53
 
 // Battipede's eq. 8 in the order (v_0, v_fa, v_lat), and V = diag(V_T, V_m, V_m), from the
 // in-plane airspeed squared, U_z and v_0, with the code's regularisation of V_T (1e-6 m^2/s^2)
@@ -54,16 +55,16 @@ constexpr Flow kFlows[] = {
     {625.0, -0.3, 0.05, 0.01, 0.02}  // edgewise, nearly no inflow
 };
 
-// Each damping component is sum_j rho A V_k (L^-1)_kj y_j. The code forms it from its closed
-// form of L^-1 in fewer than 16 roundings along any term's chain (the square roots, a product
-// and a sum for D V_T, the reciprocal, two products, the sum, the factor rho A V), so it is
-// within 16 u sum_j |term_kj| of the exact value, u = 2^-53; the long-double reference, with no
-// cancellation left, is within 16 of its own u = 2^-64, a two-thousandth of that. The bound is
-// twice 16 u.
+// Each damping component is sum_j rho A V_k (L^-1)_kj y_j. Counted to first order, the code
+// rounds each term's chain at most 31 times: lambda and lambda^2, the two sums of V_T^2 and its
+// square root, the product and sum of D V_T and the reciprocal, the coefficient's two products,
+// V_m's products, sums and product with 1 / V_T, rho A V_m, the term's product, and the sum or
+// difference of the two terms; so it is within 31 u sum_j |term_kj| of the exact value,
+// u = 2^-53 (the fore-aft component's chain is the longest; the uniform one's is about 22). The
+// long-double reference, with no cancellation left, adds 2^-11 of that. The bound is 32 u.
 TEST(PittPeters, TheWakesDampingIsTheGainMatrixInverted) {
   const PittPetersDisc disc(0.25, 1.225);
   const Real rho_a = Real(1.225) * Real(kPi) * Real(0.25) * Real(0.25);
-  constexpr double kUnitRoundoff = 1.1102230246251565e-16;  // 2^-53
   for (const Flow& f : kFlows) {
     SCOPED_TRACE(testing::Message() << "|U_in|^2 " << f.u_in_squared << ", U_z " << f.u_z);
     const PrintedWake w = PrintedPittPeters(f.u_in_squared, f.u_z, f.v0);
@@ -80,14 +81,17 @@ TEST(PittPeters, TheWakesDampingIsTheGainMatrixInverted) {
         magnitude += std::abs(term);
       }
       EXPECT_NEAR(got[k], static_cast<double>(expected),
-                  2 * 16 * kUnitRoundoff * static_cast<double>(magnitude))
+                  32 * kUnitRoundoff * static_cast<double>(magnitude))
           << "component " << k;
     }
   }
 }
 
 // M = rho R^3 diag(8/3, 16/45, 16/45): each rate is one subtraction and one product, so it is
-// within a few rounding errors (4 ulp) of M^-1 (f - damping) computed from the printed M.
+// M^-1 (f - damping) from the printed M: the code rounds rho R^3 (three products), 8 or 16 times
+// it, the quotient 3 / ... or 45 / ..., the difference and the product, six roundings; the test
+// rounds rho R^3, 8/3 or 16/45, their product, the difference and the quotient, six too. So
+// within 12 u of each other.
 TEST(PittPeters, TheRatesAreTheApparentMassInverted) {
   const double radius = 0.23, density = 1.2;
   const PittPetersDisc disc(radius, density);
@@ -101,7 +105,9 @@ TEST(PittPeters, TheRatesAreTheApparentMassInverted) {
       (f - Eigen::Vector3d(damping.uniform, damping.fore_aft, damping.lateral))
           .cwiseQuotient(apparent_mass);
   const Eigen::Vector3d got(dv0, dv_fa, dv_lat);
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got(i), expected(i), 4 * 2.2e-16 * std::abs(expected(i)));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(got(i), expected(i), 12 * kUnitRoundoff * std::abs(expected(i)));
+  }
   EXPECT_DOUBLE_EQ(disc.inverse_radius, 1.0 / radius);
   EXPECT_DOUBLE_EQ(disc.density_times_area, density * kPi * radius * radius);
 }

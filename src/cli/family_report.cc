@@ -74,7 +74,7 @@ std::string Forgiveness(const ReturnFamilyMember& m) {
   if (const auto& p = m.forgiveness.catch_probability) {
     return fmt::format("{:.1f} %", 100.0 * p->estimate);
   }
-  if (std::isnan(m.forgiveness.linearized_miss)) return "unknown";  // cut short by the limit
+  if (std::isnan(m.forgiveness.linearized_miss)) return "unknown";  // cut short: limit, Ctrl-C
   return fmt::format("{:.3g} m", m.forgiveness.linearized_miss);
 }
 

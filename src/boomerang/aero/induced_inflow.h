@@ -61,16 +61,13 @@ T GlauertInducedVelocity(const T& k, const T& u_in_squared, const T& u_z) {
 // blade elements' square roots and divisions also need. Each is written as the formulas use it,
 // so the rates are the same bits as if it were computed in place.
 struct PittPetersDisc {
-  PittPetersDisc() = default;
   PittPetersDisc(double disc_radius, double air_density)
-      : radius(disc_radius),
-        inverse_radius(1.0 / disc_radius),
+      : inverse_radius(1.0 / disc_radius),
         density_times_area(air_density * (3.141592653589793 * disc_radius * disc_radius)),
         uniform_rate_per_newton(3.0 /
                                 (8.0 * (air_density * disc_radius * disc_radius * disc_radius))),
         gradient_rate_per_newton(
             45.0 / (16.0 * (air_density * disc_radius * disc_radius * disc_radius))) {}
-  double radius = 0.0;                    // R [m]
   double inverse_radius = 0.0;            // 1 / R [1/m]
   double density_times_area = 0.0;        // rho pi R^2 [kg/m]
   double uniform_rate_per_newton = 0.0;   // 1 / M_00 = 3 / (8 rho R^3) [1/kg]

@@ -16,13 +16,7 @@
 #include "boomerang/model/state.h"
 
 namespace boomerang {
-namespace {
-
-bool CutShort(FlightEndReason reason) {
-  return reason == FlightEndReason::kDeadlinePassed || reason == FlightEndReason::kInterrupted;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 bool DispersionOptions::IsValid(std::string* error) const {
   if (num_threads < 1 || num_threads > 256) {
@@ -148,7 +142,7 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
     s.throw_parameters = p.throw_parameters;
     s.air_velocity_inertial = p.environment.WindVelocityInertial();
     s.end_reason = flight.end_reason;
-    if (CutShort(flight.end_reason)) {  // not an outcome of the throw: not flown
+    if (flight.WasStopped()) {  // not an outcome of the throw: not flown
       stop_reason.store(static_cast<int>(flight.end_reason == FlightEndReason::kInterrupted
                                              ? StopReason::kInterrupt
                                              : StopReason::kDeadline));

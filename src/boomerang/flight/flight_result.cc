@@ -45,6 +45,11 @@ bool FlightResult::IsPhysical() const {
          end_reason == FlightEndReason::kStoppedAtReturn;
 }
 
+bool FlightResult::WasStopped() const {
+  return end_reason == FlightEndReason::kDeadlinePassed ||
+         end_reason == FlightEndReason::kInterrupted;
+}
+
 std::string FlightResult::Message() const {
   switch (end_reason) {
     case FlightEndReason::kLanded:

@@ -88,6 +88,9 @@ struct FlightResult {
   // True when the run ended for a physical reason (landed, time limit, stopped at the return),
   // false when it was cut short by the numerics or the input.
   bool IsPhysical() const;
+  // True when the caller's stop condition ended it (kDeadlinePassed, kInterrupted): neither the
+  // throw's outcome nor a failure of it, and flying it again later would give one.
+  bool WasStopped() const;
   // One sentence on why it ended, for people ("landed after 5.82 s"). Formatted on demand from
   // end_reason and the figures above: the optimizer flies hundreds of thousands of flights, on
   // Jets too, whose words nobody reads.

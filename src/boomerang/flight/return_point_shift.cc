@@ -22,11 +22,7 @@ ReturnPointShift FlyReturnPointShift(const Problem& plus, const Problem& minus,
   s.plus_kind = p.return_point.kind;
   s.minus_kind = m.return_point.kind;
   s.physical = p.IsPhysical() && m.IsPhysical();
-  const auto stopped = [](const FlightResult& f) {
-    return f.end_reason == FlightEndReason::kDeadlinePassed ||
-           f.end_reason == FlightEndReason::kInterrupted;
-  };
-  s.stopped = stopped(p) || stopped(m);
+  s.stopped = p.WasStopped() || m.WasStopped();
   return s;
 }
 
