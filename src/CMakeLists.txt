@@ -72,9 +72,11 @@ add_library(boomerang_cli_commands STATIC
   cli/output_options.cc
   cli/output_path.cc
   cli/picture_output.cc
+  cli/process_guards.cc
   cli/progress_line.cc
   cli/simulate_command.cc
   cli/throw_advice_text.cc
+  cli/visible_stderr.cc
 )
 target_include_directories(boomerang_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(boomerang_cli_commands

@@ -11,6 +11,7 @@ add_executable(boomerang_tests
   boomerang_dynamics_test.cc
   cli_outputs_test.cc
   cli_family_test.cc
+  cli_hostile_input_test.cc
   cli_interrupt_test.cc
   cli_test.cc
   curve_continuation_test.cc
@@ -24,6 +25,7 @@ add_executable(boomerang_tests
   integrator_order_test.cc
   interrupt_test.cc
   optimizer_test.cc
+  parallel_for_test.cc
   search_stages_test.cc
   numerical_kernels_test.cc
   paper_aerodynamics_test.cc
@@ -39,6 +41,7 @@ add_executable(boomerang_tests
   sport_problems_test.cc
   throw_state_test.cc
   two_wing_geometry_test.cc
+  visible_text_test.cc
 )
 target_link_libraries(boomerang_tests PRIVATE boomerang boomerang_plot boomerang_cli_commands
                       boomerang_warnings
@@ -55,6 +58,10 @@ target_link_libraries(boomerang_simulation_layer_tests PRIVATE boomerang_simulat
                       boomerang_warnings GTest::gtest_main)
 target_link_libraries(boomerang_simulation_layer_tests PRIVATE boomerang_source_paths)
 gtest_discover_tests(boomerang_simulation_layer_tests DISCOVERY_TIMEOUT 60)
+
+# No unresolved merge conflict anywhere in the tree (docs/reliability.md once held one).
+add_test(NAME RepositoryHasNoMergeConflictMarkers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_merge_conflict_markers.sh ${PROJECT_SOURCE_DIR})
 
 # The library's folders keep their layers (the table in src/boomerang/sources.cmake): no source
 # of boomerang_simulation includes a dispersion/, search/ or family/ header, and each folder

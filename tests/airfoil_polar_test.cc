@@ -99,6 +99,24 @@ TEST(AirfoilPolar, TableInterpolatesLinearlyBetweenItsRows) {
   EXPECT_NEAR(At(table, 180).lift, At(table, -180).lift, 1e-15);
 }
 
+// A spreadsheet's "CSV UTF-8" begins with a byte-order mark: the table reads as without it,
+// whether its first line is a comment, the header or data (before: the header was then read as
+// data and refused, or the first data row was taken for a header and lost; issue 27).
+TEST(AirfoilPolar, AByteOrderMarkIsNoPartOfTheTable) {
+  const std::string bom = "\xEF\xBB\xBF";
+  PolarTable plain;
+  std::string error;
+  ASSERT_TRUE(ParsePolarTable(kSmallTable, "small.csv", &plain, &error)) << error;
+  const std::string table(kSmallTable);
+  const std::string data = table.substr(table.find("-180"));
+  for (const std::string& text : {bom + table, bom + "# a comment first\n" + table, bom + data}) {
+    PolarTable marked;
+    ASSERT_TRUE(ParsePolarTable(text, "small.csv", &marked, &error)) << error;
+    EXPECT_EQ(marked.alpha, plain.alpha) << text;
+    EXPECT_EQ(marked.lift, plain.lift) << text;
+  }
+}
+
 struct BadTable {
   const char* text;
   const char* expected;

@@ -99,9 +99,10 @@ int InChild(const std::function<int()>& body) {
   return status;
 }
 
-// A first SIGTERM half way through writing (the handlers of main installed): the write is
-// abandoned cleanly, says so, and the old file stays; the process lives on.
-TEST(AtomicFile, AFirstSignalDuringTheWriteAbandonsItAndKeepsTheOldFile) {
+// A first SIGTERM half way through writing (the handlers of main installed): what is written is a
+// finished result, and Ctrl-C keeps the work done so far, so the write is finished whole and the
+// process lives on (issue 27: the finished CSV used to be thrown away).
+TEST(AtomicFile, AFirstSignalDuringTheWriteLetsItFinishWhole) {
   const FreshDirectory fresh("interrupted");
   const fs::path& dir = fresh.path();
   std::ofstream(dir / "a.csv") << "old\n";
@@ -113,16 +114,40 @@ TEST(AtomicFile, AFirstSignalDuringTheWriteAbandonsItAndKeepsTheOldFile) {
         [](std::ostream& o) {
           o << "half of the new content" << std::flush;
           std::raise(SIGTERM);
-          o << " and the rest";
+          o << " and the rest\n";
         },
         &error);
-    if (written) return 1;
-    return error.find("interrupted") != std::string::npos ? 0 : 2;
+    return written && InterruptRequested() ? 0 : 1;
   });
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: written anyway, 2: the message does not say why";
-  EXPECT_EQ(Contents(dir / "a.csv"), "old\n");
-  EXPECT_EQ(FilesIn(dir), 1) << "the abandoned write must remove its temporary file";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "the write was abandoned";
+  EXPECT_EQ(Contents(dir / "a.csv"), "half of the new content and the rest\n");
+  EXPECT_EQ(FilesIn(dir), 1) << "no temporary file may be left";
+}
+
+// A file that already bears the temporary name (here: the very input of the command, as in
+// `simulate .x.csv.tmp-PID --csv x.csv`) is never removed or written: another name is taken.
+TEST(AtomicFile, AFileUnderTheTemporaryNameIsNeverTouched) {
+  const FreshDirectory fresh("squatted");
+  const fs::path& dir = fresh.path();
+  const fs::path squatter = TemporaryPathFor(dir / "x.csv");
+  std::ofstream(squatter) << "an input\n";
+  std::string error;
+  ASSERT_TRUE(WriteFileAtomically(
+      dir / "x.csv", [](std::ostream& o) { o << "new\n"; }, &error))
+      << error;
+  EXPECT_EQ(Contents(dir / "x.csv"), "new\n");
+  EXPECT_EQ(Contents(squatter), "an input\n");
+  EXPECT_EQ(FilesIn(dir), 2) << "the output and the untouched file, nothing else";
+  fs::path temporary;
+  const int fd = CreateTemporaryFileFor(dir / "x.csv", 0600, &temporary);
+  ASSERT_GE(fd, 0);
+  ::close(fd);
+  EXPECT_EQ(temporary, TemporaryPathFor(dir / "x.csv", 1));
+  internal::RemoveTemporaryFileNow();  // the registered one: ours, not the squatter
+  internal::ClearTemporaryFile();
+  EXPECT_FALSE(fs::exists(temporary));
+  EXPECT_EQ(Contents(squatter), "an input\n");
 }
 
 // A second signal during the write ends the process at once, by that signal, and the handler

@@ -144,7 +144,8 @@ TEST(CliInterrupt, CtrlCDuringDispersionReportsTheSamplesFlown) {
 
 // A family traced in steps too small to finish (about 10 000 members): Ctrl-C ends the tracing,
 // and the members traced so far are printed and written, each a return, with exit status 1,
-// without the sensitivity flights that the interrupt stops.
+// without the sensitivity flights and the scattered throws that the interrupt stops: their
+// forgiveness and catch probability are unknown (null), never 0 (issue 27).
 TEST(CliInterrupt, CtrlCDuringFamilyKeepsTheMembersSoFar) {
   const fs::path csv = FreshDirectory("family") / "family.csv";
   std::vector<std::string> arguments = {"family",
@@ -159,7 +160,9 @@ TEST(CliInterrupt, CtrlCDuringFamilyKeepsTheMembersSoFar) {
                                         "--set",
                                         "family.step=1e-4",
                                         "--set",
-                                        "family.max_step=1e-4"};
+                                        "family.max_step=1e-4",
+                                        "--set",
+                                        "dispersion.speed_sd_m_per_s=0.5"};
   const std::vector<std::string> no_limit = testing::NoTimeLimitArguments();
   arguments.insert(arguments.end(), no_limit.begin(), no_limit.end());
   const testing::RunningCli running = testing::StartCli(arguments);
@@ -177,6 +180,8 @@ TEST(CliInterrupt, CtrlCDuringFamilyKeepsTheMembersSoFar) {
     EXPECT_LE(m.at("flight").at("miss_distance").get<double>(), 0.01);
     // Its sensitivity flights stopped with the interrupt: the forgiveness is unknown.
     EXPECT_TRUE(m.at("forgiveness").at("linearized_miss").is_null()) << m.at("forgiveness");
+    EXPECT_TRUE(m.at("forgiveness").at("catch_probability").is_null()) << m.at("forgiveness");
+    EXPECT_TRUE(m.at("forgiveness").at("rms_miss").is_null()) << m.at("forgiveness");
   }
   std::ifstream in(csv);
   size_t lines = 0;

@@ -16,7 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "cli/output_path.h"
 #include "cli_runner.h"
+#include "simulated_clock.h"
 #include "source_paths.h"
 
 namespace boomerang {
@@ -338,6 +340,30 @@ TEST(CliOutputs, AnOutputThatCannotBeCreatedIsRefusedBeforeAnyWork) {
     fs::permissions(read_only, fs::perms::owner_all);
   }
   EXPECT_EQ(EntriesIn(fresh.path()), ::geteuid() != 0 ? 1u : 0u) << "the probe left nothing";
+}
+
+// Item 11 of issue 27. A FIFO that nobody opens for reading held the finished command for ever:
+// the open waits for a reader up to a limit (kFifoReaderWaitS, here 1 s of a simulated clock that
+// advances 0.1 s a reading), then fails with the reason; with a reader it opens at once.
+TEST(CliOutputs, AFifoWithoutAReaderIsGivenUpAfterTheWait) {
+  const FreshDirectory fresh("fifo_no_reader");
+  const fs::path fifo = fresh.path() / "out.csv";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  testing::SimulatedClock clock(0.1);
+  std::string why;
+  EXPECT_EQ(cli::OpenFifoForWriting(fifo, clock, 1.0, &why), -1);
+  EXPECT_EQ(why, "no process opened it for reading within 1 s");
+  EXPECT_GE(clock.readings(), 10);
+  EXPECT_LE(clock.readings(), 12) << "one reading to start, one a look";
+
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(reader, 0);
+  testing::SimulatedClock still;
+  const int fd = cli::OpenFifoForWriting(fifo, still, 1.0, &why);
+  EXPECT_GE(fd, 0) << why;
+  EXPECT_EQ(::fcntl(fd, F_GETFL) & O_NONBLOCK, 0) << "the writes block again";
+  ::close(fd);
+  ::close(reader);
 }
 
 }  // namespace

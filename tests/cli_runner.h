@@ -201,6 +201,25 @@ inline bool WaitUntilProcessHasEnded(pid_t pid) {
   return true;
 }
 
+// Waits (up to a minute, as WaitForFile) until the process runs the boomerang binary (its exec
+// done) and sleeps inside a system call: blocked, e.g. opening a FIFO that has no writer.
+inline bool WaitUntilBlocked(pid_t pid) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const std::string proc = "/proc/" + std::to_string(pid);
+  while (true) {
+    std::error_code ec;
+    const bool ours = std::filesystem::read_symlink(proc + "/exe", ec) == CliPath();
+    std::ifstream stat(proc + "/stat");
+    std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+    const size_t paren = text.rfind(')');
+    if (ours && paren != std::string::npos && paren + 2 < text.size() && text[paren + 2] == 'S') {
+      return true;
+    }
+    if (std::chrono::steady_clock::now() > give_up) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
 // A fake gnuplot: writes its process id into pid_file (whole, by a rename) and then sleeps for
 // ten minutes without drawing anything, as a gnuplot that never returns would. Its directory
 // goes first on PATH.

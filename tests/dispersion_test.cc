@@ -16,6 +16,7 @@
 #include "boomerang/flight/simulation.h"
 #include "boomerang/search/optimizer.h"
 #include "boomerang/search/throw_objective.h"
+#include "cli/dispersion_report.h"
 #include "jacobian_check.h"
 #include "simulated_clock.h"
 #include "test_problems.h"
@@ -494,6 +495,43 @@ TEST(RobustObjective, RobustThrowIsCaughtAtLeastAsOftenAsTheNominalThrow) {
       std::sqrt((only_robust + only_nominal) / n - difference * difference) / std::sqrt(n);
   EXPECT_GE(difference, -3.0 * se)
       << "nominal " << a.catch_probability.estimate << ", robust " << b.catch_probability.estimate;
+}
+
+// A time limit that passes as the robust stage begins (the simulated clock jumps past it at the
+// stage's first report): the robust throw is unfinished, so the optimization is no answer
+// (exit 1 at the command line), and the comparison's figures over scattered throws never flown
+// are unknown, never 0 (issue 27: it said "converged", "0 scattered throws: 0", caught 0.0 %).
+TEST(RobustObjective, ARobustStageCutByTheTimeLimitIsNoAnswerAndItsUnflownFiguresAreUnknown) {
+  const ProblemFile file = testing::ScatteredCalmProblem(4);
+  testing::SimulatedClock clock;  // still, but for the jump
+  OptimizerOptions options = file.optimizer;
+  options.record_trajectory = false;
+  options.max_time_s = 100.0;
+  options.clock = &clock;
+  bool jumped = false;
+  options.progress = [&](const OptimizationProgress& p) {
+    if (p.stage == OptimizerStage::kRobust && !jumped) {
+      jumped = true;
+      clock.Advance(2.0 * options.max_time_s);
+    }
+    return true;
+  };
+  const OptimizationSummary s = Optimize(file.problem, options, file.dispersion);
+  ASSERT_TRUE(jumped) << "the robust stage never reported";
+  ASSERT_TRUE(s.robust.has_value());
+  EXPECT_EQ(s.termination_type, TerminationType::kNoConvergence) << s.message;
+  EXPECT_NE(s.message.find("robust stage"), std::string::npos) << s.message;
+  EXPECT_TRUE(s.robust->time_limit_reached);
+  EXPECT_TRUE(s.robust->flight.WasStopped());
+  EXPECT_EQ(s.robust->nominal_catch_probability.trials, 0);
+  EXPECT_FALSE(s.robust->nominal_rms_miss.has_value());
+  EXPECT_FALSE(s.robust->robust_rms_miss.has_value());
+  const std::string text = cli::RobustComparisonText(s);
+  EXPECT_NE(text.find("unknown"), std::string::npos) << text;
+  EXPECT_EQ(text.find(" 0.0 %"), std::string::npos) << text;
+  const nlohmann::ordered_json j = cli::RobustJson(s.problem, *s.robust);
+  EXPECT_TRUE(j.at("rms_miss").at("nominal").is_null());
+  EXPECT_TRUE(j.at("catch_probability").at("robust").is_null());
 }
 
 // paper_calm's returning throw (rounded) with a practised thrower's scatter, under which it is

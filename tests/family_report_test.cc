@@ -7,6 +7,7 @@
 #include <string>
 
 #include "boomerang/core/units.h"
+#include "boomerang/family/family_choice.h"
 #include "test_problems.h"
 
 namespace boomerang::cli {
@@ -42,6 +43,52 @@ TEST(FamilyReport, TheThrowersBandSpansEveryMemberInsideIt) {
                       "10.0-25.0 deg, elevation 9.0-16.0 deg)."),
             std::string::npos)
       << text;
+}
+
+// Members whose scattered throws or own flight a limit or Ctrl-C cut short: their catch
+// probability is "unknown" (null in JSON), never 0 %, their flight's figures are not shown as
+// the throw's, and no preference picks them over a member whose figures are known (issue 27).
+TEST(FamilyReport, WhatALimitCutShortIsUnknownNeverZero) {
+  ReturnFamilySummary f;
+  f.problem = testing::LoadShippedProblem("paper_wind.toml");
+  f.termination_type = FamilyTermination::kTimeLimit;
+  f.message = "the time limit passed";
+  f.free_parameters = {ThrowParameter::kAzimuth, ThrowParameter::kLayover,
+                       ThrowParameter::kElevation};
+  for (int k = 0; k < 3; ++k) {
+    ReturnFamilyMember m;
+    m.throw_parameters = f.problem.throw_parameters;
+    m.flight.end_reason = FlightEndReason::kLanded;
+    m.flight.return_point.kind = ReturnKind::kClosestApproach;
+    m.flight.return_point.ground_speed = 10.0 - k;  // the last would be the gentlest catch
+    f.members.push_back(m);
+  }
+  f.members[0].forgiveness.catch_probability = WilsonInterval(150, 200);
+  f.members[0].forgiveness.rms_miss = 1.5;
+  // #1 was never scattered; #2's own flight was cut (its catch speed is not the throw's).
+  f.members[2].flight.end_reason = FlightEndReason::kDeadlinePassed;
+  f.start_member = 0;
+  f.curves.push_back({f.free_parameters, {}, 0, 3, {}});
+
+  const std::string text = FamilyText(f);
+  EXPECT_NE(text.find("75.0 %"), std::string::npos) << text;
+  EXPECT_EQ(text.find("0.0 %"), std::string::npos) << text;
+  EXPECT_NE(text.find("unknown"), std::string::npos) << text;
+  EXPECT_NE(text.find("flight cut short: unknown"), std::string::npos) << text;
+
+  const nlohmann::ordered_json j = FamilyJson(f);
+  const auto& members = j.at("members");
+  EXPECT_FALSE(members[0].at("forgiveness").at("catch_probability").is_null());
+  EXPECT_EQ(members[0].at("forgiveness").at("rms_miss"), 1.5);
+  EXPECT_TRUE(members[1].at("forgiveness").at("catch_probability").is_null());
+  EXPECT_TRUE(members[1].at("forgiveness").at("rms_miss").is_null());
+  EXPECT_EQ(members[1].at("flight").at("cut_short"), false);
+  EXPECT_EQ(members[2].at("flight").at("cut_short"), true);
+  EXPECT_FALSE(members[2].at("flight").contains("catch_speed"));
+
+  EXPECT_EQ(PreferredMember(f, FamilyPreference::kMostForgiving), 0);
+  EXPECT_EQ(PreferredMember(f, FamilyPreference::kGentlestCatch), 1)
+      << "the cut flight's catch speed is no figure of its throw";
 }
 
 }  // namespace

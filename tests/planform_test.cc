@@ -9,6 +9,7 @@
 
 #include "boomerang/body/two_wing_geometry.h"
 #include "boomerang/core/units.h"
+#include "boomerang/flight/simulation.h"
 
 namespace boomerang {
 namespace {
@@ -178,6 +179,46 @@ TEST(Planform, RejectsShapesThatCannotBeBuilt) {
   s = BoomerangShape{};
   s.coning = 0.1;  // the paper's two-wing boomerang is flat
   EXPECT_FALSE(Planform::IsValid(s, &error));
+}
+
+}  // namespace
+}  // namespace boomerang
+
+namespace boomerang {
+namespace {
+
+// Values each in range can still make a body that cannot fly (issue 27): lighter than any sheet,
+// or turning with next to no inertia. CanFly (flight/simulation.h) refuses both, naming the keys,
+// and passes every real boomerang: the paper's, a V and a tri-blade at their typical figures.
+TEST(CanFly, RefusesWhatIsLighterThanAnySheetOrHasNoInertia) {
+  BoomerangShape shape;  // the paper's two-wing boomerang, 109 g
+  std::string error;
+  EXPECT_TRUE(CanFly(shape, &error)) << error;
+  shape.areal_density = 0.5 * kMinArealDensity;
+  EXPECT_FALSE(CanFly(shape, &error));
+  EXPECT_NE(error.find("boomerang.areal_density"), std::string::npos) << error;
+  shape.areal_density = kMinArealDensity;
+  EXPECT_TRUE(CanFly(shape, &error)) << error;
+
+  BoomerangShape measured;
+  measured.inertia = Eigen::Matrix3d(Eigen::Vector3d(1e-300, 1e-300, 1e-300).asDiagonal());
+  EXPECT_FALSE(CanFly(measured, &error));
+  EXPECT_NE(error.find("boomerang.inertia_diagonal"), std::string::npos) << error;
+  const Planform planform(BoomerangShape{});
+  const double floor = planform.mass() * std::pow(kMinGyrationFraction * planform.tip_radius(), 2);
+  measured.inertia = Eigen::Matrix3d(Eigen::Vector3d(1.01, 1.01, 2.0).asDiagonal()) * floor;
+  EXPECT_TRUE(CanFly(measured, &error)) << error;
+  measured.inertia = Eigen::Matrix3d(Eigen::Vector3d(0.99, 0.99, 1.98).asDiagonal()) * floor;
+  EXPECT_FALSE(CanFly(measured, &error));
+
+  for (PlanformKind kind : {PlanformKind::kVShape, PlanformKind::kTriBlade, PlanformKind::kCross}) {
+    BoomerangShape built;
+    built.planform = kind;
+    built.arm_length = 0.15;
+    built.arm_width = 0.04;
+    built.areal_density = 0.5;
+    EXPECT_TRUE(CanFly(built, &error)) << error;
+  }
 }
 
 }  // namespace

@@ -255,7 +255,8 @@ class SleepingGnuplotRun {
 
 // Item 6. A first SIGTERM while gnuplot draws: gnuplot is stopped and reaped, its temporary
 // directory removed, the numbers were printed, no picture is written, and boomerang exits
-// (status 2, "interrupted") instead of dying.
+// ("interrupted") instead of dying, with the status of an interrupted command, 1 (issue 27: it
+// was 2, the status of bad input).
 TEST(PlotCli, AFirstSigtermStopsGnuplotAndRemovesItsFiles) {
   SleepingGnuplotRun run("first_sigterm");
   const testing::RunningCli running = run.Start();
@@ -263,7 +264,7 @@ TEST(PlotCli, AFirstSigtermStopsGnuplotAndRemovesItsFiles) {
   int wait_status = 0;
   const CommandResult r = testing::FinishCli(running, &wait_status);
   ASSERT_TRUE(WIFEXITED(wait_status)) << "boomerang died by the signal: " << r.err;
-  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_EQ(r.exit_status, 1);
   EXPECT_NE(r.err.find("--plot " + run.svg().string() + " not written: interrupted"),
             std::string::npos)
       << r.err;

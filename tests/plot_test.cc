@@ -11,6 +11,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -550,8 +551,20 @@ TEST(FamilyFigure, TheScriptHoldsTheMembersTheirCurvesAndTheTracks) {
   FamilyFigure empty = figure;
   empty.points.clear();
   EXPECT_THROW(FamilyFigureScript(empty), std::invalid_argument);
+  // An unknown forgiveness (NaN: cut by a limit or Ctrl-C) is written as gnuplot's missing
+  // value; a coordinate that is not finite, or an infinite colour, is a caller's mistake.
+  FamilyFigure unknown = figure;
+  unknown.points[2].colour = std::nan("");
+  const std::string with_unknown = FamilyFigureScript(unknown);
+  ASSERT_EQ(DataBlock(with_unknown, "members").size(), DataBlock(script, "members").size());
+  // Its fifth column, the colour, is gnuplot's NaN (which the reader of numbers stops at).
+  EXPECT_EQ(DataBlock(with_unknown, "members")[2].size(), 4u);
+  EXPECT_NE(with_unknown.find(" NaN\n"), std::string::npos);
   FamilyFigure bad = figure;
-  bad.points[2].colour = std::nan("");
+  bad.points[2].y1 = std::nan("");
+  EXPECT_THROW(FamilyFigureScript(bad), std::invalid_argument);
+  bad = figure;
+  bad.points[2].colour = std::numeric_limits<double>::infinity();
   EXPECT_THROW(FamilyFigureScript(bad), std::invalid_argument);
 }
 

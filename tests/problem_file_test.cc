@@ -410,10 +410,43 @@ TEST(ProblemFile, DimensionlessRangeHasNoUnit) {
             "[-3, 3]");
 }
 
+// A quoted key holds its dot: "throw.speed" at the top is one key of that name, which no
+// section has, not speed in [throw]; it was read as throw.speed, and beside [throw] speed the
+// two silently overrode one another (issue 27).
+TEST(ProblemFile, AQuotedDottedKeyIsOneUnknownKey) {
+  EXPECT_TRUE(
+      ContainsAll(ErrorOf("\"throw.speed\" = 22\n"),
+                  {"problems/a.toml:1:", "quoted key \"throw.speed\"", "without the quotes"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("\"throw.speed\" = 22\n[throw]\nspeed = 30\n"),
+                          {"problems/a.toml:1:", "quoted key"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[throw]\n\"spin.rev\" = 3\n"),
+                          {"problems/a.toml:2:", "\"spin.rev\"", "throw.spin.rev"}));
+  // TOML's own dotted key, unquoted, is the key in its section.
+  const Parsed dotted = Parse("throw.speed = 22\n");
+  ASSERT_TRUE(dotted.ok) << dotted.error;
+  EXPECT_EQ(dotted.file.problem.throw_parameters.speed, 22.0);
+}
+
+// The reader of the problem file takes a byte-order mark (a spreadsheet's "UTF-8"), as TOML says.
+TEST(ProblemFile, AByteOrderMarkIsRead) {
+  const Parsed parsed = Parse("\xEF\xBB\xBF[throw]\nspeed = 21\n");
+  ASSERT_TRUE(parsed.ok) << parsed.error;
+  EXPECT_EQ(parsed.file.problem.throw_parameters.speed, 21.0);
+}
+
+// A range narrower than the search can resolve is refused with that reason (it was "must have
+// lower < upper" for [0, 5e-324], which has lower < upper).
+TEST(ProblemFile, ABoundsRangeTooNarrowToSearchIsRefused) {
+  EXPECT_TRUE(ContainsAll(ErrorOf("[optimize.bounds]\nspeed = [0, 5e-324]\n"),
+                          {"optimize.bounds.speed", "narrower than the search can resolve"}));
+  EXPECT_TRUE(ContainsAll(ErrorOf("[optimize.bounds]\nspeed = [20, 20.00001]\n"),
+                          {"optimize.bounds.speed", "narrower"}));
+  EXPECT_TRUE(Parse("[optimize.bounds]\nspeed = [20, 20.0001]\n").ok);
+}
+
 TEST(ProblemFile, OpenIntervalEndIsExcluded) {
-  EXPECT_EQ(ErrorOf("[boomerang]\nareal_density = 0\n"),
-            "problems/a.toml:2: boomerang.areal_density = 0 is out of range: must be in (0, 100] "
-            "(kg/m^2)");
+  EXPECT_EQ(ErrorOf("[boomerang]\nmass = 0\n"),
+            "problems/a.toml:2: boomerang.mass = 0 is out of range: must be in (0, 100] (kg)");
   EXPECT_EQ(ErrorOf("[simulation]\ntime_step = 0.0\n"),
             "problems/a.toml:2: simulation.time_step = 0 is out of range: must be in (0, 1] (s)");
   EXPECT_TRUE(ContainsAll(ErrorOf("[simulation]\nmax_time = -1\n"), {"(0, 3600] (s)"}));

@@ -52,6 +52,7 @@ set(boomerang_simulation_sources
   core/clock.cc
   core/gauss_legendre.cc
   core/spelling_suggestion.cc
+  core/visible_text.cc
   options/family_options.cc
   options/optimizer_options.cc
   model/problem.cc

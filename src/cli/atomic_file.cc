@@ -1,6 +1,8 @@
 #include "cli/atomic_file.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -11,7 +13,6 @@
 #include <system_error>
 
 #include "cli/fd_output_buffer.h"
-#include "cli/interrupt.h"
 
 namespace boomerang::cli {
 namespace {
@@ -36,42 +37,58 @@ void RemoveTemporaryFileNow() {
   if (g_temporary_active.load()) ::unlink(g_temporary_path);
 }
 
-TemporaryFileRegistration::TemporaryFileRegistration(const std::filesystem::path& path) {
+void RegisterTemporaryFile(const std::filesystem::path& path) {
   const std::string& text = path.native();
+  g_temporary_active.store(false);
   // A path too long for the buffer cannot be opened either (PATH_MAX is 4096).
   if (text.size() >= sizeof(g_temporary_path)) return;
-  g_temporary_active.store(false);
   text.copy(g_temporary_path, text.size());
   g_temporary_path[text.size()] = '\0';
   g_temporary_active.store(true);
 }
 
-TemporaryFileRegistration::~TemporaryFileRegistration() { g_temporary_active.store(false); }
+void ClearTemporaryFile() { g_temporary_active.store(false); }
 
 }  // namespace internal
 
-std::filesystem::path TemporaryPathFor(const std::filesystem::path& path) {
+std::filesystem::path TemporaryPathFor(const std::filesystem::path& path, int attempt) {
   const std::filesystem::path parent =
       path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   // The process id keeps two concurrent runs from sharing a temporary file.
-  const std::string suffix = ".tmp-" + std::to_string(::getpid());
+  const std::string suffix = attempt > 0 ? fmt::format(".tmp-{}-{}", ::getpid(), attempt)
+                                         : fmt::format(".tmp-{}", ::getpid());
   std::string name = path.filename().native();
   name.resize(std::min(name.size(), kMaxNameBytes - 1 - suffix.size()));
   return parent / ("." + name + suffix);
 }
 
+int CreateTemporaryFileFor(const std::filesystem::path& path, int mode,
+                           std::filesystem::path* temporary) {
+  constexpr int kFlags = O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOCTTY;
+  constexpr int kMaxAttempts = 100;
+  // The interrupt signals wait while the file is made and registered, so that a second signal
+  // never finds a file of ours that the cleanup does not know, nor removes one that is not ours.
+  sigset_t interrupt_signals, saved;
+  sigemptyset(&interrupt_signals);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXCPU}) sigaddset(&interrupt_signals, sig);
+  ::pthread_sigmask(SIG_BLOCK, &interrupt_signals, &saved);
+  int fd = -1;
+  int error_number = EEXIST;
+  for (int attempt = 0; attempt < kMaxAttempts && fd < 0 && error_number == EEXIST; ++attempt) {
+    *temporary = TemporaryPathFor(path, attempt);
+    fd = ::open(temporary->c_str(), kFlags, static_cast<mode_t>(mode));
+    error_number = fd < 0 ? errno : 0;
+  }
+  if (fd >= 0) internal::RegisterTemporaryFile(*temporary);
+  ::pthread_sigmask(SIG_SETMASK, &saved, nullptr);
+  errno = error_number;
+  return fd;
+}
+
 bool WriteFileAtomically(const std::filesystem::path& path,
                          const std::function<void(std::ostream&)>& write, std::string* error) {
-  const std::filesystem::path temporary = TemporaryPathFor(path);
-  const internal::TemporaryFileRegistration registration(temporary);
-  // O_EXCL: never write through something planted under the temporary name. One left by a
-  // killed run of a process with the same id is removed first (unlink removes a link, not its
-  // target).
-  constexpr int kFlags = O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOCTTY;
-  int fd = ::open(temporary.c_str(), kFlags, 0666);
-  if (fd < 0 && errno == EEXIST && ::unlink(temporary.c_str()) == 0) {
-    fd = ::open(temporary.c_str(), kFlags, 0666);
-  }
+  std::filesystem::path temporary;
+  const int fd = CreateTemporaryFileFor(path, 0666, &temporary);
   if (fd < 0) {
     *error = "cannot write " + path.string() + ": " + Words(errno);
     return false;
@@ -81,7 +98,8 @@ bool WriteFileAtomically(const std::filesystem::path& path,
     ::fchmod(fd, existing.st_mode & 07777);
   }
   std::string why;
-  FdOutputBuffer buffer(fd, InterruptFlag());
+  // Not watching the interrupt flag: the content is a finished result (see the header).
+  FdOutputBuffer buffer(fd, nullptr);
   {
     std::ostream out(&buffer);
     try {
@@ -92,14 +110,13 @@ bool WriteFileAtomically(const std::filesystem::path& path,
       why = "the writer failed";
     }
   }
-  if (why.empty() && !buffer.Flush()) {
-    why = buffer.interrupted() ? "interrupted" : Words(buffer.error());
-  }
+  if (why.empty() && !buffer.Flush()) why = Words(buffer.error());
   // close reports what the file system deferred (a full disk over NFS); EINTR still closes.
   if (::close(fd) != 0 && errno != EINTR && why.empty()) why = Words(errno);
   if (why.empty() && ::rename(temporary.c_str(), path.c_str()) != 0) why = Words(errno);
+  if (!why.empty()) ::unlink(temporary.c_str());
+  internal::ClearTemporaryFile();
   if (!why.empty()) {
-    ::unlink(temporary.c_str());
     *error = "cannot write " + path.string() + ": " + why;
     return false;
   }

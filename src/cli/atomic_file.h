@@ -2,10 +2,15 @@
 // target, which is renamed over it only once everything is written and closed. A failed or
 // interrupted run leaves any existing file as it was and no partial file behind.
 //
-// With InstallInterruptHandlers() (cli/interrupt.h; main calls it) a first SIGINT, SIGTERM or
-// SIGHUP during the write abandons it (the temporary file removed, "interrupted", the old file
-// kept), and a second one removes the temporary file from inside the handler before the process
-// dies. Without the handlers a signal kills as it always does, and the temporary file stays.
+// What is written is a finished result: a first SIGINT, SIGTERM or SIGHUP during the write (with
+// InstallInterruptHandlers(), cli/interrupt.h; main calls it) lets it finish, since Ctrl-C keeps
+// the work done so far; a second one removes the temporary file from inside the handler before
+// the process dies. Without the handlers a signal kills as it always does, and the temporary file
+// stays.
+//
+// The temporary file is always one this process created (O_EXCL): a file already under that
+// name, whatever it is (a leftover of a killed run, or an input that happens to bear the name),
+// is never removed or written; the next free name is taken instead.
 #ifndef BOOMERANG_CLI_ATOMIC_FILE_H_
 #define BOOMERANG_CLI_ATOMIC_FILE_H_
 
@@ -24,9 +29,18 @@ namespace boomerang::cli {
 bool WriteFileAtomically(const std::filesystem::path& path,
                          const std::function<void(std::ostream&)>& write, std::string* error);
 
-// The name of the temporary file that writes `path`: ".NAME.tmp-PID" in path's directory, NAME
-// cut short so that the whole name stays within the 255 bytes a directory entry may have.
-std::filesystem::path TemporaryPathFor(const std::filesystem::path& path);
+// The name of the attempt-th temporary file that may write `path` (attempt 0, 1, ...):
+// ".NAME.tmp-PID" then ".NAME.tmp-PID-1", ... in path's directory, NAME cut short so that the
+// whole name stays within the 255 bytes a directory entry may have.
+std::filesystem::path TemporaryPathFor(const std::filesystem::path& path, int attempt = 0);
+
+// Creates a new, empty temporary file for `path` (O_EXCL, close-on-exec, with `mode` before the
+// umask), under the first free name of TemporaryPathFor, and registers it for the second-signal
+// cleanup (internal::TemporaryFileRegistration, held by *registration) before any signal can
+// come between the two. Returns the open descriptor, or -1 with errno set (EEXIST after 100
+// names taken). Never removes or opens an existing file.
+int CreateTemporaryFileFor(const std::filesystem::path& path, int mode,
+                           std::filesystem::path* temporary);
 
 namespace internal {
 
@@ -34,15 +48,11 @@ namespace internal {
 // progress, if any. Async-signal-safe (one unlink on a fixed buffer).
 void RemoveTemporaryFileNow();
 
-// While alive, RemoveTemporaryFileNow() removes `path`: for any temporary file of the command
-// line (the write's own, and the probe of output_path.cc). One at a time.
-class TemporaryFileRegistration {
- public:
-  explicit TemporaryFileRegistration(const std::filesystem::path& path);
-  ~TemporaryFileRegistration();
-  TemporaryFileRegistration(const TemporaryFileRegistration&) = delete;
-  TemporaryFileRegistration& operator=(const TemporaryFileRegistration&) = delete;
-};
+// Until Clear() or the end of the write, RemoveTemporaryFileNow() removes the registered path:
+// the temporary file of the command line's write in progress (or of the probe of
+// output_path.cc). One at a time; set by CreateTemporaryFileFor.
+void RegisterTemporaryFile(const std::filesystem::path& path);
+void ClearTemporaryFile();
 
 }  // namespace internal
 }  // namespace boomerang::cli

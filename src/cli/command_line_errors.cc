@@ -105,4 +105,13 @@ CLI::Validator WholeNumberIn(long long lo, long long hi) {
       "INTEGER in " + range);
 }
 
+CLI::Validator NonEmptyPath() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (!text.empty()) return "";
+        return "is an empty path (an unset shell variable?); give a file name, or - for stdout";
+      },
+      "PATH");
+}
+
 }  // namespace boomerang::cli

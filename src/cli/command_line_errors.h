@@ -26,6 +26,9 @@ std::string UnplacedArgumentsMessage(const CLI::App& command);
 CLI::Validator NumberIn(double lo, double hi, std::string_view unit);
 // The same for a whole number in [lo, hi].
 CLI::Validator WholeNumberIn(long long lo, long long hi);
+// A validator for an output path: an empty one (an unset shell variable, `--csv "$OUT"`) is
+// refused with what to give instead, rather than taken for "no output asked for".
+CLI::Validator NonEmptyPath();
 
 }  // namespace boomerang::cli
 

@@ -16,6 +16,7 @@
 #include "cli/output_options.h"
 #include "cli/output_path.h"
 #include "cli/picture_output.h"
+#include "cli/process_guards.h"
 #include "cli/progress_line.h"
 
 namespace boomerang::cli {
@@ -30,7 +31,7 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
   outputs.json = arguments.json;
   if (!LoadProblemForOutputs(arguments.problem_file, arguments.overrides, outputs, &read, &error)) {
     std::cerr << "boomerang: " << error << "\n";
-    return 2;
+    return FailureExitStatus();
   }
   Problem& problem = read.problem;
   const DispersionSpec& dispersion = read.dispersion;
@@ -74,20 +75,21 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
   };
   const DispersionResult result = RunDispersion(problem, dispersion, options);
   progress.Finish();
-  const int status = result.stopped_by == StopReason::kNone ? 0 : 1;
+  // Cut short, or not one flight usable (every one failed to integrate): no answer in full.
+  const int status = result.stopped_by == StopReason::kNone && result.HasReturnStatistics() ? 0 : 1;
   if (arguments.json) {
     std::cout << DispersionJson(result).dump(2) << "\n";
   } else {
     WordsStream(outputs) << DispersionText(problem, result);
   }
-  WordsStream(outputs).flush();
-  std::cout.flush();
+  // The answer must have reached stdout before anything else is written.
+  if (!CheckStandardOutput()) return 2;
   // Written after the numbers are out, so that a failure to write still leaves them printed.
   if (!arguments.csv_path.empty()) {
     const auto write = [&](std::ostream& out) { WriteDispersionCsv(result, out); };
     if (!WriteOutputFile("--csv", arguments.csv_path, write, &error)) {
       std::cerr << "boomerang: " << error << "\n";
-      return 2;
+      return FailureExitStatus();
     }
   }
   // The picture last: a missing gnuplot still leaves the numbers printed and the CSV written.
@@ -100,7 +102,7 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
     figure.catch_radius_m = result.spec.catch_radius;
     if (WriteDispersionPicture(arguments.plot_path, figure, &error) != 0) {
       std::cerr << "boomerang: " << error << "\n";
-      return 2;
+      return FailureExitStatus();
     }
   }
   return status;

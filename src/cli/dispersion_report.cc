@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 
 #include "boomerang/core/units.h"
@@ -47,7 +49,9 @@ std::string ReturnInWords(const ReturnPoint& r) {
   return fmt::format("not back after {:.2f} s", r.time);
 }
 
+// null when nothing was tried: an unknown proportion, not 0.
 nlohmann::ordered_json ProportionJson(const ProportionEstimate& p) {
+  if (p.trials == 0) return nullptr;
   return {{"estimate", p.estimate},     {"lower", p.lower},      {"upper", p.upper},
           {"confidence", p.confidence}, {"caught", p.successes}, {"samples", p.trials}};
 }
@@ -59,9 +63,15 @@ std::string DispersionText(const Problem& problem, const DispersionResult& r) {
   std::string text;
   text += fmt::format(
       "{}: {} throws scattered around the nominal one (seed {}, integrator tolerance {:g}, {} "
-      "thread{}, {:.2f} s)\n",
+      "thread{}{}, {:.2f} s)\n",
       problem.name.empty() ? "problem" : problem.name, spec.samples, spec.seed,
-      r.integrator_tolerance, r.num_threads, r.num_threads == 1 ? "" : "s", r.wall_time_s);
+      r.integrator_tolerance, r.num_threads, r.num_threads == 1 ? "" : "s",
+      r.threads_refused > 0
+          ? fmt::format(
+                " of the {} asked for: the system would not start more, the results are the same",
+                r.num_threads + r.threads_refused)
+          : "",
+      r.wall_time_s);
   text += fmt::format("Thrown exactly: {}.\n", ReturnInWords(r.nominal_return));
   if (r.stopped_by != StopReason::kNone) {
     text += fmt::format(
@@ -73,6 +83,14 @@ std::string DispersionText(const Problem& problem, const DispersionResult& r) {
         r.flown_samples, spec.samples,
         r.flown_samples < spec.samples ? ", and which ones they are depends on the machine" : "");
   }
+  if (r.flown_samples > 0 && !r.HasReturnStatistics()) {
+    const auto failed = std::find_if(r.samples.begin(), r.samples.end(),
+                                     [](const DispersionSampleOutcome& o) { return o.flown; });
+    text += fmt::format(
+        "No answer: none of the {} flights could be flown to its end (the first ended: {}); "
+        "what they would tell is unknown.\n",
+        r.flown_samples, ToString(failed->end_reason));
+  }
   text += fmt::format("Return points ({} of {} flights used", r.used_samples, r.flown_samples);
   if (r.failed_samples > 0) text += fmt::format(", {} could not be integrated", r.failed_samples);
   if (r.landed_first > 0) {
@@ -82,25 +100,44 @@ std::string DispersionText(const Problem& problem, const DispersionResult& r) {
   text += "):\n";
   const Eigen::Vector3d& m = r.mean_return_point;
   const Eigen::Matrix3d& c = r.return_point_covariance;
-  text += fmt::format(
-      "  mean       ({:.3f}, {:.3f}, {:.3f}) m; catch point ({:.3f}, {:.3f}, "
-      "{:.3f}) m; RMS miss {:.3g} m\n",
-      m.x(), m.y(), m.z(), r.catch_point.x(), r.catch_point.y(), r.catch_point.z(), r.rms_miss);
-  const double sx = std::sqrt(c(0, 0)), sy = std::sqrt(c(1, 1)), sz = std::sqrt(c(2, 2));
-  text += fmt::format("  std dev    x {:.3g} m, y {:.3g} m, z {:.3g} m; correlation(x, y) {:.2f}\n",
-                      sx, sy, sz, sx > 0.0 && sy > 0.0 ? c(0, 1) / (sx * sy) : 0.0);
-  text +=
-      "  ellipses   horizontal, about the mean; a 2-D Gaussian puts 39.3 / 86.5 / 98.9 % "
-      "inside\n";
-  for (const ErrorEllipse& e : r.horizontal_ellipses) {
+  if (r.HasReturnStatistics()) {
     text += fmt::format(
-        "    {:.0f} sigma  semi-axes {:.3g} x {:.3g} m, major axis {:.1f} deg from X towards Y\n",
-        e.sigma_multiple, e.semi_major, e.semi_minor, RadiansToDegrees(e.orientation));
+        "  mean       ({:.3f}, {:.3f}, {:.3f}) m; catch point ({:.3f}, {:.3f}, "
+        "{:.3f}) m; RMS miss {:.3g} m\n",
+        m.x(), m.y(), m.z(), r.catch_point.x(), r.catch_point.y(), r.catch_point.z(), r.rms_miss);
+  } else {
+    text += fmt::format(
+        "  mean       unknown: no flight could be used; catch point ({:.3f}, {:.3f}, {:.3f}) m; "
+        "RMS miss unknown\n",
+        r.catch_point.x(), r.catch_point.y(), r.catch_point.z());
+  }
+  if (r.HasSpreadStatistics()) {
+    const double sx = std::sqrt(c(0, 0)), sy = std::sqrt(c(1, 1)), sz = std::sqrt(c(2, 2));
+    text +=
+        fmt::format("  std dev    x {:.3g} m, y {:.3g} m, z {:.3g} m; correlation(x, y) {:.2f}\n",
+                    sx, sy, sz, sx > 0.0 && sy > 0.0 ? c(0, 1) / (sx * sy) : 0.0);
+    text +=
+        "  ellipses   horizontal, about the mean; a 2-D Gaussian puts 39.3 / 86.5 / 98.9 % "
+        "inside\n";
+    for (const ErrorEllipse& e : r.horizontal_ellipses) {
+      text += fmt::format(
+          "    {:.0f} sigma  semi-axes {:.3g} x {:.3g} m, major axis {:.1f} deg from X towards "
+          "Y\n",
+          e.sigma_multiple, e.semi_major, e.semi_minor, RadiansToDegrees(e.orientation));
+    }
+  } else {
+    text += "  std dev    unknown: a spread needs at least two used flights; no ellipses\n";
   }
   const ProportionEstimate& p = r.catch_probability;
-  text += fmt::format("Caught within {:.2f} m: {} of {} = {} ({:.0f} % Wilson interval {} to {})\n",
-                      spec.catch_radius, p.successes, p.trials, Percent(p.estimate),
-                      100.0 * p.confidence, Percent(p.lower), Percent(p.upper));
+  if (r.HasCatchStatistics()) {
+    text +=
+        fmt::format("Caught within {:.2f} m: {} of {} = {} ({:.0f} % Wilson interval {} to {})\n",
+                    spec.catch_radius, p.successes, p.trials, Percent(p.estimate),
+                    100.0 * p.confidence, Percent(p.lower), Percent(p.upper));
+  } else {
+    text +=
+        fmt::format("Caught within {:.2f} m: unknown (no throw was flown)\n", spec.catch_radius);
+  }
   if (!r.sensitivities.empty()) {
     text +=
         "What matters most (horizontal shift of the return point per standard deviation, "
@@ -137,23 +174,30 @@ nlohmann::ordered_json DispersionJson(const DispersionResult& r) {
   j["integrator_tolerance"] = r.integrator_tolerance;
   j["catch_point"] = Vector(r.catch_point);
   j["catch_radius"] = r.spec.catch_radius;
-  j["mean_return_point"] = Vector(r.mean_return_point);
-  nlohmann::ordered_json covariance = nlohmann::ordered_json::array();
-  for (int i = 0; i < 3; ++i) {
-    covariance.push_back({r.return_point_covariance(i, 0), r.return_point_covariance(i, 1),
-                          r.return_point_covariance(i, 2)});
+  // Unknown figures are null (DispersionResult::HasReturnStatistics and HasSpreadStatistics).
+  j["mean_return_point"] =
+      r.HasReturnStatistics() ? Vector(r.mean_return_point) : nlohmann::ordered_json(nullptr);
+  nlohmann::ordered_json covariance = nullptr;
+  nlohmann::ordered_json ellipses = nullptr;
+  if (r.HasSpreadStatistics()) {
+    covariance = nlohmann::ordered_json::array();
+    for (int i = 0; i < 3; ++i) {
+      covariance.push_back({r.return_point_covariance(i, 0), r.return_point_covariance(i, 1),
+                            r.return_point_covariance(i, 2)});
+    }
+    ellipses = nlohmann::ordered_json::array();
+    for (const ErrorEllipse& e : r.horizontal_ellipses) {
+      ellipses.push_back({{"sigma", e.sigma_multiple},
+                          {"gaussian_probability", e.gaussian_probability},
+                          {"center", {e.center.x(), e.center.y()}},
+                          {"semi_major", e.semi_major},
+                          {"semi_minor", e.semi_minor},
+                          {"orientation_deg", RadiansToDegrees(e.orientation)}});
+    }
   }
   j["covariance"] = covariance;
-  j["rms_miss"] = r.rms_miss;
-  nlohmann::ordered_json ellipses = nlohmann::ordered_json::array();
-  for (const ErrorEllipse& e : r.horizontal_ellipses) {
-    ellipses.push_back({{"sigma", e.sigma_multiple},
-                        {"gaussian_probability", e.gaussian_probability},
-                        {"center", {e.center.x(), e.center.y()}},
-                        {"semi_major", e.semi_major},
-                        {"semi_minor", e.semi_minor},
-                        {"orientation_deg", RadiansToDegrees(e.orientation)}});
-  }
+  j["rms_miss"] = r.HasReturnStatistics() ? nlohmann::ordered_json(r.rms_miss)
+                                          : nlohmann::ordered_json(nullptr);
   j["ellipses"] = ellipses;
   j["catch_probability"] = ProportionJson(r.catch_probability);
   nlohmann::ordered_json sensitivity = nlohmann::ordered_json::array();
@@ -167,6 +211,7 @@ nlohmann::ordered_json DispersionJson(const DispersionResult& r) {
   }
   j["sensitivity"] = sensitivity;
   j["threads"] = r.num_threads;
+  j["threads_refused"] = r.threads_refused;
   j["wall_time_s"] = r.wall_time_s;
   return j;
 }
@@ -202,14 +247,30 @@ std::string RobustComparisonText(const OptimizationSummary& s) {
       "{:.1f} %");
   const ProportionEstimate& pn = r.nominal_catch_probability;
   const ProportionEstimate& pr = r.robust_catch_probability;
-  row(fmt::format("RMS miss, {} scattered throws [m]", pn.trials), r.nominal_rms_miss,
-      r.robust_rms_miss, "{:.3g}");
-  row(fmt::format("caught within {:.2f} m", r.catch_radius), 100.0 * pn.estimate,
-      100.0 * pr.estimate, "{:.1f} %");
-  text += fmt::format("  {:<40} {:>12} {:>12}\n",
-                      fmt::format("  {:.0f} % Wilson interval", 100.0 * pn.confidence),
-                      fmt::format("{:.1f}-{:.1f} %", 100.0 * pn.lower, 100.0 * pn.upper),
-                      fmt::format("{:.1f}-{:.1f} %", 100.0 * pr.lower, 100.0 * pr.upper));
+  // A figure the time limit or an interrupt left without samples is unknown, not 0.
+  const auto cell = [](const std::optional<double>& v, double scale, std::string_view format) {
+    return v ? fmt::format(fmt::runtime(format), scale * *v) : std::string("unknown");
+  };
+  const auto rate = [](const ProportionEstimate& p) {
+    return p.trials > 0 ? std::optional<double>(p.estimate) : std::nullopt;
+  };
+  const auto interval = [](const ProportionEstimate& p) {
+    return p.trials > 0 ? fmt::format("{:.1f}-{:.1f} %", 100.0 * p.lower, 100.0 * p.upper)
+                        : std::string("unknown");
+  };
+  const std::string scattered = pn.trials == pr.trials
+                                    ? fmt::format("{}", pn.trials)
+                                    : fmt::format("{} / {}", pn.trials, pr.trials);
+  text += fmt::format(
+      "  {:<40} {:>12} {:>12}\n", fmt::format("RMS miss, {} scattered throws [m]", scattered),
+      cell(r.nominal_rms_miss, 1.0, "{:.3g}"), cell(r.robust_rms_miss, 1.0, "{:.3g}"));
+  text +=
+      fmt::format("  {:<40} {:>12} {:>12}\n", fmt::format("caught within {:.2f} m", r.catch_radius),
+                  cell(rate(pn), 100.0, "{:.1f} %"), cell(rate(pr), 100.0, "{:.1f} %"));
+  text += fmt::format(
+      "  {:<40} {:>12} {:>12}\n",
+      fmt::format("  {:.0f} % Wilson interval", 100.0 * std::erf(kZ95 / std::sqrt(2.0))),
+      interval(pn), interval(pr));
   text += fmt::format("Robust stage: {} evaluations; {}\n", r.evaluations, r.termination);
   return text;
 }
@@ -229,7 +290,10 @@ nlohmann::ordered_json RobustJson(const Problem& problem, const RobustOptimum& r
                                      {"robust", r.robust_smoothed_catch_probability}};
   j["catch_probability"] = {{"nominal", ProportionJson(r.nominal_catch_probability)},
                             {"robust", ProportionJson(r.robust_catch_probability)}};
-  j["rms_miss"] = {{"nominal", r.nominal_rms_miss}, {"robust", r.robust_rms_miss}};
+  const auto known = [](const std::optional<double>& v) {
+    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+  };
+  j["rms_miss"] = {{"nominal", known(r.nominal_rms_miss)}, {"robust", known(r.robust_rms_miss)}};
   j["evaluations"] = r.evaluations;
   j["termination"] = r.termination;
   j["time_limit_reached"] = r.time_limit_reached;

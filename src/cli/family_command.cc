@@ -17,6 +17,7 @@
 #include "cli/output_options.h"
 #include "cli/output_path.h"
 #include "cli/picture_output.h"
+#include "cli/process_guards.h"
 #include "cli/progress_line.h"
 
 namespace boomerang::cli {
@@ -93,7 +94,7 @@ int RunFamily(const FamilyArguments& arguments) {
       arguments.csv_path, arguments.plot_path, {}, plot::kDefaultPlotSpacingS, arguments.json};
   if (!LoadProblemForOutputs(arguments.problem_file, overrides, outputs, &read, &error)) {
     std::cerr << "boomerang: " << error << "\n";
-    return 2;
+    return FailureExitStatus();
   }
   Problem& problem = read.problem;
   FamilyOptions options = read.family;  // with optimize.tolerance and num_threads
@@ -103,6 +104,11 @@ int RunFamily(const FamilyArguments& arguments) {
     return 2;
   }
 
+  // The picture flies a few members again with their samples.
+  if (!arguments.plot_path.empty() && !CanRecordSamples(problem.simulation, &error)) {
+    std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
+    return 2;
+  }
   // The start: the [throw] when it returns, else the optimizer's answer.
   std::string start;
   if (ThrowReturns(problem, read.optimizer.return_tolerance_m)) {
@@ -139,16 +145,19 @@ int RunFamily(const FamilyArguments& arguments) {
   } else {
     WordsStream(outputs) << "Started from " << start << ".\n" << FamilyText(family);
   }
-  WordsStream(outputs).flush();
-  std::cout.flush();
-  const int status =
-      family.HasMembers() && family.termination_type != FamilyTermination::kInterrupted ? 0 : 1;
+  // The answer must have reached stdout before anything else is written.
+  if (!CheckStandardOutput()) return 2;
+  // A family cut short (Ctrl-C, family.max_time_s, a stop asked for) is an answer in part: 1.
+  const bool cut_short = family.termination_type == FamilyTermination::kInterrupted ||
+                         family.termination_type == FamilyTermination::kTimeLimit ||
+                         family.termination_type == FamilyTermination::kForcedStop;
+  const int status = family.HasMembers() && !cut_short ? 0 : 1;
   // Written after the table is out, so that a failure to write still leaves it printed.
   if (!arguments.csv_path.empty()) {
     const auto write = [&](std::ostream& out) { WriteFamilyCsv(family, out); };
     if (!WriteOutputFile("--csv", arguments.csv_path, write, &error)) {
       std::cerr << "boomerang: " << error << "\n";
-      return 2;
+      return FailureExitStatus();
     }
   }
   if (!arguments.plot_path.empty() && !family.HasMembers()) {
@@ -157,7 +166,7 @@ int RunFamily(const FamilyArguments& arguments) {
     if (WriteFamilyPicture(arguments.plot_path, FamilyFigureOf(family, Tracks(family)), &error) !=
         0) {
       std::cerr << "boomerang: " << error << "\n";
-      return 2;
+      return FailureExitStatus();
     }
   }
   return status;

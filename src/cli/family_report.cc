@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 #include "boomerang/core/units.h"
@@ -66,15 +67,27 @@ std::string Direction(const Problem& p, const ThrowParameters& t) {
   return fmt::format("{:.1f} {}", std::abs(side), right ? 'R' : 'L');
 }
 
-bool HasCatchProbabilities(const ReturnFamilySummary& f) {
-  return !f.members.empty() && f.members.front().forgiveness.catch_probability.has_value();
+// The first member whose catch probability is known, or null: the family was scattered (some
+// members may still be unknown, their throws cut by a time limit or an interrupt).
+const ProportionEstimate* FirstCatchProbability(const ReturnFamilySummary& f) {
+  for (const ReturnFamilyMember& m : f.members) {
+    if (m.forgiveness.catch_probability) return &*m.forgiveness.catch_probability;
+  }
+  return nullptr;
 }
 
-std::string Forgiveness(const ReturnFamilyMember& m) {
-  if (const auto& p = m.forgiveness.catch_probability) {
-    return fmt::format("{:.1f} %", 100.0 * p->estimate);
+bool HasCatchProbabilities(const ReturnFamilySummary& f) {
+  return FirstCatchProbability(f) != nullptr;
+}
+
+// The forgiveness column: the catch probability when the family was scattered, else the
+// linearised miss; "unknown" where a limit or Ctrl-C cut what it needs short.
+std::string Forgiveness(const ReturnFamilyMember& m, bool scattered) {
+  if (scattered) {
+    const auto& p = m.forgiveness.catch_probability;
+    return p ? fmt::format("{:.1f} %", 100.0 * p->estimate) : "unknown";
   }
-  if (std::isnan(m.forgiveness.linearized_miss)) return "unknown";  // cut short: limit, Ctrl-C
+  if (std::isnan(m.forgiveness.linearized_miss)) return "unknown";
   return fmt::format("{:.3g} m", m.forgiveness.linearized_miss);
 }
 
@@ -196,11 +209,12 @@ std::string FamilyText(const ReturnFamilySummary& f) {
     s += "  calm air: direction is the azimuth (every direction works the same)\n";
   }
   if (const std::string held = HeldLine(f); !held.empty()) s += "  fixed: " + held + "\n";
-  s += HasCatchProbabilities(f)
+  const ProportionEstimate* scattered = FirstCatchProbability(f);
+  s += scattered != nullptr
            ? fmt::format(
                  "  forgiving: catch probability under [dispersion] ({} throws each, "
                  "within {:.2g} m)\n",
-                 f.members.front().forgiveness.catch_probability->trials, f.dispersion.catch_radius)
+                 scattered->trials, f.dispersion.catch_radius)
            : "  forgiving: horizontal miss of a 1-unit error in each free parameter, to first "
              "order (smaller is more forgiving)\n";
   if (n == 0) return s;
@@ -230,9 +244,16 @@ std::string FamilyText(const ReturnFamilySummary& f) {
     for (const FamilyPick& pick : picks) {
       if (pick.member == static_cast<int>(k)) marks += pick.mark;
     }
-    row += fmt::format(" | {:>6.1f} {:>6.1f} {:>6.2f} {:>6.2f} {:>6.1f} {:>8.3g} {:>10}  {}",
-                       fl.outbound_range, fl.max_height, fl.return_point.time, fl.flight_time,
-                       fl.return_point.ground_speed, fl.energy.initial, Forgiveness(m), marks);
+    if (fl.WasStopped()) {
+      // Cut by the time limit or Ctrl-C before it ended: its figures are not the throw's.
+      row += fmt::format(" | {:^46} {:>10}  {}", "flight cut short: unknown",
+                         Forgiveness(m, scattered != nullptr), marks);
+    } else {
+      row += fmt::format(" | {:>6.1f} {:>6.1f} {:>6.2f} {:>6.2f} {:>6.1f} {:>8.3g} {:>10}  {}",
+                         fl.outbound_range, fl.max_height, fl.return_point.time, fl.flight_time,
+                         fl.return_point.ground_speed, fl.energy.initial,
+                         Forgiveness(m, scattered != nullptr), marks);
+    }
     while (!row.empty() && row.back() == ' ') row.pop_back();
     s += row + "\n";
   }
@@ -310,17 +331,23 @@ nlohmann::ordered_json FamilyJson(const ReturnFamilySummary& f) {
                                               p, m.throw_parameters.azimuth))
                                         : nlohmann::ordered_json(nullptr);
     const FlightResult& fl = m.flight;
-    jm["flight"] = {{"outbound_range", fl.outbound_range},
-                    {"max_height", fl.max_height},
-                    {"return_time", fl.return_point.time},
-                    {"flight_time", fl.flight_time},
-                    {"catch_speed", fl.return_point.ground_speed},
-                    {"miss_distance", fl.return_point.miss_distance},
-                    {"return_kind", std::string(ToString(fl.return_point.kind))},
-                    {"energy",
-                     {{"initial_j", fl.energy.initial},
-                      {"final_j", fl.energy.final},
-                      {"max_j", fl.energy.max}}}};
+    if (fl.WasStopped()) {
+      // Cut by the time limit or Ctrl-C: no figure of it is the throw's.
+      jm["flight"] = {{"cut_short", true}, {"message", fl.Message()}};
+    } else {
+      jm["flight"] = {{"cut_short", false},
+                      {"outbound_range", fl.outbound_range},
+                      {"max_height", fl.max_height},
+                      {"return_time", fl.return_point.time},
+                      {"flight_time", fl.flight_time},
+                      {"catch_speed", fl.return_point.ground_speed},
+                      {"miss_distance", fl.return_point.miss_distance},
+                      {"return_kind", std::string(ToString(fl.return_point.kind))},
+                      {"energy",
+                       {{"initial_j", fl.energy.initial},
+                        {"final_j", fl.energy.final},
+                        {"max_j", fl.energy.max}}}};
+    }
     nlohmann::ordered_json sensitivity = nlohmann::ordered_json::array();
     for (const MissSensitivity& s : m.forgiveness.sensitivities) {
       sensitivity.push_back(
@@ -335,10 +362,12 @@ nlohmann::ordered_json FamilyJson(const ReturnFamilySummary& f) {
                            {"upper", c->upper},       {"confidence", c->confidence},
                            {"caught", c->successes},  {"samples", c->trials}};
     }
-    jm["forgiveness"] = {{"linearized_miss", m.forgiveness.linearized_miss},
-                         {"catch_probability", catch_probability},
-                         {"rms_miss", m.forgiveness.rms_miss},
-                         {"sensitivity", sensitivity}};
+    jm["forgiveness"] = {
+        {"linearized_miss", m.forgiveness.linearized_miss},
+        {"catch_probability", catch_probability},
+        {"rms_miss", m.forgiveness.rms_miss ? nlohmann::ordered_json(*m.forgiveness.rms_miss)
+                                            : nlohmann::ordered_json(nullptr)},
+        {"sensitivity", sensitivity}};
     jm["smallest_singular_value"] = m.smallest_singular_value;
     jm["typical_throw_distance"] = TypicalThrowDistance(p, m.throw_parameters);
     members.push_back(jm);
@@ -451,8 +480,11 @@ plot::FamilyFigure FamilyFigureOf(const ReturnFamilySummary& f,
                         : ValueOf(m.throw_parameters, x);
     point.y1 = ValueOf(m.throw_parameters, y1);
     point.y2 = ValueOf(m.throw_parameters, y2);
-    point.colour = probability ? 100.0 * m.forgiveness.catch_probability->estimate
-                               : m.forgiveness.linearized_miss;
+    // An unknown forgiveness is drawn without a colour (NaN).
+    const auto& caught = m.forgiveness.catch_probability;
+    point.colour =
+        probability ? (caught ? 100.0 * caught->estimate : std::numeric_limits<double>::quiet_NaN())
+                    : m.forgiveness.linearized_miss;
     figure.points.push_back(point);
   }
   if (direction) {

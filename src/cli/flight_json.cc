@@ -106,6 +106,8 @@ nlohmann::ordered_json OptimizationJson(const OptimizationSummary& s) {
   j["history"] = history;
   j["wall_time_s"] = s.wall_time_s;
   j["time_limit_reached"] = s.time_limit_reached;
+  // Not num_threads itself: the JSON is the same for any thread count (docs/reliability.md).
+  j["threads_refused"] = s.threads_refused;
   return j;
 }
 

@@ -15,17 +15,31 @@ namespace {
 static_assert(std::atomic<bool>::is_always_lock_free);
 std::atomic<bool> g_interrupted{false};
 
-constexpr int kInterruptSignals[] = {SIGINT, SIGTERM, SIGHUP};
+// SIGXCPU is the soft CPU-time limit (ulimit -t): the work stops cleanly as for Ctrl-C, and the
+// kernel's repeats of it every second until the hard limit are not a "second signal" (the hard
+// limit is SIGKILL, which nothing outlives: raise it a little above the soft one to leave time
+// to finish).
+constexpr int kInterruptSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGXCPU};
 
 // Async-signal-safe throughout: atomics, unlink, rmdir, kill, sigaction, sigprocmask, raise.
 extern "C" void OnInterruptSignal(int signal_number) {
   const int saved_errno = errno;
-  if (!g_interrupted.exchange(true)) {
+  const bool first = !g_interrupted.exchange(true);
+  if (!first && signal_number == SIGXCPU) {
+    errno = saved_errno;
+    return;
+  }
+  if (first) {
     // The first: the work sees the flag and stops cleanly. Say so, since finishing (judging and
     // flying the best throw so far) can take a moment.
     constexpr char kNote[] =
         "\nboomerang: interrupted: finishing with what was done so far (again to quit at once)\n";
-    ssize_t ignored = ::write(STDERR_FILENO, kNote, sizeof(kNote) - 1);
+    constexpr char kCpuNote[] =
+        "\nboomerang: interrupted by the CPU-time limit (ulimit -t): finishing with what was "
+        "done so far\n";
+    ssize_t ignored = signal_number == SIGXCPU
+                          ? ::write(STDERR_FILENO, kCpuNote, sizeof(kCpuNote) - 1)
+                          : ::write(STDERR_FILENO, kNote, sizeof(kNote) - 1);
     (void)ignored;
     errno = saved_errno;
     return;

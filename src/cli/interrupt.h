@@ -1,4 +1,5 @@
-// Ctrl-C, kill and a closed terminal (SIGINT, SIGTERM, SIGHUP), for the command line. The first
+// Ctrl-C, kill, a closed terminal and the soft CPU-time limit (SIGINT, SIGTERM, SIGHUP, SIGXCPU),
+// for the command line. The first
 // such signal only raises a flag: the search, the flights and the file writes look at it, stop
 // cleanly and the command prints what it has. A second one means "now": the emergency cleanup
 // runs at once inside the handler (the temporary file of a write in progress, the gnuplot child
@@ -17,7 +18,7 @@ namespace boomerang::cli {
 // EINTR and can be abandoned) for the signals not ignored at that moment (nohup keeps SIGHUP
 // ignored). Once, from main(); later calls do nothing. The flag is lock-free, for any thread.
 void InstallInterruptHandlers();           // once, from main()
-const std::atomic<bool>* InterruptFlag();  // set by the first SIGINT/SIGTERM/SIGHUP
+const std::atomic<bool>* InterruptFlag();  // set by the first SIGINT/SIGTERM/SIGHUP/SIGXCPU
 bool InterruptRequested();
 
 }  // namespace boomerang::cli

@@ -3,6 +3,7 @@
 // 2 bad input (file, key, value, option, output path) or a picture that could not be drawn.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,9 @@
 #include "cli/family_command.h"
 #include "cli/interrupt.h"
 #include "cli/optimize_command.h"
+#include "cli/process_guards.h"
 #include "cli/simulate_command.h"
+#include "cli/visible_stderr.h"
 
 namespace {
 
@@ -23,12 +26,15 @@ template <typename Arguments>
 void AddSharedOptions(CLI::App* command, Arguments& arguments, const char* csv_help,
                       const char* set_example) {
   command->add_flag("--json", arguments.json, "Print one JSON object instead of words");
-  command->add_option("--csv", arguments.csv_path, csv_help);
-  command->add_option("--plot", arguments.plot_path,
-                      "Draw the flight with gnuplot into this .svg or .png file");
-  command->add_option(
-      "--report", arguments.report_path,
-      "Write a self-contained HTML page (words, picture, tables) to this .html file");
+  command->add_option("--csv", arguments.csv_path, csv_help)->check(boomerang::cli::NonEmptyPath());
+  command
+      ->add_option("--plot", arguments.plot_path,
+                   "Draw the flight with gnuplot into this .svg or .png file")
+      ->check(boomerang::cli::NonEmptyPath());
+  command
+      ->add_option("--report", arguments.report_path,
+                   "Write a self-contained HTML page (words, picture, tables) to this .html file")
+      ->check(boomerang::cli::NonEmptyPath());
   command
       ->add_option("--plot-interval", arguments.plot_interval_s,
                    "Seconds between the samples drawn by --plot/--report (default 0.02; 0: all)")
@@ -75,11 +81,15 @@ int RunCommandLine(int argc, char** argv) {
   dispersion_command->add_option("file", dispersion.problem_file, "Problem file (TOML)")
       ->required();
   dispersion_command->add_flag("--json", dispersion.json, "Print one JSON object instead of words");
-  dispersion_command->add_option("--csv", dispersion.csv_path,
-                                 "Write every sample (throw and outcome) as CSV to this path");
-  dispersion_command->add_option(
-      "--plot", dispersion.plot_path,
-      "Draw the return points and their 1/2/3-sigma ellipses with gnuplot (.svg or .png)");
+  dispersion_command
+      ->add_option("--csv", dispersion.csv_path,
+                   "Write every sample (throw and outcome) as CSV to this path")
+      ->check(boomerang::cli::NonEmptyPath());
+  dispersion_command
+      ->add_option(
+          "--plot", dispersion.plot_path,
+          "Draw the return points and their 1/2/3-sigma ellipses with gnuplot (.svg or .png)")
+      ->check(boomerang::cli::NonEmptyPath());
   dispersion_command
       ->add_option("--set", dispersion.overrides,
                    "Override a key of the file, e.g. --set dispersion.samples=200")
@@ -97,11 +107,14 @@ int RunCommandLine(int argc, char** argv) {
       "family", "Trace every returning throw in [optimize.bounds] and say how forgiving each is");
   family_command->add_option("file", family.problem_file, "Problem file (TOML)")->required();
   family_command->add_flag("--json", family.json, "Print one JSON object instead of words");
-  family_command->add_option("--csv", family.csv_path,
-                             "Write one row per member (throw, flight, forgiveness) as CSV");
-  family_command->add_option(
-      "--plot", family.plot_path,
-      "Draw the family across its parameters and some members' flights (.svg or .png)");
+  family_command
+      ->add_option("--csv", family.csv_path,
+                   "Write one row per member (throw, flight, forgiveness) as CSV")
+      ->check(boomerang::cli::NonEmptyPath());
+  family_command
+      ->add_option("--plot", family.plot_path,
+                   "Draw the family across its parameters and some members' flights (.svg or .png)")
+      ->check(boomerang::cli::NonEmptyPath());
   family_command
       ->add_option("--set", family.overrides,
                    "Override a key of the file, e.g. --set family.max_members=50")
@@ -162,17 +175,34 @@ int RunCommandLine(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // First of all: a Ctrl-C from now on stops the work cleanly, and a second one at once.
+  // Before anything opens a file: closed standard descriptors held, SIGPIPE and SIGXFSZ turned
+  // into write errors (process_guards.h).
+  boomerang::cli::GuardStandardDescriptorsAndSignals();
+  // Messages show the control characters they quote instead of sending them to the terminal.
+  boomerang::cli::ShowControlCharactersOnStderr();
+  // Then: a Ctrl-C from now on stops the work cleanly, and a second one at once.
   boomerang::cli::InstallInterruptHandlers();
   // The commands report every expected failure themselves; anything that still escapes (such as
   // running out of memory, here or while the parser is built) ends with a message and status 2
   // rather than an abort.
+  int status = 2;
   try {
-    return RunCommandLine(argc, argv);
+    status = RunCommandLine(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "boomerang: error: out of memory. What takes memory: the samples a flight "
+                 "records for --csv, --plot and --report (simulation.max_time / "
+                 "simulation.output_interval of them), dispersion.samples, family.max_members, "
+                 "objective.robust_samples and the number of problem files; lower those, or "
+                 "raise the memory limit (ulimit -v)\n";
   } catch (const std::exception& e) {
     std::cerr << "boomerang: error: " << e.what() << "\n";
   } catch (...) {
     std::cerr << "boomerang: error: unknown exception\n";
   }
-  return 2;
+  // An interrupted command exits 1 even when what it was doing could still be finished (a write
+  // of the finished result): the user stopped it.
+  if (status == 0 && boomerang::cli::InterruptRequested()) status = 1;
+  // Whatever was printed (the help too) must have reached stdout.
+  if (!boomerang::cli::CheckStandardOutput()) status = 2;
+  return status;
 }

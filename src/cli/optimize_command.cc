@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "boomerang/flight/simulation.h"
 #include "boomerang/io/problem_file.h"
 #include "boomerang/io/trajectory_csv.h"
 #include "boomerang/search/optimizer.h"
@@ -16,6 +17,7 @@
 #include "cli/output_options.h"
 #include "cli/output_path.h"
 #include "cli/picture_output.h"
+#include "cli/process_guards.h"
 #include "cli/progress_line.h"
 #include "cli/throw_advice_text.h"
 
@@ -57,7 +59,7 @@ int RunOptimize(const OptimizeArguments& arguments) {
                               arguments.plot_interval_s, arguments.json};
   if (!LoadProblemForOutputs(arguments.problem_file, overrides, outputs, &read, &error)) {
     std::cerr << "boomerang: " << error << "\n";
-    return 2;
+    return FailureExitStatus();
   }
   if (!IsValidForOptimization(read.problem, read.dispersion, read.family, &error) ||
       !read.optimizer.IsValid(&error)) {
@@ -69,6 +71,10 @@ int RunOptimize(const OptimizeArguments& arguments) {
   // Only a CSV and the pictures need the samples.
   options.record_trajectory =
       !arguments.csv_path.empty() || !arguments.plot_path.empty() || !arguments.report_path.empty();
+  if (options.record_trajectory && !CanRecordSamples(read.problem.simulation, &error)) {
+    std::cerr << "boomerang: " << arguments.problem_file << ": " << error << "\n";
+    return 2;
+  }
   // Ctrl-C stops the search; the best throw so far is still judged, printed and written.
   options.interrupt = InterruptFlag();
   ProgressLine progress = ProgressLine::ForStderr(arguments.quiet);
@@ -88,8 +94,8 @@ int RunOptimize(const OptimizeArguments& arguments) {
     WordsStream(outputs) << ThrowAdviceText(summary) << FamilyChoiceText(summary)
                          << RobustComparisonText(summary);
   }
-  WordsStream(outputs).flush();
-  std::cout.flush();
+  // The answer must have reached stdout before anything else is written.
+  if (!CheckStandardOutput()) return 2;
   // Written after the answer is out, so that a failure to write still leaves it printed.
   if (!arguments.csv_path.empty()) {
     // The answer's flight: the robust throw's when objective.robust asked for it.
@@ -97,7 +103,7 @@ int RunOptimize(const OptimizeArguments& arguments) {
     const auto write = [&](std::ostream& out) { WriteTrajectoryCsv(flight, out); };
     if (!WriteOutputFile("--csv", arguments.csv_path, write, &error)) {
       std::cerr << "boomerang: " << error << "\n";
-      return 2;
+      return FailureExitStatus();
     }
   }
   const int status = summary.IsConverged() ? 0 : 1;
@@ -132,7 +138,7 @@ int RunOptimize(const OptimizeArguments& arguments) {
   if (!WriteFlightPictures(arguments.plot_path, arguments.report_path, figure, make_report,
                            &error)) {
     std::cerr << "boomerang: " << error << "\n";
-    return 2;
+    return FailureExitStatus();
   }
   return status;
 }

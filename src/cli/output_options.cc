@@ -9,6 +9,7 @@
 
 #include "boomerang/io/problem_file.h"
 #include "cli/file_identity.h"
+#include "cli/interrupt.h"
 #include "cli/output_path.h"
 #include "cli/picture_output.h"
 
@@ -31,7 +32,7 @@ std::vector<NamedOutput> GivenOutputs(const OutputOptions& outputs) {
   return given;
 }
 
-bool IsStandardOutput(const std::filesystem::path& path) { return path == kStandardOutputPath; }
+bool IsStandardOutput(const std::filesystem::path& path) { return IsStandardOutputPath(path); }
 
 bool IsCharacterDevice(const std::filesystem::path& path) {
   struct stat info {};
@@ -55,19 +56,23 @@ bool CheckOutputOptions(const OutputOptions& outputs, std::string* error) {
     return false;
   }
   const std::vector<NamedOutput> given = GivenOutputs(outputs);
-  std::vector<std::string_view> on_stdout;
+  std::vector<std::string> on_stdout;
   for (const NamedOutput& o : given) {
-    if (IsStandardOutput(*o.path)) on_stdout.push_back(o.option);
+    // Named by the path as given: /dev/stdout is stdout too, and says which it was.
+    if (IsStandardOutput(*o.path))
+      on_stdout.push_back(fmt::format("{} {}", o.option, o.path->string()));
   }
   if (on_stdout.size() > 1) {
-    *error = fmt::format("{} -: only one output can go to stdout; give the others a file name",
-                         fmt::join(on_stdout, " - and "));
+    *error = fmt::format("{}: only one output can go to stdout; give the others a file name",
+                         fmt::join(on_stdout, " and "));
     return false;
   }
   if (!on_stdout.empty() && outputs.json) {
-    *error =
-        fmt::format("--json and {} -: both want stdout; give {} a file name, or leave out --json",
-                    on_stdout.front(), on_stdout.front());
+    const std::string option = on_stdout.front().substr(0, on_stdout.front().find(' '));
+    *error = fmt::format(
+        "--json and {}: both want stdout; give {} a file name that is not stdout, or leave out "
+        "--json",
+        on_stdout.front(), option);
     return false;
   }
   for (const NamedOutput& o : given) {
@@ -131,6 +136,8 @@ bool LoadProblemForOutputs(const std::string& problem_file,
          LoadProblemFile(problem_file, overrides, file, error) &&
          CheckOutputsAreNotInputs(outputs, InputFilesOf(problem_file, file->problem), error);
 }
+
+int FailureExitStatus() { return InterruptRequested() ? 1 : 2; }
 
 std::ostream& WordsStream(const OutputOptions& outputs) {
   for (const NamedOutput& o : GivenOutputs(outputs)) {

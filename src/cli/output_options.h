@@ -55,6 +55,12 @@ bool LoadProblemForOutputs(const std::string& problem_file,
                            const std::vector<std::string>& overrides, const OutputOptions& outputs,
                            ProblemFile* file, std::string* error);
 
+// The exit status of a command that failed after its message was printed (an output that could
+// not be written or drawn, a problem file that could not be read): 1 when the user's interrupt
+// had come (it stopped what failed: a blocked write, a wait for a FIFO's writer; an interrupted
+// command exits 1), 2 for an error.
+int FailureExitStatus();
+
 // Where the command's words go: stdout, or stderr when an output takes stdout ("-").
 std::ostream& WordsStream(const OutputOptions& outputs);
 

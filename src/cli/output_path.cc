@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <linux/fs.h>
+#include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -29,13 +31,8 @@ fs::path DirectoryOf(const fs::path& path) {
 // it) is the only test that sees everything that can stand in the way, root included.
 bool ProbeCreation(std::string_view option, const fs::path& path, const fs::path& file,
                    std::string* error) {
-  const fs::path temporary = TemporaryPathFor(file);
-  const internal::TemporaryFileRegistration registration(temporary);
-  constexpr int kFlags = O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOCTTY;
-  int fd = ::open(temporary.c_str(), kFlags, 0600);
-  if (fd < 0 && errno == EEXIST && ::unlink(temporary.c_str()) == 0) {
-    fd = ::open(temporary.c_str(), kFlags, 0600);
-  }
+  fs::path temporary;
+  const int fd = CreateTemporaryFileFor(file, 0600, &temporary);
   if (fd < 0) {
     *error = fmt::format("{} {}: cannot create a file in {}: {}", option, path.string(),
                          DirectoryOf(file).string(), Words(errno));
@@ -43,12 +40,42 @@ bool ProbeCreation(std::string_view option, const fs::path& path, const fs::path
   }
   ::close(fd);
   ::unlink(temporary.c_str());
+  internal::ClearTemporaryFile();
   return true;
 }
 
-// Opens a device or FIFO for writing. Opening a FIFO waits for a reader; an interrupt then ends
-// the wait (EINTR, no SA_RESTART) unless it came before the write began.
-int OpenForWritingThrough(const fs::path& path, bool* interrupted) {
+// Why an existing regular file could not be replaced by a rename over it, found before any work
+// (the rename itself comes only after the whole run): "" when nothing stands in the way that
+// can be seen. An immutable or append-only file (chattr +i, +a) refuses even root; in a sticky
+// directory (/tmp) only the file's or the directory's owner may replace it.
+std::string WhyNotReplaceable(const fs::path& file) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd >= 0) {
+    int flags = 0;
+    const bool known = ::ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0;
+    ::close(fd);
+    if (known && (flags & FS_IMMUTABLE_FL) != 0) {
+      return "is immutable (chattr +i), so it cannot be replaced; give another path";
+    }
+    if (known && (flags & FS_APPEND_FL) != 0) {
+      return "is append-only (chattr +a), so it cannot be replaced; give another path";
+    }
+  }
+  struct stat info {
+  }, directory{};
+  const uid_t me = ::geteuid();
+  if (me != 0 && ::stat(file.c_str(), &info) == 0 &&
+      ::stat(DirectoryOf(file).c_str(), &directory) == 0 && (directory.st_mode & S_ISVTX) != 0 &&
+      info.st_uid != me && directory.st_uid != me) {
+    return "belongs to another user in a sticky directory, so it cannot be replaced; give "
+           "another path";
+  }
+  return "";
+}
+
+// Opens a device for writing. An interrupt ends a wait (EINTR, no SA_RESTART) unless it came
+// before the write began.
+int OpenDeviceForWriting(const fs::path& path, bool* interrupted) {
   const bool watch = !InterruptRequested();
   for (;;) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
@@ -58,6 +85,11 @@ int OpenForWritingThrough(const fs::path& path, bool* interrupted) {
       return -1;
     }
   }
+}
+
+bool IsFifo(const fs::path& path) {
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0 && S_ISFIFO(info.st_mode);
 }
 
 // Writes through fd; the reason of a failure in *why.
@@ -83,13 +115,22 @@ bool WriteThrough(int fd, const std::function<void(std::ostream&)>& write, std::
 
 }  // namespace
 
+bool IsStandardOutputPath(const fs::path& path) {
+  if (path == kStandardOutputPath) return true;
+  struct stat output {
+  }, standard{};
+  return ::stat(path.c_str(), &output) == 0 && ::fstat(STDOUT_FILENO, &standard) == 0 &&
+         output.st_dev == standard.st_dev && output.st_ino == standard.st_ino &&
+         !S_ISCHR(output.st_mode);
+}
+
 bool ClassifyOutputPath(std::string_view option, const fs::path& path, OutputTarget* target,
                         std::string* error) {
   const auto refuse = [&](const std::string& why) {
     *error = fmt::format("{} {}: {}", option, path.string(), why);
     return false;
   };
-  if (path == kStandardOutputPath) {
+  if (IsStandardOutputPath(path)) {
     *target = {OutputKind::kStandardOutput, {}};
     return true;
   }
@@ -163,11 +204,48 @@ bool CheckOutputPath(std::string_view option, const fs::path& path, std::string*
         return false;
       }
       return true;
-    case OutputKind::kNewFile:
     case OutputKind::kRegularFile:
+      if (const std::string why = WhyNotReplaceable(target.file); !why.empty()) {
+        *error = fmt::format("{} {}: {}", option, path.string(), why);
+        return false;
+      }
+      break;
+    case OutputKind::kNewFile:
       break;
   }
   return ProbeCreation(option, path, target.file, error);
+}
+
+int OpenFifoForWriting(const fs::path& path, const Clock& clock, double wait_s, std::string* why) {
+  const bool watch = !InterruptRequested();
+  const double give_up_s = clock.Seconds() + wait_s;
+  for (;;) {
+    // Non-blocking, an open for writing fails at once (ENXIO) while nobody reads.
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd >= 0) {
+      // The writes themselves block (a slow reader is still a reader), and an interrupt ends them.
+      const int flags = ::fcntl(fd, F_GETFL);
+      if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) < 0) {
+        *why = Words(errno);
+        ::close(fd);
+        return -1;
+      }
+      return fd;
+    }
+    if (errno != ENXIO && errno != EINTR) {
+      *why = Words(errno);
+      return -1;
+    }
+    if (watch && InterruptRequested()) {
+      *why = "interrupted";
+      return -1;
+    }
+    if (clock.Seconds() >= give_up_s) {
+      *why = fmt::format("no process opened it for reading within {:g} s", wait_s);
+      return -1;
+    }
+    ::usleep(10'000);
+  }
 }
 
 bool WriteOutputFile(std::string_view option, const fs::path& path,
@@ -191,10 +269,15 @@ bool WriteOutputFile(std::string_view option, const fs::path& path,
       break;
   }
   bool interrupted = false;
-  const int fd = OpenForWritingThrough(path, &interrupted);
+  int fd = -1;
+  if (IsFifo(path)) {
+    fd = OpenFifoForWriting(path, SteadyClock(), kFifoReaderWaitS, &why);
+  } else {
+    fd = OpenDeviceForWriting(path, &interrupted);
+    if (fd < 0) why = interrupted ? "interrupted" : Words(errno);
+  }
   if (fd < 0) {
-    *error = fmt::format("{} {}: cannot open: {}", option, path.string(),
-                         interrupted ? "interrupted" : Words(errno));
+    *error = fmt::format("{} {}: cannot open: {}", option, path.string(), why);
     return false;
   }
   const bool written = WriteThrough(fd, write, &why);

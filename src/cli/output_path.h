@@ -4,7 +4,8 @@
 //   through a symlink, the link's target is replaced and the link stays a link.
 // - A character or block device or a FIFO (/dev/null, /dev/full, a named pipe), directly or
 //   through a symlink, is opened for writing and written through: never replaced, never
-//   truncated, and a failed write is reported with the system's words.
+//   truncated, and a failed write is reported with the system's words (a FIFO whose reader
+//   leaves early: "Broken pipe"; one that nobody opens for reading: after kFifoReaderWaitS).
 // - Anything else (a directory, a socket, a dangling symlink, a symlink loop) is refused.
 #ifndef BOOMERANG_CLI_OUTPUT_PATH_H_
 #define BOOMERANG_CLI_OUTPUT_PATH_H_
@@ -15,13 +16,21 @@
 #include <string>
 #include <string_view>
 
+#include "boomerang/core/clock.h"
+
 namespace boomerang::cli {
 
 // The path that means stdout.
 inline constexpr std::string_view kStandardOutputPath = "-";
 
+// True for "-", and for a path that names the very file or pipe stdout is (/dev/stdout,
+// /proc/self/fd/1, or `out.json` in `... > out.json`): writing it as a file would replace or
+// interleave the words or the JSON, so it follows the rules of "-". A character device (a
+// terminal, /dev/null) is not: writing it through loses nothing.
+bool IsStandardOutputPath(const std::filesystem::path& path);
+
 enum class OutputKind {
-  kStandardOutput,  // "-"
+  kStandardOutput,  // "-", or what stdout is (IsStandardOutputPath)
   kNewFile,         // Nothing there yet: created whole.
   kRegularFile,     // Replaced whole (a symlink's target, through a symlink).
   kWriteThrough,    // A device or a FIFO: opened and written as it is.
@@ -50,6 +59,17 @@ bool CheckOutputPath(std::string_view option, const std::filesystem::path& path,
 // True for "-" and for a device or FIFO (directly or through a symlink): an output with no file
 // name to tell its format by, which therefore takes the default one (an SVG picture).
 bool IsWrittenThrough(const std::filesystem::path& path);
+
+// How long a write to a FIFO waits for a reader to open it: a FIFO nobody reads would otherwise
+// hold the finished command for ever.
+inline constexpr double kFifoReaderWaitS = 60.0;
+
+// Opens the FIFO at path for writing once a reader has it open, looking every 10 ms for up to
+// wait_s seconds on `clock`. Returns the descriptor (blocking, close-on-exec), or -1 with why:
+// "no process opened it for reading within 60 s", "interrupted" (a first interrupt that came
+// during the wait, cli/interrupt.h), or the system's words.
+int OpenFifoForWriting(const std::filesystem::path& path, const Clock& clock, double wait_s,
+                       std::string* why);
 
 // Writes write(stream)'s bytes to path by its kind (above). Returns false with "OPTION PATH: why"
 // ("No space left on device", "interrupted", ...). A file is then left as it was; what a device,

@@ -5,6 +5,9 @@
 #include <iostream>
 #include <limits>
 
+#include "boomerang/core/visible_text.h"
+#include "cli/visible_stderr.h"
+
 namespace boomerang::cli {
 
 ProgressLine::ProgressLine(bool quiet, bool terminal, std::ostream& out, const Clock& clock)
@@ -16,7 +19,8 @@ ProgressLine::ProgressLine(bool quiet, bool terminal, std::ostream& out, const C
       last_s_(-std::numeric_limits<double>::infinity()) {}
 
 ProgressLine ProgressLine::ForStderr(bool quiet) {
-  return ProgressLine(quiet, ::isatty(STDERR_FILENO) != 0, std::cerr);
+  // Its \r and clear-to-end are meant; the text between them is shown visible below.
+  return ProgressLine(quiet, ::isatty(STDERR_FILENO) != 0, RawStderr());
 }
 
 void ProgressLine::Update(const std::function<std::string()>& text) {
@@ -27,10 +31,10 @@ void ProgressLine::Update(const std::function<std::string()>& text) {
   last_s_ = now;
   if (terminal_) {
     // \r and clear to the end of the line: a shorter line leaves nothing of a longer one.
-    *out_ << '\r' << text() << "\x1b[K" << std::flush;
+    *out_ << '\r' << internal::WithControlCharactersShown(text()) << "\x1b[K" << std::flush;
     line_open_ = true;
   } else {
-    *out_ << text() << '\n' << std::flush;
+    *out_ << internal::WithControlCharactersShown(text()) << '\n' << std::flush;
   }
 }
 

@@ -14,6 +14,7 @@
 #include "cli/output_options.h"
 #include "cli/output_path.h"
 #include "cli/picture_output.h"
+#include "cli/process_guards.h"
 #include "cli/progress_line.h"
 
 namespace boomerang::cli {
@@ -31,15 +32,19 @@ int RunSimulate(const SimulateArguments& arguments) {
               << arguments.problem_files.size() << ")\n";
     return 2;
   }
+  const bool records_samples =
+      !arguments.csv_path.empty() || !arguments.plot_path.empty() || !arguments.report_path.empty();
   std::vector<ReportedProblem> problems;
   std::vector<InputFile> inputs;
   for (const std::string& file : arguments.problem_files) {
     ReportedProblem reported{file, arguments.overrides, ProblemFile{}};
     if (!LoadProblemFile(file, arguments.overrides, &reported.contents, &error)) {
       std::cerr << "boomerang: " << error << "\n";
-      return 2;
+      return FailureExitStatus();
     }
-    if (!IsValid(reported.contents.problem, &error)) {
+    // Only the outputs need the samples (a summary needs none): a flight keeps them only then.
+    if (!IsValid(reported.contents.problem, &error) ||
+        (records_samples && !CanRecordSamples(reported.contents.problem.simulation, &error))) {
       std::cerr << "boomerang: " << file << ": " << error << "\n";
       return 2;
     }
@@ -54,7 +59,8 @@ int RunSimulate(const SimulateArguments& arguments) {
   }
   std::ostream& words = WordsStream(outputs);
   // Flown in order; a Ctrl-C cuts the flight in progress and leaves the rest unflown, and what
-  // was flown is still reported (exit status 1), as is a flight cut by simulation.max_wall_time_s.
+  // was flown is still reported (exit status 1), as is a flight cut by simulation.max_wall_time_s,
+  // by the step budget or by the numerics.
   std::vector<FlightResult> flights;
   flights.reserve(problems.size());
   ProgressLine progress = ProgressLine::ForStderr(arguments.quiet);
@@ -62,6 +68,7 @@ int RunSimulate(const SimulateArguments& arguments) {
   for (const ReportedProblem& p : problems) {
     if (InterruptRequested()) break;
     FlightRunOptions run;
+    run.record_samples = records_samples;
     run.stop.interrupt = InterruptFlag();
     run.progress = [&](const FlightProgress& f) {
       progress.Update([&] {
@@ -70,9 +77,9 @@ int RunSimulate(const SimulateArguments& arguments) {
       });
     };
     flights.push_back(Simulate(p.contents.problem, run));
-    const FlightEndReason end = flights.back().end_reason;
-    cut_short = cut_short || end == FlightEndReason::kInterrupted ||
-                end == FlightEndReason::kDeadlinePassed;
+    // A flight the numerics or a limit ended (diverged, step budget, a time limit, Ctrl-C) is
+    // reported with its reason, and is no answer about the throw: exit status 1.
+    cut_short = cut_short || !flights.back().IsPhysical();
   }
   progress.Finish();
   problems.resize(flights.size());
@@ -97,14 +104,14 @@ int RunSimulate(const SimulateArguments& arguments) {
       words << FlightSummaryText(problems[k].contents.problem, flights[k]);
     }
   }
-  words.flush();
-  std::cout.flush();
+  // The answer must have reached stdout before anything else is written.
+  if (!CheckStandardOutput()) return 2;
   // Written after the numbers are out, so that a failure to write still leaves them printed.
   if (!arguments.csv_path.empty()) {
     const auto write = [&](std::ostream& out) { WriteTrajectoryCsv(flights.front(), out); };
     if (!WriteOutputFile("--csv", arguments.csv_path, write, &error)) {
       std::cerr << "boomerang: " << error << "\n";
-      return 2;
+      return FailureExitStatus();
     }
   }
 
@@ -124,7 +131,7 @@ int RunSimulate(const SimulateArguments& arguments) {
   if (!WriteFlightPictures(arguments.plot_path, arguments.report_path, figure, make_report,
                            &error)) {
     std::cerr << "boomerang: " << error << "\n";
-    return 2;
+    return FailureExitStatus();
   }
   return status;
 }

@@ -144,6 +144,9 @@ std::string ThrowAdviceText(const OptimizationSummary& s) {
                       ToString(s.termination_type), s.wall_time_s, s.global_evaluations,
                       s.local_evaluations);
   if (s.time_limit_reached) text += fmt::format("Note: {}.\n", s.TimeLimitNote());
+  if (const std::string note = s.ThreadsNote(); !note.empty()) {
+    text += fmt::format("Note: {}.\n", note);
+  }
   if (!BoundContacts(p.optimization, s.robust ? s.robust->robust_throw : s.best_throw).empty()) {
     text +=
         "Note: a parameter marked above sits on its bound: the search was held there, and a "

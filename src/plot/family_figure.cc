@@ -94,10 +94,15 @@ std::string FamilyFigureScript(const FamilyFigure& figure) {
   std::vector<std::vector<double>> rows;
   std::map<int, std::vector<std::vector<double>>> curves;
   for (const FamilyFigurePoint& p : figure.points) {
-    for (double v : {p.x, p.y1, p.y2, p.colour}) {
+    // The colour may be unknown (NaN: a member whose forgiveness a limit or Ctrl-C cut short):
+    // gnuplot then leaves that member's point out of the forgiveness panel.
+    for (double v : {p.x, p.y1, p.y2}) {
       if (!std::isfinite(v)) {
-        throw std::invalid_argument("FamilyFigureScript: every number must be finite");
+        throw std::invalid_argument("FamilyFigureScript: every coordinate must be finite");
       }
+    }
+    if (std::isinf(p.colour)) {
+      throw std::invalid_argument("FamilyFigureScript: a colour must be finite or NaN (unknown)");
     }
     rows.push_back({static_cast<double>(p.curve), p.x, p.y1, p.y2, p.colour});
     curves[p.curve].push_back({p.x, p.y1, p.y2, p.colour});

@@ -22,7 +22,7 @@ struct FamilyFigurePoint {
   double x = 0.0;       // the first axis
   double y1 = 0.0;      // the first panel's vertical axis
   double y2 = 0.0;      // the second panel's
-  double colour = 0.0;  // how forgiving, on the colour scale
+  double colour = 0.0;  // how forgiving, on the colour scale; NaN: unknown (not drawn)
 };
 
 struct FamilyTrack {
@@ -51,7 +51,8 @@ inline constexpr int kFamilyFigureHeightPx = 1000;
 
 // The gnuplot script (after the terminal lines): the points are the data block $members
 // (curve, x, y1, y2, colour), curve k's line $curve<k>, track k's $track<k> (from 1). Throws
-// std::invalid_argument without points or with a non-finite number.
+// std::invalid_argument without points or with a non-finite coordinate (a NaN colour is an
+// unknown forgiveness: that point is left out of the forgiveness panel).
 std::string FamilyFigureScript(const FamilyFigure& figure);
 
 RenderedPicture RenderFamilyFigure(const FamilyFigure& figure, PictureFormat format,

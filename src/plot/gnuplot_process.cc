@@ -162,7 +162,9 @@ struct ChildPlan {
   for (int sig = 1; sig < NSIG; ++sig) {
     struct sigaction action {};
     if (::sigaction(sig, nullptr, &action) != 0) continue;
-    if (action.sa_handler == SIG_IGN || action.sa_handler == SIG_DFL) continue;
+    // SIGPIPE and SIGXFSZ are ignored by boomerang itself (cli/process_guards.h), not by gnuplot.
+    const bool ours_ignored = sig == SIGPIPE || sig == SIGXFSZ;
+    if (action.sa_handler == SIG_DFL || (action.sa_handler == SIG_IGN && !ours_ignored)) continue;
     action.sa_handler = SIG_DFL;
     action.sa_flags = 0;
     sigemptyset(&action.sa_mask);

@@ -56,6 +56,12 @@ bool ParsePolarTable(std::string_view text, std::string_view source_name, PolarT
     return fail(0, fmt::format("is larger than {} bytes; a polar table is a small text file",
                                kMaxPolarTableBytes));
   }
+  // A spreadsheet's "CSV UTF-8" starts with a byte-order mark, which is no part of the first
+  // line (a header would otherwise be read as data, or data as a header).
+  constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+  if (text.substr(0, kUtf8ByteOrderMark.size()) == kUtf8ByteOrderMark) {
+    text.remove_prefix(kUtf8ByteOrderMark.size());
+  }
   PolarTable parsed;
   parsed.source = std::string(source_name);
   std::size_t columns = 0;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "boomerang/core/visible_text.h"
+
 namespace boomerang::internal {
 
 std::size_t BoundedEditDistance(std::string_view a, std::string_view b, std::size_t bound) {
@@ -88,8 +90,9 @@ std::string ShortenedForMessage(std::string_view text, std::size_t max_character
     if (characters == max_characters) cut = i;
     ++characters;
   }
-  if (characters <= max_characters) return std::string(text);
-  return fmt::format("{}…({} characters)", text.substr(0, cut), characters);
+  if (characters <= max_characters) return WithControlCharactersShown(text);
+  return fmt::format("{}…({} characters)", WithControlCharactersShown(text.substr(0, cut)),
+                     characters);
 }
 
 }  // namespace boomerang::internal

@@ -39,7 +39,8 @@ inline constexpr std::size_t kMaxQuotedCharacters = 60;
 
 // `text` as a message quotes it: whole when it has at most max_characters characters (UTF-8 code
 // points), else its first max_characters followed by "…(N characters)". A mistyped key or option
-// of a megabyte then gives a message of a line, not of a megabyte.
+// of a megabyte then gives a message of a line, not of a megabyte. Control characters are shown,
+// not obeyed (visible_text.h).
 std::string ShortenedForMessage(std::string_view text,
                                 std::size_t max_characters = kMaxQuotedCharacters);
 

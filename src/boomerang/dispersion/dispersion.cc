@@ -128,7 +128,7 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
   std::mutex progress_mutex;
   long flown_so_far = 0;
   std::atomic<int> stop_reason{static_cast<int>(StopReason::kNone)};
-  internal::RunParallel(spec.samples, options.num_threads, [&](int k) {
+  const int refused = internal::RunParallel(spec.samples, options.num_threads, [&](int k) {
     DispersionSampleOutcome& s = r.samples[static_cast<std::size_t>(k)];
     s.index = k;
     // Once stopped, the remaining samples are skipped without asking again.
@@ -159,6 +159,9 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
     }
   });
   r.stopped_by = static_cast<StopReason>(stop_reason.load());
+  // The threads that ran: fewer than asked only when the system refused some.
+  r.threads_refused = refused;
+  r.num_threads -= refused;
 
   // The statistics in index order, so that they are the same bits for any thread count.
   long caught = 0;

@@ -115,20 +115,32 @@ struct DispersionResult {
   StopReason stopped_by = StopReason::kNone;
 
   // Over the used samples (a landing point stands in for the return point of a throw that
-  // lands first, model.md §8). Covariance with the 1/(n - 1) normalisation; zero for n < 2.
+  // lands first, model.md §8). Covariance with the 1/(n - 1) normalisation. Placeholders (zero)
+  // where the samples do not give them: see HasReturnStatistics and HasSpreadStatistics.
   Eigen::Vector3d mean_return_point = Eigen::Vector3d::Zero();
   Eigen::Matrix3d return_point_covariance = Eigen::Matrix3d::Zero();
   double rms_miss = 0.0;                              // sqrt(mean |P - C|^2) [m]
   std::array<ErrorEllipse, 3> horizontal_ellipses{};  // 1, 2, 3 sigma
-  ProportionEstimate catch_probability;               // over the flown samples
+  ProportionEstimate catch_probability;               // over the flown samples (trials = 0:
+                                                      // none flown, unknown)
 
   // Sources with a positive standard deviation, the largest horizontal_variance first (empty
   // without compute_sensitivity), and their sum J Sigma J^T.
   std::vector<ScatterSensitivity> sensitivities;
   Eigen::Matrix3d linearized_covariance = Eigen::Matrix3d::Zero();
 
+  // The threads the samples were flown on: DispersionOptions::num_threads, less those the
+  // system would not start (a memory or process limit; threads_refused), with the same results.
   int num_threads = 1;
+  int threads_refused = 0;
   double wall_time_s = 0.0;
+
+  // What the samples can tell: the mean and the RMS miss need one used sample, the covariance
+  // and the ellipses two, the catch probability one flown sample. Without them those figures
+  // are unknown (the fields hold zero placeholders), and reports say so, never "0".
+  bool HasReturnStatistics() const { return used_samples > 0; }
+  bool HasSpreadStatistics() const { return used_samples > 1; }
+  bool HasCatchStatistics() const { return catch_probability.trials > 0; }
 
   // (X, Y) of every used sample's return point, in index order (for plots).
   std::vector<Eigen::Vector2d> HorizontalReturnPoints() const;

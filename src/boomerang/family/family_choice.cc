@@ -36,12 +36,18 @@ double TypicalThrowDistance(const Problem& problem, const ThrowParameters& t) {
 
 bool IsPreferred(const Problem& problem, FamilyPreference preference, const ReturnFamilyMember& a,
                  const ReturnFamilyMember& b) {
+  if (preference == FamilyPreference::kFirstFound) return false;
+  // A member whose own flight a time limit or an interrupt cut short has no figures to judge it
+  // by: every member with its whole flight comes first.
+  if (a.flight.WasStopped() != b.flight.WasStopped()) return b.flight.WasStopped();
   switch (preference) {
     case FamilyPreference::kFirstFound:
       return false;
     case FamilyPreference::kMostForgiving: {
       const auto& pa = a.forgiveness.catch_probability;
       const auto& pb = b.forgiveness.catch_probability;
+      // A known catch probability beats an unknown one (its scattered throws were never flown).
+      if (pa.has_value() != pb.has_value()) return pa.has_value();
       if (pa && pb && pa->estimate != pb->estimate) return pa->estimate > pb->estimate;
       // An unknown (NaN) linearised miss loses to every known one.
       const double ma = a.forgiveness.linearized_miss, mb = b.forgiveness.linearized_miss;

@@ -32,10 +32,15 @@ void WriteFamilyCsv(const ReturnFamilySummary& family, std::ostream& out) {
     if (wind) {
       row += fmt::format("{:.17g}", DegreesToTheThrowersSideOfTheWind(family.problem, t.azimuth));
     }
-    row += fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},",
-                       f.outbound_range, f.max_height, f.return_point.time, f.flight_time,
-                       f.return_point.ground_speed, f.return_point.miss_distance, f.energy.initial,
-                       f.energy.final, f.energy.max);
+    if (f.WasStopped()) {
+      row += ",,,,,,,,,,";  // cut by a time limit or Ctrl-C: none of its figures is the throw's
+    } else {
+      row +=
+          fmt::format(",{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},",
+                      f.outbound_range, f.max_height, f.return_point.time, f.flight_time,
+                      f.return_point.ground_speed, f.return_point.miss_distance, f.energy.initial,
+                      f.energy.final, f.energy.max);
+    }
     if (const auto& p = m.forgiveness.catch_probability) {
       row += fmt::format("{:.17g},{:.17g},{:.17g},{}", p->estimate, p->lower, p->upper, p->trials);
     } else {

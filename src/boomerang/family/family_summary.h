@@ -67,9 +67,10 @@ struct MemberForgiveness {
   // (miss_sensitivities.h): such a member is never the most forgiving by it.
   double linearized_miss = 0.0;
   // Under the DispersionSpec TraceReturnFamily was given, when it has any and dispersion_samples >
-  // 0.
+  // 0, and at least one of the member's scattered throws was flown before a time limit or an
+  // interrupt (unknown otherwise).
   std::optional<ProportionEstimate> catch_probability;
-  double rms_miss = 0.0;  // [m] of the same samples (0 without them)
+  std::optional<double> rms_miss;  // [m] of the same samples, when one of them could be used
 };
 
 struct ReturnFamilyMember {

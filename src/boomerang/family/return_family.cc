@@ -404,8 +404,8 @@ void CompleteMembers(const Problem& nominal, const DispersionSpec& dispersion,
       d.stop = limits.members;
       d.clock = limits.clock;
       const DispersionResult r = RunDispersion(p, spec, d);
-      m.forgiveness.catch_probability = r.catch_probability;
-      m.forgiveness.rms_miss = r.rms_miss;
+      if (r.HasCatchStatistics()) m.forgiveness.catch_probability = r.catch_probability;
+      if (r.HasReturnStatistics()) m.forgiveness.rms_miss = r.rms_miss;
       flown += r.flown_samples;
     }
     member_flights += flown;

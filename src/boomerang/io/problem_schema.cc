@@ -7,6 +7,7 @@
 
 #include "boomerang/core/integrator_tolerance.h"
 #include "boomerang/core/units.h"
+#include "boomerang/flight/simulation.h"
 #include "boomerang/model/throw_parameter_units.h"
 #include "boomerang/model/throw_state.h"
 #include "boomerang/options/dispersion_spec.h"
@@ -188,7 +189,8 @@ std::vector<KeySpec> MakeSchema() {
                      [](P& p, const V& v) { p.problem.boomerang.tip_chord = v.number; }),
       Number("boomerang", "thickness", "m", Closed(0.0001, 0.2), 0.004,
              [](P& p, const V& v) { p.problem.boomerang.thickness = v.number; }),
-      Number("boomerang", "areal_density", "kg/m^2", AboveZero(100), 2.56,
+      // The floor is the library's (flight/simulation.h, kMinArealDensity): lighter than any sheet.
+      Number("boomerang", "areal_density", "kg/m^2", Closed(kMinArealDensity, 100), 2.56,
              [](P& p, const V& v) { p.problem.boomerang.areal_density = v.number; }),
       Number("boomerang", "fold_angle_deg", "deg", Closed(45, 170), 120.0,
              [](P& p, const V& v) { p.problem.boomerang.fold_angle = DegreesToRadians(v.number); }),

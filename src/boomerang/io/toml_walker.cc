@@ -186,6 +186,17 @@ void TomlWalker::Walk(const toml::table& table, const std::string& path) {
   for (auto&& [key, node] : table) {
     const std::string name(key.str());
     const std::string full = path.empty() ? name : fmt::format("{}.{}", path, name);
+    if (name.find('.') != std::string::npos) {
+      // A quoted key holds its dot: TOML reads "throw.speed" = 22 as one key of that name, not
+      // speed in [throw]. Taking it for throw.speed would let it override (or be overridden by)
+      // [throw] speed without a word.
+      Report(FileLocation(key.source()),
+             fmt::format("the quoted key \"{}\" is one key whose name holds a dot, which no "
+                         "section has; write {} without the quotes (TOML's dotted key), or the "
+                         "part after the dot under its [section]",
+                         ShortenedForMessage(name), ShortenedForMessage(full)));
+      continue;
+    }
     if (const std::optional<std::size_t> index = FindSpec(full)) {
       Location where =
           override_where_[*index] ? *override_where_[*index] : FileLocation(node.source());

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "boomerang/model/throw_state.h"
@@ -9,11 +10,23 @@
 namespace boomerang::internal {
 
 bool AreValidBounds(double lower, double upper, std::string* why) {
-  if (std::isfinite(lower) && std::isfinite(upper) && lower < upper) return true;
+  if (!(std::isfinite(lower) && std::isfinite(upper) && lower < upper)) {
+    if (why != nullptr) {
+      *why =
+          "must have lower < upper, both finite (to keep a parameter fixed, leave it out of "
+          "[optimize.bounds])";
+    }
+    return false;
+  }
+  // The search works in the box scaled to [0, 1]: a range narrower than a millionth of its
+  // scale divides by next to nothing (5e-324 by zero's neighbour) and is no range to search.
+  const double scale = std::max({1.0, std::abs(lower), std::abs(upper)});
+  if (upper - lower >= kMinBoundsWidthFraction * scale) return true;
   if (why != nullptr) {
-    *why =
-        "must have lower < upper, both finite (to keep a parameter fixed, leave it out of "
-        "[optimize.bounds])";
+    *why = fmt::format(
+        "is {:.3g} wide, narrower than the search can resolve (at least {:g} times the larger of "
+        "1 and the bounds' size); to keep a parameter fixed, leave it out of [optimize.bounds]",
+        upper - lower, kMinBoundsWidthFraction);
   }
   return false;
 }

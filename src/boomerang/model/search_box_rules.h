@@ -15,8 +15,12 @@
 
 namespace boomerang::internal {
 
+// The narrowest range a free parameter may have, as a fraction of max(1, |lower|, |upper|).
+inline constexpr double kMinBoundsWidthFraction = 1e-6;
+
 // The bounds of one free parameter, in any unit: false with why ("must have lower < upper, ...",
-// to follow the key's name) unless both are finite and lower < upper.
+// to follow the key's name) unless both are finite, lower < upper, and upper - lower is at least
+// kMinBoundsWidthFraction of their scale (a range of 5e-324 is none to search).
 bool AreValidBounds(double lower, double upper, std::string* why);
 
 // attitude_zxz gives the whole attitude at release: with it the layover, the spin phase and the

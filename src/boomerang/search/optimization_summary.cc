@@ -62,6 +62,9 @@ std::string OptimizationSummary::FullReport() const {
                    local_termination);
   s += fmt::format("  wall time          {:.3f} s\n", wall_time_s);
   if (time_limit_reached) s += "  note               " + TimeLimitNote() + "\n";
+  if (const std::string note = ThreadsNote(); !note.empty()) {
+    s += "  note               " + note + "\n";
+  }
   return s;
 }
 
@@ -70,6 +73,14 @@ std::string OptimizationSummary::TimeLimitNote() const {
   return "the time limit (optimize.max_time_s) ended the search before its own stopping rules "
          "did, so a faster or less busy machine may find another throw; raise max_time_s for an "
          "answer that depends only on the problem and the seed";
+}
+
+std::string OptimizationSummary::ThreadsNote() const {
+  if (threads_refused == 0) return "";
+  return fmt::format(
+      "the system would not start {} of the {} threads asked for (num_threads; a memory or "
+      "process limit), so the search ran on fewer: the same answer, more slowly",
+      threads_refused, threads_asked);
 }
 
 }  // namespace boomerang

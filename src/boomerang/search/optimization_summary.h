@@ -58,8 +58,10 @@ struct RobustOptimum {
   double catch_radius = 0.0;  // [m] the DispersionSpec's
   ProportionEstimate nominal_catch_probability;
   ProportionEstimate robust_catch_probability;
-  double nominal_rms_miss = 0.0;    // [m]
-  double robust_rms_miss = 0.0;     // [m]
+  // [m] over the scattered throws that could be used; unknown (nullopt) when none could (the
+  // time limit or an interrupt came first), as the proportions above then have trials = 0.
+  std::optional<double> nominal_rms_miss;
+  std::optional<double> robust_rms_miss;
   long evaluations = 0;             // Residual plus Jacobian evaluations of the robust stage
   std::string termination;          // Ceres' message
   bool time_limit_reached = false;  // max_time_s cut the polish or the comparison short
@@ -109,6 +111,11 @@ struct OptimizationSummary {
   std::string local_termination;   // Ceres' reason for the chosen candidate.
   std::vector<MissHistoryEntry> history;
   double wall_time_s = 0.0;
+  // OptimizerOptions::num_threads, and the most threads a parallel loop of the search asked
+  // for and the system would not start (a memory or process limit): the search then ran on the
+  // others, with the same answer (ThreadsNote says so).
+  int threads_asked = 0;
+  int threads_refused = 0;
   // max_time_s ended the global or the local stage before its own stopping rule did: the answer
   // then depends on the machine's speed and load, not only on the problem and the seed.
   bool time_limit_reached = false;
@@ -124,6 +131,8 @@ struct OptimizationSummary {
   bool IsConverged() const { return termination_type == TerminationType::kConverged; }
   // "" or, when time_limit_reached, one sentence saying what it means for the answer.
   std::string TimeLimitNote() const;
+  // "" or, when threads_refused > 0, one sentence saying so.
+  std::string ThreadsNote() const;
   std::string BriefReport() const;  // One line.
   std::string FullReport() const;   // The throw, the flight and the search, several lines.
 };

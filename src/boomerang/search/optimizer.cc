@@ -161,8 +161,10 @@ std::vector<internal::GlobalSearchResult> RunGlobalStage(const ThrowObjective& o
                                                          const std::vector<double>& start,
                                                          const OptimizerOptions& options,
                                                          const OptimizationLimits& limits,
-                                                         ProgressReporter& reporter) {
+                                                         ProgressReporter& reporter,
+                                                         int* threads_refused) {
   const int starts = options.num_starts;
+  *threads_refused = 0;
   if (options.global_algorithm == GlobalAlgorithm::kNone) {
     std::vector<internal::GlobalSearchResult> skipped(1);
     skipped[0].best = start;
@@ -172,7 +174,7 @@ std::vector<internal::GlobalSearchResult> RunGlobalStage(const ThrowObjective& o
   std::vector<internal::GlobalSearchResult> global(starts);
   std::atomic<long> evaluations{0};
   internal::SharedStopEvaluation first_success;
-  internal::RunParallel(starts, options.num_threads, [&](int k) {
+  *threads_refused = internal::RunParallel(starts, options.num_threads, [&](int k) {
     // The budget shared out exactly: the first max_evaluations % starts starts get one more
     // (OptimizerOptions::IsValid ensures at least one each).
     const long budget =
@@ -227,8 +229,8 @@ void MergeGlobalHistory(const std::vector<internal::GlobalSearchResult>& global,
 std::vector<Candidate> PolishAndJudge(const Problem& problem, const NominalObjectives& objectives,
                                       const std::vector<internal::GlobalSearchResult>& global,
                                       const OptimizerOptions& options,
-                                      const OptimizationLimits& limits,
-                                      ProgressReporter& reporter) {
+                                      const OptimizationLimits& limits, ProgressReporter& reporter,
+                                      int* threads_refused) {
   std::vector<Candidate> candidates(global.size());
   std::atomic<long> iterations{0};
   const auto polish_and_judge = [&](int k) {
@@ -272,16 +274,18 @@ std::vector<Candidate> PolishAndJudge(const Problem& problem, const NominalObjec
                                    global[k].best_miss <= options.return_tolerance_m);
     (promising ? first : later).push_back(k);
   }
-  internal::RunParallel(static_cast<int>(first.size()), options.num_threads,
-                        [&](int i) { polish_and_judge(first[i]); });
+  *threads_refused = std::max(
+      *threads_refused, internal::RunParallel(static_cast<int>(first.size()), options.num_threads,
+                                              [&](int i) { polish_and_judge(first[i]); }));
   bool answered = false, stopped = reporter.stopped();
   for (int k : first) {
     answered = answered || candidates[k].meets_everything;
     stopped = stopped || candidates[k].stopped_by != StopReason::kNone;
   }
   if (!answered && !stopped) {
-    internal::RunParallel(static_cast<int>(later.size()), options.num_threads,
-                          [&](int i) { polish_and_judge(later[i]); });
+    *threads_refused = std::max(
+        *threads_refused, internal::RunParallel(static_cast<int>(later.size()), options.num_threads,
+                                                [&](int i) { polish_and_judge(later[i]); }));
   } else {
     for (int k : later) candidates[k].free_values = global[k].best;
   }
@@ -353,13 +357,14 @@ OptimizationSummary OptimizeNominal(const Problem& problem, const OptimizerOptio
   }
 
   OptimizationSummary summary;
+  summary.threads_asked = options.num_threads;
   const std::vector<internal::GlobalSearchResult> global =
-      RunGlobalStage(objectives.global, start, options, limits, reporter);
+      RunGlobalStage(objectives.global, start, options, limits, reporter, &summary.threads_refused);
   for (const auto& g : global) summary.global_evaluations += g.evaluations;
   MergeGlobalHistory(global, &summary.history);
 
-  const std::vector<Candidate> candidates =
-      PolishAndJudge(problem, objectives, global, options, limits, reporter);
+  const std::vector<Candidate> candidates = PolishAndJudge(
+      problem, objectives, global, options, limits, reporter, &summary.threads_refused);
   size_t best_index = 0;
   for (size_t k = 1; k < candidates.size(); ++k) {
     if (Better(candidates[k], candidates[best_index])) best_index = k;
@@ -413,6 +418,9 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
     throw std::invalid_argument("Optimize: " + error);
   }
   if (!options.IsValid(&error)) throw std::invalid_argument("Optimize: " + error);
+  if (options.record_trajectory && !CanRecordSamples(problem.simulation, &error)) {
+    throw std::invalid_argument("Optimize: " + error);
+  }
   const OptimizationLimits limits(options);
   ProgressReporter reporter(options, limits);
   if (!problem.objective.robust) {
@@ -436,6 +444,17 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
     if (summary.robust->interrupted) {
       summary.termination_type = TerminationType::kInterrupted;
       summary.message = "interrupted during the robust stage; " + summary.message;
+    } else if (summary.robust->time_limit_reached &&
+               summary.termination_type == TerminationType::kConverged) {
+      // The answer asked for is the robust throw: cut short, it is not an answer (its polish,
+      // its flight or its comparison is unfinished), even though the nominal throw returns.
+      summary.termination_type = TerminationType::kNoConvergence;
+      summary.message = fmt::format(
+          "the time limit of {:.3g} s (max_time_s) passed during the robust stage, so the most "
+          "forgiving throw is unfinished{}; for the nominal throw: {}",
+          options.max_time_s,
+          summary.robust->flight.WasStopped() ? " (its own flight was cut short)" : "",
+          summary.message);
     }
   }
   summary.problem.objective.robust = true;

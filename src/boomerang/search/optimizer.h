@@ -31,7 +31,8 @@ bool IsValidForOptimization(const Problem& problem, const DispersionSpec& disper
 // (objective.prefer other than first_found; its return_tolerance_m, num_threads, clock, interrupt
 // and progress are replaced by the optimizer's own, and its max_time_s is cut to what is left of
 // the searches' share of options.max_time_s). Neither is read for a nominal problem.
-// Preconditions: IsValidForOptimization(problem, dispersion, family) and options.IsValid();
+// Preconditions: IsValidForOptimization(problem, dispersion, family), options.IsValid(), and
+// CanRecordSamples(problem.simulation) when options.record_trajectory (flight/simulation.h);
 // throws std::invalid_argument with the reason otherwise. Everything else (no return found,
 // budget exhausted, every flight failing, a stop requested) is reported in the summary.
 OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& options,

@@ -146,8 +146,8 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
       RunDispersion(robust_problem, dispersion, dispersion_options);
   r.nominal_catch_probability = nominal_scatter.catch_probability;
   r.robust_catch_probability = robust_scatter.catch_probability;
-  r.nominal_rms_miss = nominal_scatter.rms_miss;
-  r.robust_rms_miss = robust_scatter.rms_miss;
+  if (nominal_scatter.HasReturnStatistics()) r.nominal_rms_miss = nominal_scatter.rms_miss;
+  if (robust_scatter.HasReturnStatistics()) r.robust_rms_miss = robust_scatter.rms_miss;
   r.time_limit_reached = r.time_limit_reached || nominal_scatter.stopped_by != StopReason::kNone ||
                          robust_scatter.stopped_by != StopReason::kNone ||
                          r.flight.end_reason == FlightEndReason::kDeadlinePassed;
