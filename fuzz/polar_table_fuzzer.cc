@@ -1,6 +1,7 @@
 // libFuzzer target: any bytes as a polar table. The parser must return true or false with a
 // message, never crash, hang or throw; a table it accepts must be valid for the library and give
-// finite coefficients at every angle, including between and exactly at its rows.
+// finite coefficients at every angle, including between and exactly at its rows. A refusal's
+// message holds no control character of the input (boomerang/core/visible_text.h).
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 #include <string_view>
 
 #include "boomerang/aero/airfoil_polar.h"
+#include "boomerang/core/visible_text.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -16,6 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string error;
   if (!boomerang::ParsePolarTable(text, "fuzz.csv", &spec.table, &error)) {
     if (error.empty()) std::abort();  // a refusal must say why
+    if (boomerang::internal::WithControlCharactersShown(error) != error) std::abort();
     return 0;
   }
   if (!boomerang::IsValid(spec, &error)) std::abort();  // accepted means usable

@@ -1,13 +1,15 @@
 // libFuzzer target: any bytes as a problem file. The reader must return true or false with a
 // message, never crash, hang or throw; a file it accepts and the library deems valid is flown
 // (with a small step budget so that every input is quick), and the flight must end with a
-// reason and finite figures.
+// reason and finite figures. A refusal's message shows the control characters it quotes instead
+// of holding them (boomerang/core/visible_text.h): a terminal must not obey the input.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 #include <string_view>
 
+#include "boomerang/core/visible_text.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/io/problem_file.h"
 
@@ -17,6 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string error;
   if (!boomerang::ParseProblemText(text, "fuzz.toml", {}, &file, &error)) {
     if (error.empty()) std::abort();  // a refusal must say why
+    if (boomerang::internal::WithControlCharactersShown(error) != error) std::abort();
     return 0;
   }
   boomerang::Problem& problem = file.problem;

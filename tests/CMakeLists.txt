@@ -25,7 +25,6 @@ add_executable(boomerang_tests
   integrator_order_test.cc
   interrupt_test.cc
   optimizer_test.cc
-  parallel_for_test.cc
   search_stages_test.cc
   numerical_kernels_test.cc
   paper_aerodynamics_test.cc

@@ -208,7 +208,8 @@ inline bool WaitUntilBlocked(pid_t pid) {
   const std::string proc = "/proc/" + std::to_string(pid);
   while (true) {
     std::error_code ec;
-    const bool ours = std::filesystem::read_symlink(proc + "/exe", ec) == CliPath();
+    const bool ours = std::filesystem::read_symlink(proc + "/exe", ec) ==
+                      std::filesystem::weakly_canonical(CliPath(), ec);
     std::ifstream stat(proc + "/stat");
     std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
     const size_t paren = text.rfind(')');

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "boomerang/core/gauss_legendre.h"
@@ -95,10 +96,28 @@ TEST(ParallelLoop, RunsEveryIndexExactlyOnce) {
   for (int threads : {1, 2, 3, 8}) {
     for (int count : {0, 1, 7, 1000}) {
       std::vector<std::atomic<int>> runs(static_cast<size_t>(count));
-      internal::RunParallel(count, threads, [&](int i) { runs[static_cast<size_t>(i)]++; });
+      const int refused =
+          internal::RunParallel(count, threads, [&](int i) { runs[static_cast<size_t>(i)]++; });
+      EXPECT_EQ(refused, 0) << "no limit here refuses a thread";
       for (int i = 0; i < count; ++i) EXPECT_EQ(runs[static_cast<size_t>(i)].load(), 1);
     }
   }
+}
+
+// A job that throws (bad_alloc on a worker under a memory limit) reaches the caller as that
+// exception once every thread has been joined; before, the thread's uncaught exception ended the
+// process (exit 134, issue 27).
+TEST(ParallelLoop, AJobsExceptionReachesTheCallerAfterEveryThreadStopped) {
+  std::atomic<int> started{0};
+  EXPECT_THROW(static_cast<void>(internal::RunParallel(1000, 4,
+                                                       [&](int i) {
+                                                         ++started;
+                                                         if (i == 3) {
+                                                           throw std::runtime_error("job 3");
+                                                         }
+                                                       })),
+               std::runtime_error);
+  EXPECT_GE(started.load(), 4);  // 0 to 3 at least; how many more ran depends on the scheduling
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "cli/fd_output_buffer.h"
+#include "cli/interrupt.h"
 
 namespace boomerang::cli {
 namespace {
@@ -70,7 +71,7 @@ int CreateTemporaryFileFor(const std::filesystem::path& path, int mode,
   // never finds a file of ours that the cleanup does not know, nor removes one that is not ours.
   sigset_t interrupt_signals, saved;
   sigemptyset(&interrupt_signals);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGXCPU}) sigaddset(&interrupt_signals, sig);
+  AddInterruptSignals(&interrupt_signals);
   ::pthread_sigmask(SIG_BLOCK, &interrupt_signals, &saved);
   int fd = -1;
   int error_number = EEXIST;

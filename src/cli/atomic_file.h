@@ -2,15 +2,16 @@
 // target, which is renamed over it only once everything is written and closed. A failed or
 // interrupted run leaves any existing file as it was and no partial file behind.
 //
-// What is written is a finished result: a first SIGINT, SIGTERM or SIGHUP during the write (with
-// InstallInterruptHandlers(), cli/interrupt.h; main calls it) lets it finish, since Ctrl-C keeps
-// the work done so far; a second one removes the temporary file from inside the handler before
-// the process dies. Without the handlers a signal kills as it always does, and the temporary file
-// stays.
+// What is written is a finished result: a first SIGINT, SIGTERM, SIGHUP or SIGXCPU during the
+// write (with InstallInterruptHandlers(), cli/interrupt.h; main calls it) lets it finish, since
+// Ctrl-C keeps the work done so far; a second one removes the temporary file from inside the
+// handler before the process dies. Without the handlers a signal kills as it always does, and
+// the temporary file stays.
 //
 // The temporary file is always one this process created (O_EXCL): a file already under that
 // name, whatever it is (a leftover of a killed run, or an input that happens to bear the name),
-// is never removed or written; the next free name is taken instead.
+// is never removed or written; the next free name is taken instead. So the hidden leftovers of
+// runs killed by SIGKILL (which no handler sees) stay until someone removes them.
 #ifndef BOOMERANG_CLI_ATOMIC_FILE_H_
 #define BOOMERANG_CLI_ATOMIC_FILE_H_
 
@@ -36,8 +37,8 @@ std::filesystem::path TemporaryPathFor(const std::filesystem::path& path, int at
 
 // Creates a new, empty temporary file for `path` (O_EXCL, close-on-exec, with `mode` before the
 // umask), under the first free name of TemporaryPathFor, and registers it for the second-signal
-// cleanup (internal::TemporaryFileRegistration, held by *registration) before any signal can
-// come between the two. Returns the open descriptor, or -1 with errno set (EEXIST after 100
+// cleanup (internal::RegisterTemporaryFile; the interrupt signals are blocked meanwhile, so none
+// comes between the two). Returns the open descriptor, or -1 with errno set (EEXIST after 100
 // names taken). Never removes or opens an existing file.
 int CreateTemporaryFileFor(const std::filesystem::path& path, int mode,
                            std::filesystem::path* temporary);
@@ -48,7 +49,7 @@ namespace internal {
 // progress, if any. Async-signal-safe (one unlink on a fixed buffer).
 void RemoveTemporaryFileNow();
 
-// Until Clear() or the end of the write, RemoveTemporaryFileNow() removes the registered path:
+// Until ClearTemporaryFile(), RemoveTemporaryFileNow() removes the registered path:
 // the temporary file of the command line's write in progress (or of the probe of
 // output_path.cc). One at a time; set by CreateTemporaryFileFor.
 void RegisterTemporaryFile(const std::filesystem::path& path);

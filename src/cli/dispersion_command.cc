@@ -31,7 +31,7 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
   outputs.json = arguments.json;
   if (!LoadProblemForOutputs(arguments.problem_file, arguments.overrides, outputs, &read, &error)) {
     std::cerr << "boomerang: " << error << "\n";
-    return FailureExitStatus();
+    return FailureExitStatus(error);
   }
   Problem& problem = read.problem;
   const DispersionSpec& dispersion = read.dispersion;
@@ -80,7 +80,7 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
   if (arguments.json) {
     std::cout << DispersionJson(result).dump(2) << "\n";
   } else {
-    WordsStream(outputs) << DispersionText(problem, result);
+    PrintWords(outputs, DispersionText(problem, result));
   }
   // The answer must have reached stdout before anything else is written.
   if (!CheckStandardOutput()) return 2;
@@ -89,7 +89,7 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
     const auto write = [&](std::ostream& out) { WriteDispersionCsv(result, out); };
     if (!WriteOutputFile("--csv", arguments.csv_path, write, &error)) {
       std::cerr << "boomerang: " << error << "\n";
-      return FailureExitStatus();
+      return FailureExitStatus(error);
     }
   }
   // The picture last: a missing gnuplot still leaves the numbers printed and the CSV written.
@@ -102,7 +102,7 @@ int RunDispersionCommand(const DispersionArguments& arguments) {
     figure.catch_radius_m = result.spec.catch_radius;
     if (WriteDispersionPicture(arguments.plot_path, figure, &error) != 0) {
       std::cerr << "boomerang: " << error << "\n";
-      return FailureExitStatus();
+      return FailureExitStatus(error);
     }
   }
   return status;

@@ -67,9 +67,9 @@ std::string DispersionText(const Problem& problem, const DispersionResult& r) {
       problem.name.empty() ? "problem" : problem.name, spec.samples, spec.seed,
       r.integrator_tolerance, r.num_threads, r.num_threads == 1 ? "" : "s",
       r.threads_refused > 0
-          ? fmt::format(
-                " of the {} asked for: the system would not start more, the results are the same",
-                r.num_threads + r.threads_refused)
+          ? fmt::format(" ({} more would not start: a memory or process limit; the results are "
+                        "the same)",
+                        r.threads_refused)
           : "",
       r.wall_time_s);
   text += fmt::format("Thrown exactly: {}.\n", ReturnInWords(r.nominal_return));

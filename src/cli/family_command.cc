@@ -94,7 +94,7 @@ int RunFamily(const FamilyArguments& arguments) {
       arguments.csv_path, arguments.plot_path, {}, plot::kDefaultPlotSpacingS, arguments.json};
   if (!LoadProblemForOutputs(arguments.problem_file, overrides, outputs, &read, &error)) {
     std::cerr << "boomerang: " << error << "\n";
-    return FailureExitStatus();
+    return FailureExitStatus(error);
   }
   Problem& problem = read.problem;
   FamilyOptions options = read.family;  // with optimize.tolerance and num_threads
@@ -143,7 +143,7 @@ int RunFamily(const FamilyArguments& arguments) {
     j["start"] = start;
     std::cout << j.dump(2) << "\n";
   } else {
-    WordsStream(outputs) << "Started from " << start << ".\n" << FamilyText(family);
+    PrintWords(outputs, "Started from " + start + ".\n" + FamilyText(family));
   }
   // The answer must have reached stdout before anything else is written.
   if (!CheckStandardOutput()) return 2;
@@ -157,7 +157,7 @@ int RunFamily(const FamilyArguments& arguments) {
     const auto write = [&](std::ostream& out) { WriteFamilyCsv(family, out); };
     if (!WriteOutputFile("--csv", arguments.csv_path, write, &error)) {
       std::cerr << "boomerang: " << error << "\n";
-      return FailureExitStatus();
+      return FailureExitStatus(error);
     }
   }
   if (!arguments.plot_path.empty() && !family.HasMembers()) {
@@ -166,7 +166,7 @@ int RunFamily(const FamilyArguments& arguments) {
     if (WriteFamilyPicture(arguments.plot_path, FamilyFigureOf(family, Tracks(family)), &error) !=
         0) {
       std::cerr << "boomerang: " << error << "\n";
-      return FailureExitStatus();
+      return FailureExitStatus(error);
     }
   }
   return status;

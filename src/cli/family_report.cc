@@ -246,7 +246,7 @@ std::string FamilyText(const ReturnFamilySummary& f) {
     }
     if (fl.WasStopped()) {
       // Cut by the time limit or Ctrl-C before it ended: its figures are not the throw's.
-      row += fmt::format(" | {:^46} {:>10}  {}", "flight cut short: unknown",
+      row += fmt::format(" | {:^43} {:>10}  {}", "flight cut short: unknown",
                          Forgiveness(m, scattered != nullptr), marks);
     } else {
       row += fmt::format(" | {:>6.1f} {:>6.1f} {:>6.2f} {:>6.2f} {:>6.1f} {:>8.3g} {:>10}  {}",
@@ -308,6 +308,12 @@ std::string FamilyText(const ReturnFamilySummary& f) {
       "Cost: {} flights, {} with their Jacobian, {} for the members' figures, {} for their "
       "sensitivities; {:.2f} s.\n",
       f.flights, f.jacobian_flights, f.member_flights, f.sensitivity_flights, f.wall_time_s);
+  if (f.threads_refused > 0) {
+    s += fmt::format(
+        "Note: the system would not start {} of the threads asked for (a memory or process "
+        "limit): the members were flown on the others, with the same figures.\n",
+        f.threads_refused);
+  }
   return s;
 }
 
@@ -432,6 +438,7 @@ nlohmann::ordered_json FamilyJson(const ReturnFamilySummary& f) {
                       {"sensitivity_flights", f.sensitivity_flights}};
   j["wall_time_s"] = f.wall_time_s;
   j["time_limit_reached"] = f.time_limit_reached;
+  j["threads_refused"] = f.threads_refused;
   return j;
 }
 

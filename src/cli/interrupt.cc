@@ -65,7 +65,7 @@ void InstallInterruptHandlers() {
   static const bool installed = [] {
     struct sigaction action {};
     action.sa_handler = OnInterruptSignal;
-    // All three are blocked while one is handled, so that a second signal arriving during the
+    // All four are blocked while one is handled, so that a second signal arriving during the
     // first handler waits for it instead of running the cleanup on a half-set flag.
     sigemptyset(&action.sa_mask);
     for (int sig : kInterruptSignals) sigaddset(&action.sa_mask, sig);
@@ -85,5 +85,9 @@ void InstallInterruptHandlers() {
 const std::atomic<bool>* InterruptFlag() { return &g_interrupted; }
 
 bool InterruptRequested() { return g_interrupted.load(); }
+
+void AddInterruptSignals(sigset_t* set) {
+  for (int sig : kInterruptSignals) sigaddset(set, sig);
+}
 
 }  // namespace boomerang::cli

@@ -59,7 +59,7 @@ int RunOptimize(const OptimizeArguments& arguments) {
                               arguments.plot_interval_s, arguments.json};
   if (!LoadProblemForOutputs(arguments.problem_file, overrides, outputs, &read, &error)) {
     std::cerr << "boomerang: " << error << "\n";
-    return FailureExitStatus();
+    return FailureExitStatus(error);
   }
   if (!IsValidForOptimization(read.problem, read.dispersion, read.family, &error) ||
       !read.optimizer.IsValid(&error)) {
@@ -91,8 +91,8 @@ int RunOptimize(const OptimizeArguments& arguments) {
     if (summary.family) j["family"] = FamilyChoiceJson(*summary.family);
     std::cout << j.dump(2) << "\n";
   } else {
-    WordsStream(outputs) << ThrowAdviceText(summary) << FamilyChoiceText(summary)
-                         << RobustComparisonText(summary);
+    PrintWords(outputs, ThrowAdviceText(summary) + FamilyChoiceText(summary) +
+                            RobustComparisonText(summary));
   }
   // The answer must have reached stdout before anything else is written.
   if (!CheckStandardOutput()) return 2;
@@ -103,7 +103,7 @@ int RunOptimize(const OptimizeArguments& arguments) {
     const auto write = [&](std::ostream& out) { WriteTrajectoryCsv(flight, out); };
     if (!WriteOutputFile("--csv", arguments.csv_path, write, &error)) {
       std::cerr << "boomerang: " << error << "\n";
-      return FailureExitStatus();
+      return FailureExitStatus(error);
     }
   }
   const int status = summary.IsConverged() ? 0 : 1;
@@ -138,7 +138,7 @@ int RunOptimize(const OptimizeArguments& arguments) {
   if (!WriteFlightPictures(arguments.plot_path, arguments.report_path, figure, make_report,
                            &error)) {
     std::cerr << "boomerang: " << error << "\n";
-    return FailureExitStatus();
+    return FailureExitStatus(error);
   }
   return status;
 }

@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 #include <sys/stat.h>
 
+#include <cerrno>
 #include <cmath>
 #include <iostream>
 #include <string_view>
+#include <system_error>
 
+#include "boomerang/core/visible_text.h"
 #include "boomerang/io/problem_file.h"
 #include "cli/file_identity.h"
 #include "cli/interrupt.h"
@@ -137,13 +140,24 @@ bool LoadProblemForOutputs(const std::string& problem_file,
          CheckOutputsAreNotInputs(outputs, InputFilesOf(problem_file, file->problem), error);
 }
 
-int FailureExitStatus() { return InterruptRequested() ? 1 : 2; }
+int FailureExitStatus(std::string_view message) {
+  // The command line's own words for a stop by the interrupt ("cannot write: interrupted",
+  // "not written: interrupted: gnuplot ... was stopped"), or the system's for EINTR.
+  const bool by_interrupt =
+      message.find(": interrupted") != std::string_view::npos ||
+      message.find(std::generic_category().message(EINTR)) != std::string_view::npos;
+  return InterruptRequested() && by_interrupt ? 1 : 2;
+}
 
 std::ostream& WordsStream(const OutputOptions& outputs) {
   for (const NamedOutput& o : GivenOutputs(outputs)) {
     if (IsStandardOutput(*o.path)) return std::cerr;
   }
   return std::cout;
+}
+
+void PrintWords(const OutputOptions& outputs, std::string_view words) {
+  WordsStream(outputs) << internal::WithControlCharactersShown(words);
 }
 
 }  // namespace boomerang::cli

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "boomerang/io/problem_file.h"
@@ -55,14 +56,20 @@ bool LoadProblemForOutputs(const std::string& problem_file,
                            const std::vector<std::string>& overrides, const OutputOptions& outputs,
                            ProblemFile* file, std::string* error);
 
-// The exit status of a command that failed after its message was printed (an output that could
-// not be written or drawn, a problem file that could not be read): 1 when the user's interrupt
-// had come (it stopped what failed: a blocked write, a wait for a FIFO's writer; an interrupted
-// command exits 1), 2 for an error.
-int FailureExitStatus();
+// The exit status of a command that failed with `message` (already printed): 1 when the user's
+// interrupt caused the failure (it stopped a blocked write, a wait for a FIFO's writer or
+// reader, gnuplot: the message then says ": interrupted", or the system's "Interrupted system
+// call"), since an interrupted command exits 1 keeping what was done; 2 for any other error,
+// after an interrupt too (a full disk stays an error).
+int FailureExitStatus(std::string_view message);
 
-// Where the command's words go: stdout, or stderr when an output takes stdout ("-").
+// Where the command's words go: stdout, or stderr when an output takes stdout ("-", or a path
+// that is stdout: IsStandardOutputPath).
 std::ostream& WordsStream(const OutputOptions& outputs);
+
+// Writes the command's words there (WordsStream) with the control characters they quote (a
+// problem named by a file called "a<ESC>[2J.toml") shown, not sent to the terminal.
+void PrintWords(const OutputOptions& outputs, std::string_view words);
 
 }  // namespace boomerang::cli
 

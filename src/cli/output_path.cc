@@ -2,10 +2,13 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <linux/fs.h>
 #include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#ifdef __linux__
+#include <linux/fs.h>  // FS_IOC_GETFLAGS: the immutable and append-only flags
+#endif
 
 #include <cerrno>
 #include <iostream>
@@ -49,6 +52,7 @@ bool ProbeCreation(std::string_view option, const fs::path& path, const fs::path
 // can be seen. An immutable or append-only file (chattr +i, +a) refuses even root; in a sticky
 // directory (/tmp) only the file's or the directory's owner may replace it.
 std::string WhyNotReplaceable(const fs::path& file) {
+#ifdef __linux__
   const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
   if (fd >= 0) {
     int flags = 0;
@@ -61,6 +65,7 @@ std::string WhyNotReplaceable(const fs::path& file) {
       return "is append-only (chattr +a), so it cannot be replaced; give another path";
     }
   }
+#endif
   struct stat info {
   }, directory{};
   const uid_t me = ::geteuid();
@@ -113,15 +118,20 @@ bool WriteThrough(int fd, const std::function<void(std::ostream&)>& write, std::
   return true;
 }
 
+// Whether path names the file or pipe that descriptor fd is, other than a character device (a
+// terminal, /dev/null), which takes several writers without loss.
+bool IsFileOfDescriptor(const fs::path& path, int fd) {
+  struct stat output {};
+  struct stat descriptor {};
+  return ::stat(path.c_str(), &output) == 0 && ::fstat(fd, &descriptor) == 0 &&
+         output.st_dev == descriptor.st_dev && output.st_ino == descriptor.st_ino &&
+         !S_ISCHR(output.st_mode);
+}
+
 }  // namespace
 
 bool IsStandardOutputPath(const fs::path& path) {
-  if (path == kStandardOutputPath) return true;
-  struct stat output {
-  }, standard{};
-  return ::stat(path.c_str(), &output) == 0 && ::fstat(STDOUT_FILENO, &standard) == 0 &&
-         output.st_dev == standard.st_dev && output.st_ino == standard.st_ino &&
-         !S_ISCHR(output.st_mode);
+  return path == kStandardOutputPath || IsFileOfDescriptor(path, STDOUT_FILENO);
 }
 
 bool ClassifyOutputPath(std::string_view option, const fs::path& path, OutputTarget* target,
@@ -133,6 +143,10 @@ bool ClassifyOutputPath(std::string_view option, const fs::path& path, OutputTar
   if (IsStandardOutputPath(path)) {
     *target = {OutputKind::kStandardOutput, {}};
     return true;
+  }
+  // /dev/stderr onto err.txt would be renamed over the file the messages go to.
+  if (IsFileOfDescriptor(path, STDERR_FILENO)) {
+    return refuse("is the command's stderr, where its messages go; give another path");
   }
   struct stat link_info {};
   if (::lstat(path.c_str(), &link_info) != 0) {

@@ -13,6 +13,7 @@ namespace boomerang::cli {
 namespace {
 
 bool g_stdout_failure_reported = false;
+bool g_stdout_was_closed = false;  // held by the read-only /dev/null below
 
 }  // namespace
 
@@ -21,6 +22,7 @@ void GuardStandardDescriptorsAndSignals() {
   // closed descriptor was. Read-only: a write to the placeholder of stdout fails and is reported.
   for (int fd = STDIN_FILENO; fd <= STDERR_FILENO; ++fd) {
     if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    if (fd == STDOUT_FILENO) g_stdout_was_closed = true;
     const int placeholder = ::open("/dev/null", O_RDONLY);
     if (placeholder >= 0 && placeholder != fd) {
       ::dup2(placeholder, fd);
@@ -46,8 +48,9 @@ bool CheckStandardOutput() {
   if (!g_stdout_failure_reported) {
     g_stdout_failure_reported = true;
     std::cerr << "boomerang: cannot write to stdout: "
-              << (error_number != 0 ? std::generic_category().message(error_number)
-                                    : std::string("the write failed"))
+              << (g_stdout_was_closed ? std::string("stdout is closed (>&-)")
+                  : error_number != 0 ? std::generic_category().message(error_number)
+                                      : std::string("the write failed"))
               << "; the answer is lost\n";
   }
   return false;

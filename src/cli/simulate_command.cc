@@ -40,7 +40,7 @@ int RunSimulate(const SimulateArguments& arguments) {
     ReportedProblem reported{file, arguments.overrides, ProblemFile{}};
     if (!LoadProblemFile(file, arguments.overrides, &reported.contents, &error)) {
       std::cerr << "boomerang: " << error << "\n";
-      return FailureExitStatus();
+      return FailureExitStatus(error);
     }
     // Only the outputs need the samples (a summary needs none): a flight keeps them only then.
     if (!IsValid(reported.contents.problem, &error) ||
@@ -57,7 +57,6 @@ int RunSimulate(const SimulateArguments& arguments) {
     std::cerr << "boomerang: " << error << "\n";
     return 2;
   }
-  std::ostream& words = WordsStream(outputs);
   // Flown in order; a Ctrl-C cuts the flight in progress and leaves the rest unflown, and what
   // was flown is still reported (exit status 1), as is a flight cut by simulation.max_wall_time_s,
   // by the step budget or by the numerics.
@@ -100,8 +99,8 @@ int RunSimulate(const SimulateArguments& arguments) {
     }
   } else {
     for (size_t k = 0; k < problems.size(); ++k) {
-      if (k > 0) words << "\n";
-      words << FlightSummaryText(problems[k].contents.problem, flights[k]);
+      PrintWords(outputs,
+                 (k > 0 ? "\n" : "") + FlightSummaryText(problems[k].contents.problem, flights[k]));
     }
   }
   // The answer must have reached stdout before anything else is written.
@@ -111,7 +110,7 @@ int RunSimulate(const SimulateArguments& arguments) {
     const auto write = [&](std::ostream& out) { WriteTrajectoryCsv(flights.front(), out); };
     if (!WriteOutputFile("--csv", arguments.csv_path, write, &error)) {
       std::cerr << "boomerang: " << error << "\n";
-      return FailureExitStatus();
+      return FailureExitStatus(error);
     }
   }
 
@@ -131,7 +130,7 @@ int RunSimulate(const SimulateArguments& arguments) {
   if (!WriteFlightPictures(arguments.plot_path, arguments.report_path, figure, make_report,
                            &error)) {
     std::cerr << "boomerang: " << error << "\n";
-    return FailureExitStatus();
+    return FailureExitStatus(error);
   }
   return status;
 }

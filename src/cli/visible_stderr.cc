@@ -10,7 +10,8 @@ namespace boomerang::cli {
 namespace {
 
 // Collects what is written and passes it on, shown visible, at each newline and flush (std::cerr
-// flushes after every output operation), so that a UTF-8 C1 control is seen whole.
+// flushes after every output operation); a trailing 0xC2 waits for the next byte, so that a
+// UTF-8 C1 control split between two writes is still seen whole.
 class VisibleTextBuffer : public std::streambuf {
  public:
   explicit VisibleTextBuffer(std::streambuf* target) : target_(target) {}
@@ -27,9 +28,19 @@ class VisibleTextBuffer : public std::streambuf {
     return size;
   }
   int sync() override {
-    if (pending_.empty()) return target_->pubsync();
+    // A lead byte 0xC2 at the end may begin a C1 control whose second byte the next write
+    // brings: it waits for it.
+    std::string held;
+    if (!pending_.empty() && static_cast<unsigned char>(pending_.back()) == 0xC2) {
+      held = pending_.back();
+      pending_.pop_back();
+    }
+    if (pending_.empty()) {
+      pending_ = held;
+      return target_->pubsync();
+    }
     const std::string shown = internal::WithControlCharactersShown(pending_);
-    pending_.clear();
+    pending_ = held;
     const auto size = static_cast<std::streamsize>(shown.size());
     if (target_->sputn(shown.data(), size) != size) return -1;
     return target_->pubsync();

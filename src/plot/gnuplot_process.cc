@@ -353,12 +353,18 @@ RenderedPicture RenderWithGnuplot(std::string_view script_body, PictureFormat fo
   const fs::path script_path = directory.path() / kScriptName;
   {
     std::ofstream script(script_path, std::ios::binary);
+    // The errno of the write that failed ("File too large" under ulimit -f, "No space left on
+    // device") is the reason; ofstream keeps none of its own.
+    errno = 0;
     script << GnuplotTerminalLines(format, width_px, height_px) << script_body
            << "\nunset output\n";
     script.flush();
     if (!script) {
+      const int error_number = errno;
       return Failure(RenderStatus::kSystemError,
-                     fmt::format("cannot write the gnuplot script {}", script_path.string()));
+                     fmt::format("cannot write the gnuplot script {}{}", script_path.string(),
+                                 error_number != 0 ? ": " + std::string(std::strerror(error_number))
+                                                   : std::string()));
     }
   }
 

@@ -24,7 +24,7 @@ namespace boomerang::internal {
 // throws is rethrown here once every thread has stopped (the first one; the other jobs still
 // handed out are skipped).
 template <typename Job>
-int RunParallel(int count, int threads, const Job& job) {
+[[nodiscard]] int RunParallel(int count, int threads, const Job& job) {
   std::atomic<int> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;

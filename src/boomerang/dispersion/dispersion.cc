@@ -161,7 +161,7 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
   r.stopped_by = static_cast<StopReason>(stop_reason.load());
   // The threads that ran: fewer than asked only when the system refused some.
   r.threads_refused = refused;
-  r.num_threads -= refused;
+  if (refused > 0) r.num_threads = std::min(spec.samples, options.num_threads) - refused;
 
   // The statistics in index order, so that they are the same bits for any thread count.
   long caught = 0;
@@ -214,19 +214,22 @@ DispersionResult RunDispersion(const Problem& nominal_problem, const DispersionS
       s.standard_deviation = sd;
       sensitivities.push_back(s);
     }
-    internal::RunParallel(static_cast<int>(sensitivities.size()), options.num_threads, [&](int j) {
-      ScatterSensitivity& s = sensitivities[static_cast<std::size_t>(j)];
-      ScatterDraw plus, minus;
-      plus[s.source] = s.standard_deviation;
-      minus[s.source] = -s.standard_deviation;
-      const ReturnPointShift shift = FlyReturnPointShift(
-          ScatteredProblem(problem, plus), ScatteredProblem(problem, minus), run_options.stop);
-      // A landing point against a closest approach still counts: the statistics above take a
-      // landing point for the return point of a throw that lands first.
-      s.measured = shift.physical;
-      s.shift_per_sigma = s.measured ? Eigen::Vector3d(0.5 * shift.shift) : Eigen::Vector3d::Zero();
-      s.horizontal_variance = s.shift_per_sigma.head<2>().squaredNorm();
-    });
+    // A few flights: the samples' loop above has reported any refused thread.
+    static_cast<void>(internal::RunParallel(
+        static_cast<int>(sensitivities.size()), options.num_threads, [&](int j) {
+          ScatterSensitivity& s = sensitivities[static_cast<std::size_t>(j)];
+          ScatterDraw plus, minus;
+          plus[s.source] = s.standard_deviation;
+          minus[s.source] = -s.standard_deviation;
+          const ReturnPointShift shift = FlyReturnPointShift(
+              ScatteredProblem(problem, plus), ScatteredProblem(problem, minus), run_options.stop);
+          // A landing point against a closest approach still counts: the statistics above take a
+          // landing point for the return point of a throw that lands first.
+          s.measured = shift.physical;
+          s.shift_per_sigma =
+              s.measured ? Eigen::Vector3d(0.5 * shift.shift) : Eigen::Vector3d::Zero();
+          s.horizontal_variance = s.shift_per_sigma.head<2>().squaredNorm();
+        }));
     double total = 0.0;
     for (const ScatterSensitivity& s : sensitivities) {
       total += s.horizontal_variance;

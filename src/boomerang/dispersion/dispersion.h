@@ -129,8 +129,9 @@ struct DispersionResult {
   std::vector<ScatterSensitivity> sensitivities;
   Eigen::Matrix3d linearized_covariance = Eigen::Matrix3d::Zero();
 
-  // The threads the samples were flown on: DispersionOptions::num_threads, less those the
-  // system would not start (a memory or process limit; threads_refused), with the same results.
+  // The threads the samples were flown on: DispersionOptions::num_threads, or, when the system
+  // would not start threads_refused of them (a memory or process limit), those that started
+  // (no more than the samples), with the same results.
   int num_threads = 1;
   int threads_refused = 0;
   double wall_time_s = 0.0;

@@ -139,6 +139,9 @@ struct ReturnFamilySummary {
   long sensitivity_flights = 0;  // two per member and free parameter (double)
   double wall_time_s = 0.0;
   bool time_limit_reached = false;
+  // Threads of num_threads the system would not start for the members' flights (a memory or
+  // process limit): they ran on the others, with the same figures.
+  int threads_refused = 0;
 
   bool HasMembers() const { return !members.empty(); }
   std::string BriefReport() const;  // One line.

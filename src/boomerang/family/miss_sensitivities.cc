@@ -68,11 +68,12 @@ MissSensitivities ComputeMissSensitivities(const Problem& problem,
   }
   const int n = static_cast<int>(free.size());
   std::vector<ReturnPointShift> shifts(free.size());
-  RunParallel(n, num_threads, [&](int c) {
+  // Nested in the members' loop, which reports refused threads; here one only slows them.
+  static_cast<void>(RunParallel(n, num_threads, [&](int c) {
     const double h = SensitivityStep(free[c]);
     shifts[c] = FlyReturnPointShift(MovedThrow(problem, free[c], h),
                                     MovedThrow(problem, free[c], -h), stop);
-  });
+  }));
   MissSensitivities result;
   result.flights = 2L * n;
   // Onto the plane normal to V(t*), B B^T: at a closest approach the miss is normal to V, so its

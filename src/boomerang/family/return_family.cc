@@ -300,10 +300,12 @@ TracedCurve TraceBothWays(const ReturnConditions& conditions, const CurvePoint& 
   const auto on_point = [&](const CurvePoint&) {
     return reporter.Report(FamilyStage::kTrace, ++traced_so_far, options.max_members, curve_index);
   };
-  internal::RunParallel(2, options.num_threads, [&](int k) {
+  // Two threads at most: a refused one only makes the two directions take turns (the members'
+  // loop reports refusals, CompleteMembers).
+  static_cast<void>(internal::RunParallel(2, options.num_threads, [&](int k) {
     traces[k] = internal::TraceCurve(conditions, start, k == 0 ? -1 : 1, continuation, limits.trace,
                                      on_point);
-  });
+  }));
   // A closed loop is the whole family: the other direction went round it the other way.
   if (traces[1].end == CurveEnd::kClosedLoop) {
     traces[0] = CurveTrace();
@@ -381,7 +383,7 @@ void CompleteMembers(const Problem& nominal, const DispersionSpec& dispersion,
   // sensitivity flights the rest.
   const int threads_per_member = std::max(1, options.num_threads / std::max(count, 1));
   std::atomic<long> done{0}, member_flights{0}, sensitivity_flights{0}, jacobian_flights{0};
-  internal::RunParallel(count, options.num_threads, [&](int k) {
+  summary->threads_refused = internal::RunParallel(count, options.num_threads, [&](int k) {
     ReturnFamilyMember& m = members[k];
     Problem p = nominal;
     p.throw_parameters = m.throw_parameters;

@@ -24,8 +24,8 @@ bool AreValidBounds(double lower, double upper, std::string* why) {
   if (upper - lower >= kMinBoundsWidthFraction * scale) return true;
   if (why != nullptr) {
     *why = fmt::format(
-        "is {:.3g} wide, narrower than the search can resolve (at least {:g} times the larger of "
-        "1 and the bounds' size); to keep a parameter fixed, leave it out of [optimize.bounds]",
+        "is {:.3g} wide, narrower than the search can resolve (at least {:g} times the largest of "
+        "1, |lower| and |upper|); to keep a parameter fixed, leave it out of [optimize.bounds]",
         upper - lower, kMinBoundsWidthFraction);
   }
   return false;

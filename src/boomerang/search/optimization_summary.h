@@ -62,10 +62,13 @@ struct RobustOptimum {
   // time limit or an interrupt came first), as the proportions above then have trials = 0.
   std::optional<double> nominal_rms_miss;
   std::optional<double> robust_rms_miss;
-  long evaluations = 0;             // Residual plus Jacobian evaluations of the robust stage
-  std::string termination;          // Ceres' message
-  bool time_limit_reached = false;  // max_time_s cut the polish or the comparison short
-  bool interrupted = false;         // the interrupt ended the polish
+  long evaluations = 0;     // Residual plus Jacobian evaluations of the robust stage
+  std::string termination;  // Ceres' message
+  // A time limit (max_time_s, or simulation.max_wall_time_s for the robust throw's flight) or
+  // the interrupt cut the polish, the robust throw's flight or the comparison short.
+  bool time_limit_reached = false;
+  bool interrupted = false;
+  int threads_refused = 0;  // by the system, in the comparison's dispersions (see below)
 };
 
 // objective.prefer other than first_found: the family of returns through the search's answer,

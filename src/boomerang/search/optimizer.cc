@@ -441,6 +441,7 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
     summary.robust =
         internal::RunRobustStage(problem, options, dispersion, summary, limits, reporter);
     summary.time_limit_reached = summary.time_limit_reached || summary.robust->time_limit_reached;
+    summary.threads_refused = std::max(summary.threads_refused, summary.robust->threads_refused);
     if (summary.robust->interrupted) {
       summary.termination_type = TerminationType::kInterrupted;
       summary.message = "interrupted during the robust stage; " + summary.message;
@@ -449,10 +450,13 @@ OptimizationSummary Optimize(const Problem& problem, const OptimizerOptions& opt
       // The answer asked for is the robust throw: cut short, it is not an answer (its polish,
       // its flight or its comparison is unfinished), even though the nominal throw returns.
       summary.termination_type = TerminationType::kNoConvergence;
+      const std::optional<double>& flight_limit = problem.simulation.max_wall_time;
       summary.message = fmt::format(
-          "the time limit of {:.3g} s (max_time_s) passed during the robust stage, so the most "
-          "forgiving throw is unfinished{}; for the nominal throw: {}",
+          "a time limit (optimize.max_time_s = {:g} s{}) passed during the robust stage, so the "
+          "most forgiving throw is unfinished{}; for the nominal throw: {}",
           options.max_time_s,
+          flight_limit ? fmt::format(", or simulation.max_wall_time_s = {:g} s", *flight_limit)
+                       : std::string(),
           summary.robust->flight.WasStopped() ? " (its own flight was cut short)" : "",
           summary.message);
     }

@@ -148,9 +148,16 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   r.robust_catch_probability = robust_scatter.catch_probability;
   if (nominal_scatter.HasReturnStatistics()) r.nominal_rms_miss = nominal_scatter.rms_miss;
   if (robust_scatter.HasReturnStatistics()) r.robust_rms_miss = robust_scatter.rms_miss;
-  r.time_limit_reached = r.time_limit_reached || nominal_scatter.stopped_by != StopReason::kNone ||
-                         robust_scatter.stopped_by != StopReason::kNone ||
+  // What cut the stage short, whichever part it cut: the polish, the comparison's scattered
+  // throws or the robust throw's own flight.
+  r.time_limit_reached = r.time_limit_reached ||
+                         nominal_scatter.stopped_by == StopReason::kDeadline ||
+                         robust_scatter.stopped_by == StopReason::kDeadline ||
                          r.flight.end_reason == FlightEndReason::kDeadlinePassed;
+  r.interrupted = r.interrupted || nominal_scatter.stopped_by == StopReason::kInterrupt ||
+                  robust_scatter.stopped_by == StopReason::kInterrupt ||
+                  r.flight.end_reason == FlightEndReason::kInterrupted;
+  r.threads_refused = std::max(nominal_scatter.threads_refused, robust_scatter.threads_refused);
   return r;
 }
 
