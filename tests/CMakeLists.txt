@@ -58,6 +58,10 @@ target_link_libraries(boomerang_simulation_layer_tests PRIVATE boomerang_simulat
 target_link_libraries(boomerang_simulation_layer_tests PRIVATE boomerang_source_paths)
 gtest_discover_tests(boomerang_simulation_layer_tests DISCOVERY_TIMEOUT 60)
 
+# Every EXPECT_NEAR / ASSERT_NEAR bound has its derivation or source in a comment beside it.
+add_test(NAME TolerancesAreDocumented
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tolerances_are_documented.sh ${CMAKE_CURRENT_SOURCE_DIR})
+
 # No unresolved merge conflict anywhere in the tree (docs/reliability.md once held one).
 add_test(NAME RepositoryHasNoMergeConflictMarkers
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_merge_conflict_markers.sh ${PROJECT_SOURCE_DIR})

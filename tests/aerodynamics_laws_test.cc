@@ -172,10 +172,12 @@ TEST(AerodynamicsLaws, UniformInflowInHoverIsMomentumTheorys) {
   // The secant is iterated to 1e-13 of v; Glauert's relation is solved to rounding.
   EXPECT_NEAR(inflow.uniform, std::sqrt(thrust / (2.0 * rho_a)), 1e-9 * inflow.uniform);
   EXPECT_TRUE(inflow.gradient_body.isZero());
-  // Glauert's relation's limits: hover and fast edgewise flight.
+  // Glauert's relation's limits: hover and fast edgewise flight. In hover (k = +-4) the start
+  // k / sqrt(|k|) = +-2 is the root and Newton's first residual is exactly 0: exact, 1e-14 being
+  // a few ulp of 2.
   EXPECT_NEAR(GlauertInducedVelocity<double>(4.0, 0.0, 0.0), 2.0, 1e-14);
-  EXPECT_NEAR(GlauertInducedVelocity<double>(4.0, 1e6, 0.0), 4.0 / 1e3, 4.0 / 1e3 * 1e-5);
   EXPECT_NEAR(GlauertInducedVelocity<double>(-4.0, 0.0, 0.0), -2.0, 1e-14);
+  EXPECT_NEAR(GlauertInducedVelocity<double>(4.0, 1e6, 0.0), 4.0 / 1e3, 4.0 / 1e3 * 1e-5);
 }
 
 // Pitt-Peters' steady state is momentum theory's: with the states held at their equilibrium in
@@ -200,14 +202,23 @@ TEST(AerodynamicsLaws, PittPetersSteadyStateIsTheUniformInflow) {
     InflowStates(x) += 2e-4 * InflowStates(rates);
     if (InflowStates(rates).norm() < 1e-12) break;
   }
+  // The slowest state, v_0, relaxes at lambda_0 >= 4 rho A v_0 / M_00 = 1.5 pi v_0 / R (the
+  // wake's damping; the thrust falling with v_0 only adds to it), several per second here: each
+  // step of 2e-4 s takes about 1e-3 of the gap off, so the loop reaches its 1e-12 (far above the
+  // rates' rounding, ~1e-15) within a fraction of its steps. A residual r leaves v_0 within
+  // r / lambda_0: the 1e-9 asserted leaves well below 1e-9 m/s, negligible in the check below.
   EXPECT_LT(InflowStates(rates).norm(), 1e-9) << "the inflow states did not settle";
-  EXPECT_NEAR(InflowStates(x)(0), v_uniform, 1e-6 * v_uniform);
+  // Pitt-Peters' mass flow carries a regularisation of 1e-6 m^2/s^2 under V_T (induced_inflow.h):
+  // v_0 sqrt(v_0^2 + 1e-6) = k against Glauert's v^2 = k shifts v_0 by 1e-6 / (4 v_0) (the
+  // thrust falling with v_0 only halves it), and the settled residual leaves 1e-9 m/s.
+  EXPECT_NEAR(InflowStates(x)(0), v_uniform, 0.25e-6 / v_uniform + 1e-9);
 }
 
 // The lifting-line share of the lift: 0 for a vanishing span, 1 for an infinite one, one half at
 // aspect ratio 2, rising with it; and it multiplies the section lift only.
 TEST(AerodynamicsLaws, TheLiftingLineTipLossHasItsLimits) {
   EXPECT_EQ(LiftingLineLiftFraction(0.0), 0.0);
+  // A / (A + 2) = 1 - 2 / (A + 2): 2e-12 below 1 at A = 1e12, plus two roundings.
   EXPECT_NEAR(LiftingLineLiftFraction(1e12), 1.0, 1e-11);
   EXPECT_DOUBLE_EQ(LiftingLineLiftFraction(2.0), 0.5);
   for (double a = 0.5; a < 50.0; a *= 1.5) {
@@ -239,6 +250,12 @@ TEST(AerodynamicsLaws, TheLiftingLineTipLossHasItsLimits) {
   const Eigen::Vector3d v(18.0, -4.0, 2.5), w(1.0, -2.0, 60.0);
   const AerodynamicLoads<double> a = with.Loads<double>(v, w);
   const AerodynamicLoads<double> b = scaled_blades.Loads<double>(v, w);
+  // kappa times the interpolated C_L, or the interpolation of kappa C_L: the same number but for
+  // about four roundings of each station's C_L (|C_L| <= 0.9), so each station's load agrees to
+  // ~4 u; summed over the 16 stations that is 4 u times sum |load| / |sum load|, and 1e-12 allows
+  // that cancellation to reach 2000. Without the tip loss the lift differs by 1 - kappa = 0.14
+  // (A = 2 L / c = 12.3) of a lift of about 1/2 rho S |v|^2 C_L, a few newtons here: 0.01 N is
+  // far below that and far above rounding.
   EXPECT_LT((a.force_body - b.force_body).norm(), 1e-12 * b.force_body.norm());
   EXPECT_LT((a.torque_body - b.torque_body).norm(), 1e-12 * b.torque_body.norm());
   EXPECT_GT((a.force_body - without.Loads<double>(v, w).force_body).norm(), 0.01);
@@ -267,6 +284,8 @@ TEST(AerodynamicsLaws, NoShippedPolarSpinsABoomerangUp) {
         fastest = std::max(fastest, std::abs(OmegaBody(s.state)(2)));
       }
       EXPECT_LE(fastest, spin0 * (1.0 + 1e-9)) << file << ", " << ToString(kind);
+      // Landing at least 5 % slower: Azuma et al. measured 28 % lost in 3.5 s, and the
+      // integration error in omega_3 (tolerance 1e-8 of it per step) is orders below 5 %.
       EXPECT_LT(std::abs(OmegaBody(r.samples.back().state)(2)), 0.95 * spin0)
           << file << ", " << ToString(kind);
     }
@@ -293,6 +312,9 @@ TEST(AerodynamicsLaws, TheBuiltInSectionIsTheShippedFile) {
   const auto at = [&](double deg) {
     return polar.At<double>(std::cos(DegreesToRadians(deg)), std::sin(DegreesToRadians(deg)));
   };
+  // Values of the table, read back: 0 deg is a row, and 20 deg and 0 deg's C_D lie on flat
+  // stretches (a zero step), so exact; at 90 deg the angle is pi/2 to a few ulp, which C_D's
+  // slope of ~0.7 per rad turns into below 1e-15, which 1e-12 bounds.
   EXPECT_NEAR(at(0).lift, 0.40, 1e-12);
   EXPECT_NEAR(at(20).lift, 0.90, 1e-12);
   EXPECT_NEAR(at(0).drag, 0.028, 1e-12);

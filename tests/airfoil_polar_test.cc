@@ -32,6 +32,9 @@ AirfoilPolarSpec Spec(PolarKind kind) {
 TEST(AirfoilPolar, FlatPlateIsTheNormalForceResolved) {
   const AirfoilPolar plate(Spec(PolarKind::kFlatPlate));
   const double cd0 = plate.spec().drag_minimum;
+  // 2 s c and C_D0 + 2 s^2 from sin and cos of the converted angle (each within an ulp): two or
+  // three roundings of values at most 2 (ulp 4.4e-16), and cos(pi/2), sin(pi) of the rounded
+  // angles are 6e-17, 1.2e-16, not 0.
   EXPECT_NEAR(At(plate, 45).lift, 1.0, 1e-15);
   EXPECT_NEAR(At(plate, 90).lift, 0.0, 1e-15);
   EXPECT_NEAR(At(plate, 90).drag, cd0 + 2.0, 1e-15);
@@ -40,21 +43,32 @@ TEST(AirfoilPolar, FlatPlateIsTheNormalForceResolved) {
 }
 
 TEST(AirfoilPolar, HessIsAttachedBelowStallAndContinuousEverywhere) {
-  const AirfoilPolarSpec spec = Spec(PolarKind::kHess);
+  // The stall at 12 deg blended over 8 deg, whose joins and slopes the checks below are written
+  // for (the default blend, 5 deg over 1 deg, is far steeper).
+  AirfoilPolarSpec spec = Spec(PolarKind::kHess);
+  spec.stall_angle = DegreesToRadians(12.0);
+  spec.stall_blend = DegreesToRadians(8.0);
   const AirfoilPolar hess(spec);
   const double a = DegreesToRadians(5.0);
+  // Below the stall the weight is exactly 1 and the plate's exactly 0, and these are the
+  // evaluator's own operations in its order (k = 0: the drag is C_D0 either way): equal but for
+  // contraction, 1e-15 being a few ulp of these values.
   const double lift = spec.lift_at_zero + spec.lift_slope * std::sin(a);
   EXPECT_NEAR(At(hess, 5).lift, lift, 1e-15);
   EXPECT_NEAR(At(hess, 5).drag,
               spec.drag_minimum + spec.drag_factor * std::pow(lift - spec.lift_at_zero, 2), 1e-15);
-  // Past the blend, and in reversed flow, the flat plate.
+  // Past the blend, and in reversed flow, the flat plate: the weight is exactly 0 there, so the
+  // blend returns the plate's own numbers (1e-15: a few ulp).
   const AirfoilPolar plate(Spec(PolarKind::kFlatPlate));
   for (double alpha : {40.0, 90.0, 135.0, 180.0, -100.0, -30.0}) {
     EXPECT_NEAR(At(hess, alpha).lift, At(plate, alpha).lift, 1e-15) << alpha;
     EXPECT_NEAR(At(hess, alpha).drag, At(plate, alpha).drag, 1e-15) << alpha;
   }
   // No jumps: across the joins (stall, end of blend, +-90 deg) the coefficients move by no more
-  // than their largest slope (|dC/dalpha| < 20 per rad here) times the step.
+  // than their largest slope there times the step. The smoothstep's slope vanishes at both ends
+  // of the blend, so beside a join the slope is the attached polar's (a cos alpha <= 5.74) or
+  // the plate's (|2 cos 2 alpha| <= 2, drag |2 sin 2 alpha| <= 2): 20 per rad bounds it with room
+  // (rounding, ~1e-15, is far below the 4e-6 allowed), and a jump would show as a jump.
   const double step = 1e-7;
   for (double join_deg : {12.0, 20.0, -12.0, -20.0, 90.0, -90.0, 180.0}) {
     const SectionCoefficients<double> below = At(hess, join_deg - RadiansToDegrees(step));
@@ -62,8 +76,13 @@ TEST(AirfoilPolar, HessIsAttachedBelowStallAndContinuousEverywhere) {
     EXPECT_LT(std::abs(above.lift - below.lift), 20 * 2 * step) << join_deg;
     EXPECT_LT(std::abs(above.drag - below.drag), 20 * 2 * step) << join_deg;
   }
-  // Continuous slopes too (C^1): one-sided differences over h on either side of a join differ
-  // by O(h) times the second derivative (|C''| < 500 per rad^2 in the blend), not by O(1).
+  // Continuous slopes too (C^1): one-sided differences over h on either side of a join each
+  // differ from the slope at the join by at most (h / 2) max|C''|, so from each other by h
+  // max|C''|, not by O(1) (a kink would leave the jump between a and the plate's slope, ~3.7 per
+  // rad at the stall). |C''| is largest at the blend's ends, w'' (C_attached - C_plate) with
+  // |w''| = 6 (cos alpha / (sin 20 deg - sin 12 deg))^2: 6 * 55.6 * cos^2(20 deg) * 1.72 = 507 at
+  // 20 deg, 379 at 12 deg, the other terms below 6: so at most 510 h, and 500 * 2 h keeps a factor
+  // two (the differences' rounding, ~1e-11, is far below).
   const double h = 1e-4;
   for (double join_deg : {12.0, 20.0, -12.0, -20.0, 90.0, -90.0}) {
     const double j = DegreesToRadians(join_deg);
@@ -91,6 +110,10 @@ TEST(AirfoilPolar, TableInterpolatesLinearlyBetweenItsRows) {
   ASSERT_TRUE(ParsePolarTable(kSmallTable, "small.csv", &spec.table, &error)) << error;
   ASSERT_TRUE(IsValid(spec, &error)) << error;
   const AirfoilPolar table(spec);
+  // At a row (0 deg: FastAtan2(0, 1) = 0 exactly) the interpolation weight is 0: the row itself.
+  // Mid-row, three roundings of values near 1 (ulp 2.2e-16) and FastAtan2's 1.6 ulp of the angle
+  // times slopes of at most 1.3 per rad: below 1e-15, and 1e-14 bounds it. At +-180 deg both
+  // sides are 0 to the rounded pi's 1.2e-16 times a slope below 0.1 per rad.
   EXPECT_NEAR(At(table, 0).lift, 0.3, 1e-15);
   EXPECT_NEAR(At(table, 0).moment, -0.05, 1e-15);
   EXPECT_NEAR(At(table, 45).lift, 0.2, 1e-14);
@@ -155,6 +178,7 @@ TEST(FastAtan2, AgreesWithStdAtan2ToAFewUlpOverTheWholeCircle) {
     const double y = std::ldexp(unit(random), exponent(random));
     const double x = std::ldexp(unit(random), exponent(random));
     const double exact = std::atan2(y, x);
+    // The heading's bound: fast_atan2.h's 1.6 ulp plus libm's 0.5 ulp, each below eps |atan2|.
     ASSERT_NEAR(FastAtan2(y, x), exact, 4 * ulp * std::max(std::abs(exact), 0.25 * kPi))
         << y << " " << x;
   }

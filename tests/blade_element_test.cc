@@ -1,11 +1,14 @@
 // The blade-element and averaged models: agreement with the paper's closed forms where their
 // assumptions coincide, convergence in the number of stations, mirror symmetry, Galilean
 // invariance under a steady wind, the wind's power law, and the averaged loads.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "boomerang/aero/airfoil_polar.h"
 #include "boomerang/aero/blade_element_aerodynamics.h"
 #include "boomerang/body/two_wing_geometry.h"
 #include "boomerang/flight/boomerang_dynamics.h"
@@ -77,9 +80,12 @@ TEST(BladeElement, LoadsConvergeAsTheStationsAreDoubled) {
   const double torque32 = relative(l32.torque_body, reference.torque_body);
   EXPECT_LT(force32, force8 / 16.0) << force8 << " " << force32;
   EXPECT_LT(torque32, torque8 / 16.0) << torque8 << " " << torque32;
-  // docs/physics.md §10.2 quotes the 8-station accuracy of this state.
-  EXPECT_LT(force8, 5e-3) << force8;
-  EXPECT_LT(torque8, 5e-3) << torque8;
+  // The default 8 stations must not add an error larger than the section's own: Azuma's polar
+  // is digitised within 0.003 in the coefficients (docs/validation.md §1), 5e-3 of its typical
+  // C_L of 0.6, so the quadrature's relative error must be below that (docs/physics.md §10.2).
+  const double polar_uncertainty = 0.003 / 0.6;
+  EXPECT_LT(force8, polar_uncertainty) << force8;
+  EXPECT_LT(torque8, polar_uncertainty) << torque8;
 }
 
 // The averaged model's loads are the resolved loads averaged over `phases` spin phases: turning
@@ -128,6 +134,135 @@ AerodynamicLoads<double> PlainSum(const BladeElementAerodynamics& blade, const E
     torque += r.cross(d_force) + s.moment_factor * q * q * c.moment * s.nose_up_axis;
   }
   return {force, torque};
+}
+
+// ---- One station by hand (issue 31) ----
+// The loads of a single station computed here from their definitions, by vector geometry, with
+// nothing of the code's own: the section's axes, its factors and the station's place are built
+// from the arm's description, so that a sign, a factor or an axis wrong in the code shows.
+//
+// The arm: from (0.05, 0.02, 0) m along +x, 0.3 m long, chord 0.05 m, the leading edge towards
+// +y, the upper face +z (chord x normal = span: a right-handed arm). One Gauss-Legendre station
+// sits at mid-span with weight 2, i.e. it carries the whole span L; the load line is a quarter
+// chord behind the leading edge, 1/4 c ahead of the mid-chord line the arm runs on.
+constexpr double kArmLength = 0.3, kArmChord = 0.05, kAirDensity = 1.2;
+const Eigen::Vector3d kArmRoot(0.05, 0.02, 0.0);
+const Eigen::Vector3d kSpan = Eigen::Vector3d::UnitX(), kChord = Eigen::Vector3d::UnitY(),
+                      kNormal = Eigen::Vector3d::UnitZ();
+// A section whose coefficients are the same at every angle of attack (a table of two equal
+// rows), so that only the geometry of the loads is tested: C_L, C_D and a nose-down C_M.
+constexpr double kCl = 0.6, kCd = 0.05, kCm = -0.08;
+
+AeroStrip OneArm() {
+  AeroStrip strip;
+  strip.root_body = kArmRoot;
+  strip.span_body = kSpan;
+  strip.chord_body = kChord;
+  strip.normal_body = kNormal;
+  strip.length = kArmLength;
+  strip.root_chord = strip.tip_chord = kArmChord;
+  return strip;
+}
+
+AirfoilPolar ConstantSectionWithMoment() {
+  AirfoilPolarSpec spec;
+  spec.kind = PolarKind::kTable;
+  std::string error;
+  const std::string table = fmt::format("-180, {0}, {1}, {2}\n180, {0}, {1}, {2}\n", kCl, kCd, kCm);
+  EXPECT_TRUE(ParsePolarTable(table, "constant.csv", &spec.table, &error)) << error;
+  return AirfoilPolar(spec);
+}
+
+struct HandLoads {
+  Eigen::Vector3d force, torque;
+};
+
+// The station's loads from their definitions: the station moves through the local air at
+// u = v + omega x r + (v_i) z (the wake moves the air by v_i along -z); its spanwise part does not
+// count; the air meets it at w = -u. Drag is along w, lift across it in the section's plane,
+// towards the upper face when the air comes from ahead and below (lift = w_hat x span, which is
+// +normal for w = -chord); q = rho |u|^2 / 2; per unit span the force is q c (C_L lift_hat +
+// C_D drag_hat) and the pitching moment q c^2 C_M about the span axis (a positive moment raises
+// the leading edge: a small turn about +span takes the chord towards the normal, span x chord =
+// normal). lift_share multiplies the lift alone (the tip loss).
+HandLoads ByHand(const Eigen::Vector3d& v, const Eigen::Vector3d& omega, double inflow_uniform,
+                 const Eigen::Vector3d& inflow_gradient, double lift_share) {
+  const Eigen::Vector3d r = kArmRoot + 0.5 * kArmLength * kSpan + 0.25 * kArmChord * kChord;
+  const double induced = inflow_uniform + inflow_gradient.dot(r);
+  Eigen::Vector3d u = v + omega.cross(r) + induced * kNormal;
+  u -= u.dot(kSpan) * kSpan;
+  const double q = 0.5 * kAirDensity * u.squaredNorm();
+  const Eigen::Vector3d drag_hat = -u.normalized();
+  const Eigen::Vector3d lift_hat = drag_hat.cross(kSpan);
+  const double span = kArmLength;
+  HandLoads loads;
+  loads.force = q * kArmChord * span * (lift_share * kCl * lift_hat + kCd * drag_hat);
+  const Eigen::Vector3d pitching = q * kArmChord * kArmChord * span * kCm * kSpan;
+  loads.torque = r.cross(loads.force) + pitching;
+  return loads;
+}
+
+// A handful of operations on numbers of order 1-100: their rounding is below 1e-14 of the
+// loads' size, which 1e-12 bounds with room; a factor or a sign wrong moves them by tens of %.
+void ExpectLoadsMatch(const AerodynamicLoads<double>& code, const HandLoads& hand,
+                      const char* what) {
+  const double scale = hand.force.norm() + hand.torque.norm() / kArmLength;
+  EXPECT_LT((code.force_body - hand.force).norm(), 1e-12 * scale)
+      << what << "\n code " << code.force_body.transpose() << "\n hand " << hand.force.transpose();
+  EXPECT_LT((code.torque_body - hand.torque).norm(), 1e-12 * scale * kArmLength)
+      << what << "\n code " << code.torque_body.transpose() << "\n hand "
+      << hand.torque.transpose();
+}
+
+// Lift, drag, the pitching moment (its axis and its chord squared), the rolling and pitching
+// moments of the force about G, and the spin torque, each against the hand computation, in
+// translation, in spin with roll and pitch rates, in reversed flow and through the wake.
+TEST(BladeElement, OneStationsLoadsAreTheHandComputedOnes) {
+  const BladeElementAerodynamics blade({OneArm()}, ConstantSectionWithMoment(), kAirDensity, 1,
+                                       0.25, 1, false);
+  ASSERT_EQ(blade.stations().size(), 1u);
+  const Eigen::Vector3d none = Eigen::Vector3d::Zero();
+  struct Case {
+    const char* what;
+    Eigen::Vector3d v, omega;
+    double inflow_uniform;
+    Eigen::Vector3d inflow_gradient;
+  };
+  const Case cases[] = {
+      {"forward and down: the air from ahead and below", {0.0, 20.0, -3.0}, none, 0.0, none},
+      {"forward and up", {1.0, 15.0, 4.0}, none, 0.0, none},
+      {"backward: reversed flow", {0.0, -12.0, 1.0}, none, 0.0, none},
+      {"spinning, rolling and pitching", none, {1.5, -2.0, 50.0}, 0.0, none},
+      {"spinning through the wake", {3.0, 2.0, -1.0}, {0.0, 0.0, 45.0}, 1.5, {2.0, -1.0, 0.0}},
+  };
+  for (const Case& c : cases) {
+    InducedInflow<double> inflow;
+    inflow.uniform = c.inflow_uniform;
+    inflow.gradient_body = c.inflow_gradient;
+    ExpectLoadsMatch(blade.Loads<double>(c.v, c.omega, inflow),
+                     ByHand(c.v, c.omega, c.inflow_uniform, c.inflow_gradient, 1.0), c.what);
+  }
+  // The spin torque of an arm advancing into still air opposes the spin (drag), and with lift
+  // and drag alone it is r x F's z-component: checked above; here its sign, independently.
+  const Eigen::Vector3d spin(0.0, 0.0, 50.0);
+  EXPECT_LT(blade.Loads<double>(none, spin).torque_body.z(), 0.0);
+}
+
+// With the tip loss, the lift (not the drag, nor the pitching moment) is Prandtl's lifting-line
+// share for the elliptic loading of a wing of aspect ratio A (Anderson, Fundamentals of
+// Aerodynamics, §5.3: a = a0 / (1 + a0 / (pi A)) with the thin-aerofoil slope a0 = 2 pi), for the
+// arm as half of a wing of span 2 L and chord c: A = 2 L / c = 12, a share of 6/7.
+TEST(BladeElement, TheTipLossIsTheLiftingLinesShareOfTheLift) {
+  const BladeElementAerodynamics blade({OneArm()}, ConstantSectionWithMoment(), kAirDensity, 1,
+                                       0.25, 1, true);
+  const double a0 = 2.0 * kPi;
+  const double aspect_ratio = 2.0 * kArmLength / kArmChord;
+  const double share = (a0 / (1.0 + a0 / (kPi * aspect_ratio))) / a0;
+  // A few operations on numbers of order 1-40: a few ulp of 6/7.
+  ASSERT_NEAR(share, 6.0 / 7.0, 1e-15);
+  const Eigen::Vector3d v(0.0, 20.0, -3.0), omega(0.5, 0.0, 30.0);
+  ExpectLoadsMatch(blade.Loads<double>(v, omega),
+                   ByHand(v, omega, 0.0, Eigen::Vector3d::Zero(), share), "with the tip loss");
 }
 
 std::vector<AirfoilPolarSpec> EveryPolarKind() {
@@ -204,6 +339,7 @@ TEST(BladeElement, TheLoadsJacobianMatchesCentralDifferences) {
         const double numeric = ((i < 3 ? plus.force_body(i) : plus.torque_body(i - 3)) -
                                 (i < 3 ? minus.force_body(i) : minus.torque_body(i - 3))) /
                                (2 * h);
+        // The bound derived in the heading comment: truncation and rounding below 1e-8.
         EXPECT_NEAR(jacobian(i, j), numeric, 1e-6 * (1.0 + std::abs(numeric)))
             << ToString(spec.kind) << " load " << i << " input " << j;
       }
@@ -344,6 +480,8 @@ TEST(Wind, PowerLawGrowsWithHeightFromTheReferenceValue) {
   e.wind_reference_height = 10.0;
   e.wind_exponent = 0.14;
   const Eigen::Vector3d reference = e.WindVelocityInertial();
+  // A power and a few products of numbers of order 1-4: rounding of a few ulp, below 1e-15 of 4 m/s
+  // at the reference height (where the power is exactly 1) and 1e-14 elsewhere.
   EXPECT_NEAR((e.WindVelocityAt(10.0) - reference).norm(), 0.0, 1e-15);
   EXPECT_NEAR(e.WindVelocityAt(2.0).norm(), 4.0 * std::pow(0.2, 0.14), 1e-14);
   EXPECT_NEAR(e.WindVelocityAt(20.0).norm(), 4.0 * std::pow(2.0, 0.14), 1e-14);

@@ -44,6 +44,8 @@ TEST(BoomerangDynamics, TorqueFreeBodyConservesEnergyAndAngularMomentum) {
   }
   EXPECT_LE(worst_energy, 1e-8);
   EXPECT_LE(worst_momentum, 1e-8);
+  // 10 s at 0.05 s is 201 samples with the release: more than 150 says the run was checked over
+  // its whole length, not cut short.
   EXPECT_GT(r.samples.size(), 150u);
 }
 
@@ -71,6 +73,11 @@ TEST(BoomerangDynamics, IntermediateAxisTumblesAndMajorAxisIsStable) {
     }
     return min_projection;
   };
+  // Energy and |H| are conserved (to 1e-11 per step here). On the orbit that leaves the
+  // intermediate axis the rate about it swings from +10 to -10 rad/s less O(perturbation^2 / 10):
+  // a reversal reaches about -10, no reversal stays above 0, so -9 separates them. About a
+  // stable axis the same invariants hold the rate about it within O(1e-3^2 / 10) = 1e-7 of 10:
+  // 9.99 is a floor far below that and far above anything a tumble would leave.
   EXPECT_LT(rate_about(intermediate, minor), -9.0) << "the intermediate-axis spin must reverse";
   EXPECT_GT(rate_about(major, minor), 9.99);
   EXPECT_GT(rate_about(minor, major), 9.99);
@@ -94,6 +101,11 @@ TEST(BoomerangDynamics, GravityOnlyFollowsTheParabolaAndLandsOnTime) {
     const Eigen::Vector3d v0 = VelocityInertial(InitialState(p.throw_parameters));
     const double h0 = p.throw_parameters.release_height;
     const double t_land = (v0(2) + std::sqrt(v0(2) * v0(2) + 2 * g * h0)) / g;
+    // Rounding alone, counted: at most ~2250 steps (RK4's 1 ms over the 2.25 s flight), each
+    // rounding positions of up to 33 m and velocities of up to 18 m/s by about u, add at most
+    // ~1e-11 m to the position linearly (the landing point's 1e-10 and the samples' keep a factor
+    // ten), ~6e-12 m to Z, hence 5e-13 s to the landing time at V_Z = -12 m/s and ~3e-12 m to the
+    // apex height (where dZ/dt = 0, so the located time's error enters only to second order).
     EXPECT_NEAR(r.flight_time, t_land, 1e-11);
     ASSERT_TRUE(r.landing_point.has_value());
     EXPECT_NEAR((*r.landing_point - Eigen::Vector3d(v0(0) * t_land, v0(1) * t_land, 0)).norm(), 0.0,
@@ -102,6 +114,7 @@ TEST(BoomerangDynamics, GravityOnlyFollowsTheParabolaAndLandsOnTime) {
     for (const FlightSample& s : r.samples) {
       const double t = s.time;
       const Eigen::Vector3d expected(v0(0) * t, v0(1) * t, h0 + v0(2) * t - 0.5 * g * t * t);
+      // The same ~1e-11 m of rounding as the landing point's (counted above): a factor ten.
       EXPECT_NEAR((PositionInertial(s.state) - expected).norm(), 0.0, 1e-10) << t;
     }
   }
@@ -131,6 +144,9 @@ TEST(BoomerangDynamics, VerticalThrowReturnsThroughTheCatchPoint) {
     const double dt = 1e-6;
     t -= rate(t) / ((rate(t + dt) - rate(t - dt)) / (2 * dt));
   }
+  // The parabola to rounding, as above: ~1e-11 m in P over the steps, so ~1e-11 m x 12 m/s over
+  // |V|^2 = 144 m^2/s^2, ~1e-12 s, in the root of (P - C)·V, located to EventTimeWidth
+  // (flight_events.h, below 3e-15 s); the miss ~1e-11 m. 1e-9 keeps a wide margin on both.
   EXPECT_NEAR(r.return_point.time, t, 1e-9);
   const Eigen::Vector3d miss(vx * t, 0.0, vz * t - 0.5 * g * t * t);
   EXPECT_NEAR((r.return_point.miss_vector - miss).norm(), 0.0, 1e-9);

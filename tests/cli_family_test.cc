@@ -47,10 +47,15 @@ std::vector<std::string> Fields(const std::string& line) {
   return fields;
 }
 
+// The family's own wall-clock limit (family.max_time_s, 300 s by default) lifted as kNoTimeLimit
+// lifts the optimizer's: on a slow or loaded machine it would cut the tracing short and change the
+// members, the words and the exit status these tests check.
+const std::string kNoFamilyTimeLimit = " --set family.max_time_s=86400";
+
 // paper_wind.toml from near its answer (docs/optimizer.md, to the digits shown): the [throw]
 // returns within optimize.tolerance (1 cm), so it is the family's start; optimize's polish alone
 // starts from it.
-const std::string kWind = ProblemPath("paper_wind.toml") + kNoTimeLimit +
+const std::string kWind = ProblemPath("paper_wind.toml") + kNoTimeLimit + kNoFamilyTimeLimit +
                           " --set optimize.global_algorithm=none --set throw.elevation_deg=20.56"
                           " --set throw.azimuth_deg=-133.37 --set throw.layover_deg=75.12";
 
@@ -161,7 +166,7 @@ TEST(FamilyCli, BadInputIsRefusedBeforeAnyFlightNamingTheKeyAndWritesNothing) {
 TEST(FamilyCli, WithoutAReturnToStartFromItExitsOneAndSaysWhy) {
   const fs::path csv = FreshDirectory("none") / "f.csv";
   const CommandResult r = RunCli("family " + ProblemPath("vacuum_no_return.toml") + kNoTimeLimit +
-                                 " --quiet --csv " + csv.string());
+                                 kNoFamilyTimeLimit + " --quiet --csv " + csv.string());
   EXPECT_EQ(r.exit_status, 1) << r.err;
   EXPECT_NE(r.err.find("no family"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(csv));
@@ -183,6 +188,7 @@ TEST(FamilyCli, OptimizeWithPreferSaysWhichMemberItChoseAndWhy) {
   const auto speed = [&](const char* key) {
     return std::stod(family.at(key).get<std::string>().substr(std::string("catch speed ").size()));
   };
+  // Half a unit of the second decimal the words print.
   EXPECT_NEAR(speed("chosen_figure"), j.at("flight").at("return").at("speed").get<double>(), 0.005);
   EXPECT_LE(speed("chosen_figure"), speed("first_found_figure"));
 }

@@ -125,10 +125,13 @@ TEST(CliInterrupt, AWallClockLimitCutsASimulateFlightAndSaysSo) {
 }
 
 // A million samples: Ctrl-C ends the run, and the statistics of the samples flown are reported.
+// On two threads whatever the machine's width (a million samples of about a millisecond each
+// take over eight minutes there, and the signal comes a second in), so that the run cannot end
+// before it on any machine.
 TEST(CliInterrupt, CtrlCDuringDispersionReportsTheSamplesFlown) {
   const testing::RunningCli running =
       testing::StartCli({"dispersion", ProblemPath("paper_calm_dispersion.toml"), "--json", "--set",
-                         "dispersion.samples=1000000"});
+                         "dispersion.samples=1000000", "--threads", "2"});
   ASSERT_TRUE(testing::WaitForText(running.err_file, "throws flown"));
   ASSERT_EQ(::kill(running.pid, SIGINT), 0);
   int wait_status = 0;

@@ -146,6 +146,8 @@ TEST(CurveContinuation, CorrectionOntoTheCurveLandsOnTheNearestPoint) {
   EXPECT_LE(std::abs(p.f(0)), Options().tolerance);
   EXPECT_LE((p.x - x0.normalized()).norm(), Options().tolerance);
   EXPECT_GT(p.determinant, 0.0);
+  // The tangent is a column of JacobiSVD's V, a product of a few plane rotations: unit to a few
+  // eps, within 1e-14 = 45 eps.
   EXPECT_NEAR(p.tangent.norm(), 1.0, 1e-14);
   EXPECT_NEAR(p.tangent.dot(p.x), 0.0, 1e-12);
 }
@@ -199,6 +201,7 @@ TEST(CurveContinuation, ASphereCutByAPlaneIsACircleWithItsExtremesInEachCoordina
   ASSERT_EQ(trace.turning_points.size(), 6u);
   for (const CurveTurningPoint& t : trace.turning_points) {
     const double expected = c / 3 + (t.maximum ? 1 : -1) * r * std::sqrt(2.0 / 3.0);
+    // As on the plane circle: the Hermite interpolant's error, third order in the step.
     EXPECT_NEAR(t.x(t.coordinate), expected, std::pow(o.max_step, 3)) << t.coordinate;
   }
 }
@@ -248,6 +251,7 @@ TEST(CurveContinuation, PassesFoldsReportsThemAndEndsOnTheMargins) {
     ASSERT_EQ(trace.turning_points.size(), 1u);
     const CurveTurningPoint& t = trace.turning_points.front();
     EXPECT_EQ(t.coordinate, 0);
+    // As on the circle: the Hermite interpolant's error, third order in the step.
     EXPECT_NEAR(std::abs(t.x(0)), fold_x, std::pow(o.max_step, 3));
     EXPECT_EQ(t.maximum, t.x(0) > 0);
     for (const CurvePoint& p : trace.points) EXPECT_LE(std::abs(p.f(0)), o.tolerance);
@@ -279,6 +283,9 @@ TEST(CurveContinuation, ForwardsAndBackwardsVisitTheSameCurve) {
     for (const CurveTurningPoint& u : backwards.turning_points) {
       nearest = std::min(nearest, (t.x - u.x).norm());
     }
+    // Each trace's fold is within max_step^3 of the true one in x (the test above); in y the
+    // interpolant's third-order slope error is divided by x'' = 6 y = 3.5 there, so it is
+    // smaller still: two traces' folds are within twice max_step^3 of each other.
     EXPECT_LE(nearest, 2 * std::pow(o.max_step, 3));
   }
 }

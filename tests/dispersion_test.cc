@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -66,6 +67,8 @@ TEST(DispersionSampler, DrawsIndependentStandardNormals) {
     EXPECT_NEAR(mean, 0.0, 4.0 / std::sqrt(kN)) << i;
     EXPECT_NEAR(variance, 1.0, 4.0 * std::sqrt(2.0 / (kN - 1))) << i;
   }
+  // The product of two independent standard normals has mean 0 and variance 1: four standard
+  // errors 1/sqrt(N) of its mean, a 6e-5 chance of a false alarm.
   EXPECT_NEAR(cross / kN, 0.0, 4.0 / std::sqrt(kN));
 }
 
@@ -319,6 +322,8 @@ TEST(Dispersion, SmallScatterCovarianceMatchesTheLinearisedOne) {
   }
   const double n = spec.samples;
   const Eigen::Matrix3d& s = r.return_point_covariance;
+  // Four of the heading's standard errors: a variance's sqrt(2/(N-1)) relative, a covariance's
+  // sqrt((S_ii S_jj + S_ij^2)/(N-1)), both for normal return points (linear in normal draws).
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(s(i, i) / linear(i, i), 1.0, 4.0 * std::sqrt(2.0 / (n - 1.0))) << i;
     for (int j = 0; j < i; ++j) {
@@ -370,13 +375,16 @@ TEST(Dispersion, EllipseAxesAndOrientationOfARotatedCovariance) {
       rotation * Eigen::Vector2d(4.0, 1.0).asDiagonal() * rotation.transpose();
   for (double n : {1.0, 2.0, 3.0}) {
     const ErrorEllipse e = ErrorEllipseFor(covariance, Eigen::Vector2d(1, 2), n);
+    // Exact in exact arithmetic; the O(4) entries round to ~1e-15, which moves the eigenvalues
+    // and the angle by about as much (the gap is 3): 1e-12 bounds it with a margin.
     EXPECT_NEAR(e.semi_major, 2.0 * n, 1e-12);
     EXPECT_NEAR(e.semi_minor, 1.0 * n, 1e-12);
     EXPECT_NEAR(e.orientation, angle, 1e-12);
     EXPECT_EQ(e.center, Eigen::Vector2d(1, 2));
     EXPECT_DOUBLE_EQ(e.gaussian_probability, 1.0 - std::exp(-n * n / 2.0));
   }
-  // Round: any orientation; a major axis along Y is +90 deg, not -90.
+  // Round: any orientation; a major axis along Y is +90 deg, not -90. Exact: mean 5, radius
+  // hypot(-4, 0) = 4, sqrt(9) = 3, and atan2(+0, -8) / 2 is the rounded pi halved, kPi / 2.
   const ErrorEllipse along_y =
       ErrorEllipseFor(Eigen::Vector2d(1.0, 9.0).asDiagonal(), Eigen::Vector2d::Zero(), 1.0);
   EXPECT_NEAR(along_y.orientation, kPi / 2.0, 1e-15);
@@ -386,6 +394,9 @@ TEST(Dispersion, EllipseAxesAndOrientationOfARotatedCovariance) {
 // The Wilson interval's closed forms at the ends, its symmetry, and that it holds the estimate.
 TEST(Dispersion, WilsonIntervalEndsAndSymmetry) {
   const double z2 = kZ95 * kZ95;
+  // The closed forms are the interval's own algebra at p = 0 and 1 (and p -> 1 - p): about ten
+  // roundings of values below 1 on either side, ~6 u = 7e-16 at worst counted (u = 2^-53;
+  // differences such as 1 - b.upper are exact by Sterbenz).
   const ProportionEstimate none = WilsonInterval(0, 50);
   EXPECT_EQ(none.lower, 0.0);
   EXPECT_NEAR(none.upper, z2 / (50.0 + z2), 1e-15);
@@ -394,9 +405,12 @@ TEST(Dispersion, WilsonIntervalEndsAndSymmetry) {
   EXPECT_NEAR(all.lower, 50.0 / (50.0 + z2), 1e-15);
   const ProportionEstimate a = WilsonInterval(13, 40);
   const ProportionEstimate b = WilsonInterval(27, 40);
+  // The Wilson interval's symmetric form, p -> 1 - p: the ~7e-16 counted above.
   EXPECT_NEAR(a.lower, 1.0 - b.upper, 1e-15);
   EXPECT_LT(a.lower, a.estimate);
   EXPECT_GT(a.upper, a.estimate);
+  // kZ95 is the 97.5 % quantile to 16 digits (times erf's slope 0.12 there, below 1e-16), and
+  // erf and the division round by a few u: ~3e-16, which 1e-9 bounds with a wide margin.
   EXPECT_NEAR(a.confidence, 0.95, 1e-9);
   EXPECT_THROW(WilsonInterval(3, 2), std::invalid_argument);
   EXPECT_THROW(WilsonInterval(0, 0), std::invalid_argument);
@@ -457,7 +471,9 @@ TEST(RobustObjective, IsTheMeanOverTheCommonSamples) {
     const FlightResult flight = Simulate(p, ReturnPointOnly({}));
     sum += flight.return_point.miss_vector.squaredNorm();
   }
-  EXPECT_NEAR(e.mean_squared_miss, sum / 5.0, 1e-9 * sum);
+  // The same five flights both ways (the same throws, air, catch point and settings): only the
+  // sums differ, the objective's of m_k / 5 against (sum m_k) / 5, a few ulp of the sum.
+  EXPECT_NEAR(e.mean_squared_miss, sum / 5.0, 8.0 * std::numeric_limits<double>::epsilon() * sum);
 }
 
 // Levenberg-Marquardt from the nominal answer accepts only steps that lower the robust cost, so
@@ -563,6 +579,8 @@ TEST(RobustObjective, CatchMeasureIsTheSmoothedFractionCaught) {
       catch_objective.FreeValues(ToThrowVector(catch_problem.throw_parameters));
   const ObjectiveEvaluation e = catch_objective.Evaluate(x.data());
   const ObjectiveEvaluation reference = squared_miss.Evaluate(x.data());
+  // The same flights on the same samples, their misses summed alike (throw_objective.cc): equal
+  // in fact; 1e-12 of it keeps a margin.
   EXPECT_NEAR(e.mean_squared_miss, reference.mean_squared_miss,
               1e-12 * reference.mean_squared_miss);
 
@@ -583,6 +601,9 @@ TEST(RobustObjective, CatchMeasureIsTheSmoothedFractionCaught) {
     if (s > 0.05 && s < 0.95) ++near_the_circle;
   }
   ASSERT_GT(near_the_circle, 0) << "no sample near the circle: the smoothing would go untested";
+  // Exact in exact arithmetic: the misses read back from the scaled residuals (K / sqrt(K)^2, a
+  // few u) and the logistic written as 1 - 1/(1 + e^z) round to ~1e-15 (slope at most 1/4 in z,
+  // z to a few u of (R^2 + |miss|^2) / (0.4 R^2)), which 1e-12 bounds.
   EXPECT_NEAR(e.smoothed_catch_probability, fraction, 1e-12);
   EXPECT_NEAR(reference.smoothed_catch_probability, fraction, 1e-12) << "whichever the measure";
   // Every constraint holds at paper_calm's answer, so the cost is the catch term alone.
@@ -638,6 +659,8 @@ TEST(RobustObjective, CatchMeasureThrowCostsAtMostTheSquaredMissAndNominalThrows
   const ObjectiveEvaluation at_robust = judged(r.robust_throw);
   EXPECT_LE(at_robust.cost, at_squared.cost);
   EXPECT_LE(at_robust.cost, at_nominal.cost);
+  // The same throws flown on the same samples with the same settings as the stage's own judges
+  // (robust_stage.cc), so equal in fact; 1e-12 keeps a margin.
   EXPECT_NEAR(at_nominal.smoothed_catch_probability, r.nominal_smoothed_catch_probability, 1e-12);
   EXPECT_NEAR(at_robust.smoothed_catch_probability, r.robust_smoothed_catch_probability, 1e-12);
   EXPECT_NEAR(at_robust.mean_squared_miss, r.robust_mean_squared_miss,

@@ -192,6 +192,9 @@ TEST(ReturnFamily, TheTracedParametersPreferTheThrowersOnesAndCalmAirHoldsTheAzi
 TEST(ReturnConditions, TheMissPlaneBasisIsOrthonormalAndNormalToTheVelocity) {
   const Eigen::Vector3d v(-12.0, 5.0, -3.0);
   const Eigen::Matrix<double, 3, 2> b = internal::MissPlaneBasis(v);
+  // Z x V is exact (products with 0 and 1); each column is then normalised (|e|^2 = 1 to ~3 eps)
+  // and the second is normal to the first to its cross product's rounding: a few eps over the
+  // four entries of B^T B - I. B^T V is a few eps of |V| = 13.3 m/s: ~5e-15, within 1e-13.
   EXPECT_NEAR((b.transpose() * b - Eigen::Matrix2d::Identity()).norm(), 0.0, 1e-15);
   EXPECT_NEAR((b.transpose() * v).norm(), 0.0, 1e-13);
   EXPECT_EQ(b(2, 0), 0.0);
@@ -234,6 +237,8 @@ TEST(ReturnConditions, TheTwoConditionsAreTheMissAndTheirJacobianIsExactOnTheFam
     minus(k) -= h / conditions.Width(k);
     const Eigen::VectorXd numeric =
         (conditions.Evaluate(plus, false).f - conditions.Evaluate(minus, false).f) / (2 * h);
+    // jacobian_check.h's bound at tolerance 1e-12 (set above): noise 2e-10 / h and truncation
+    // h^2 |F'''| / 6 below 1e-5 for h = 1e-4, hence 1e-5 (1 + |J|).
     for (int i = 0; i < 2; ++i) {
       const double exact = e.jacobian(i, k) / conditions.Width(k);
       EXPECT_NEAR(exact, numeric(i), 1e-5 * (1.0 + std::abs(numeric(i)))) << i << " " << k;
@@ -290,6 +295,10 @@ TEST(ReturnFamily, EveryMemberReturnsWithinTheToleranceAndMeetsTheConstraints) {
     if (c.ends[e].kind != FamilyEndKind::kBound) continue;
     const ParameterBounds& b = *p.optimization.bounds[static_cast<int>(c.ends[e].parameter)];
     const double at = c.ends[e].upper ? b.upper : b.lower;
+    // A bound's margin is the box coordinate u itself (return_conditions.cc), and the crossing is
+    // kept once it is within margin_tolerance = 1e-6 (curve_continuation.h), which regula falsi
+    // on a margin smooth in the step reaches within its 12 iterations: 1e-6 of the width, plus
+    // the rounding of lower + u width; 2e-6 keeps a factor two.
     EXPECT_NEAR(Value(end.throw_parameters, c.ends[e].parameter), at, 2e-6 * (b.upper - b.lower));
   }
 }
@@ -674,6 +683,9 @@ TEST(FamilyChoice, TheThrowersRulesAndTheSideOfTheWind) {
   rules.elevation = DegreesToRadians(ThrowersRules::kElevationDeg);
   rules.spin_rate = RevPerSecondToRadPerSecond(ThrowersRules::kSpinRevPerS);
   rules.azimuth = DegreesToRadians(-ThrowersRules::kDirectionDeg);
+  // Exact in exact arithmetic: each term's degrees-radians round trip leaves a few ulp of its
+  // value (10 to 45), ~1e-15 over its scale, so the root of the sum is 0 or 1 to ~1e-15, which
+  // 1e-12 bounds.
   EXPECT_NEAR(TypicalThrowDistance(p, rules), 0.0, 1e-12);
   ThrowParameters off = rules;
   off.layover += DegreesToRadians(ThrowersRules::kLayoverScaleDeg);
@@ -716,11 +728,14 @@ TEST(FamilyChoice, OptimizeReportsThePreferredMember) {
   ProblemFile file = WindProblemNearItsAnswer();
   Problem& p = file.problem;
   file.optimizer.global_algorithm = GlobalAlgorithm::kNone;
-  const OptimizationSummary first = Optimize(p, file.optimizer, file.dispersion, file.family);
+  // The family stage's own wall-clock limit (300 s by default) lifted too, as OptionsFor does:
+  // binding on a slow machine it would cut the tracing and change the member reported.
+  const FamilyOptions family = OptionsFor(file);
+  const OptimizationSummary first = Optimize(p, file.optimizer, file.dispersion, family);
   ASSERT_TRUE(first.IsConverged()) << first.FullReport();
   EXPECT_FALSE(first.family.has_value());
   p.objective.prefer = FamilyPreference::kGentlestCatch;
-  const OptimizationSummary s = Optimize(p, file.optimizer, file.dispersion, file.family);
+  const OptimizationSummary s = Optimize(p, file.optimizer, file.dispersion, family);
   ASSERT_EQ(s.termination_type, TerminationType::kConverged) << s.FullReport();
   ASSERT_TRUE(s.family.has_value());
   EXPECT_GT(s.family->members, 1);

@@ -59,6 +59,8 @@ TEST(EventWatcher, AnExactZeroAtAStepEndIsCrossedOnceInTheNextStep) {
   ASSERT_EQ(count, 1);
   EXPECT_EQ(events[0].kind, EventKind::kGround);
   EXPECT_EQ(events[0].sign_before, 1.0);
+  // The zero is the step's start, inside the locator's last bracket, which is no wider than
+  // EventTimeWidth(h) (flight_events.h) and one of whose ends is returned.
   EXPECT_NEAR(events[0].time, 1.0, internal::EventTimeWidth(1.0));
   EXPECT_FALSE(watcher.Crossed(StateAt(-2.0, -1.0))) << "the crossing was consumed";
 }
@@ -121,6 +123,8 @@ TEST(EventWatcher, AFunctionStartingAtZeroWithANegativeSlopeStartsNegative) {
   ASSERT_EQ(count, 1);
   EXPECT_EQ(events[0].kind, EventKind::kApex);
   EXPECT_EQ(events[0].sign_before, -1.0);
+  // A straight line's root, located to EventTimeWidth(h) (flight_events.h); the line's own
+  // rounding moves it by a few ulp of 0.15 (~3e-17), inside that width's 1e-15 floor.
   EXPECT_NEAR(events[0].time, 0.15, internal::EventTimeWidth(0.1));
 }
 

@@ -28,6 +28,9 @@ TEST(FlightIntegrator, SamplesComeEveryOutputIntervalWithoutGaps) {
   const FlightResult r = Simulate(p);
   ASSERT_EQ(r.end_reason, FlightEndReason::kReachedMaxTime);
   ASSERT_EQ(r.samples.size(), 501u);
+  // Sample k is at k * output_interval, the same product as here (NextSampleTime,
+  // flight_integrator.h), and the last step ends at max_time exactly: equal in fact; 1e-12
+  // keeps a margin.
   for (size_t k = 0; k < r.samples.size(); ++k) {
     EXPECT_NEAR(r.samples[k].time, 0.001 * static_cast<double>(k), 1e-12) << k;
   }
@@ -45,6 +48,9 @@ TEST(FlightIntegrator, AReturnIsFoundEvenWhenNothingLimitsTheStep) {
   p.throw_parameters.elevation = kPi / 2;
   const FlightResult r = Simulate(p);
   ASSERT_EQ(r.return_point.kind, ReturnKind::kClosestApproach);
+  // dopri5 flies the parabola to rounding: ~100 steps of 0.02 s leave ~1e-13 m in Z (below
+  // 7 m), ~1e-14 s at 10 m/s, and the root is located to EventTimeWidth (flight_events.h,
+  // ~3e-15 s); the miss is ~1e-13 m. 1e-9 keeps a wide margin on both.
   EXPECT_NEAR(r.return_point.time, 2.0 * 10.0 / p.environment.gravity, 1e-9);
   EXPECT_NEAR(r.return_point.miss_distance, 0.0, 1e-9);
 }
@@ -146,6 +152,9 @@ TEST(FlightIntegrator, TheReturnIsTheSameEventAtALooseAndATightTolerance) {
     const ReturnPoint a = Simulate(tight, to_return).return_point;
     const ReturnPoint b = Simulate(loose, to_return).return_point;
     EXPECT_EQ(a.kind, b.kind) << k;
+    // Between the classes: the same event moves by the loose tolerance's error (its worst return
+    // point over 1000 sport throws is 0.42 m off at ~10 m/s, 0.04 s; docs/dispersion.md), a
+    // ripple taken for the return by seconds.
     EXPECT_NEAR(a.time, b.time, 0.05) << k;
   }
 }

@@ -10,6 +10,9 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "boomerang/flight/boomerang_dynamics.h"
+#include "boomerang/model/state.h"
+
 namespace boomerang {
 namespace {
 
@@ -110,6 +113,64 @@ TEST(PittPeters, TheRatesAreTheApparentMassInverted) {
   }
   EXPECT_DOUBLE_EQ(disc.inverse_radius, 1.0 / radius);
   EXPECT_DOUBLE_EQ(disc.density_times_area, density * kPi * radius * radius);
+}
+
+// The forcing of Pitt-Peters' first-harmonic states by the right-hand side itself (issue 31):
+// f = (T, Q . x' / R, Q . y' / R), Q the first moment of the thrust about G (Peters & HaQuang
+// 1988: the aerodynamic roll and pitch moments drive the first harmonics), x' downwind in the
+// disc and y' = z x x'. One arm with one station and a section with no pitching moment, in the
+// disc's plane: its thrust T acts at the station's place r alone, so Q = T r exactly, computed
+// here from r, not from the code's torque. With the states at zero the wake's damping vanishes
+// and dy/dt = M^-1 f, M = rho R^3 diag(8/3, 16/45, 16/45). A thrust downwind of G raises the
+// induced flow downwind (dv_fa/dt > 0), one to the lateral side the lateral gradient.
+TEST(PittPeters, TheFirstHarmonicsAreForcedByTheThrustsMomentsInTheWindsAxes) {
+  BoomerangShape shape;
+  shape.planform = PlanformKind::kArms;
+  shape.arms = {ArmSpec{}};  // from the origin along x, 0.3 m long, chord 0.05 m
+  AerodynamicsConfig aerodynamics;
+  aerodynamics.model = AerodynamicModel::kBladeElement;
+  aerodynamics.polar.kind = PolarKind::kConstant;
+  aerodynamics.stations_per_arm = 1;
+  aerodynamics.tip_loss = false;
+  aerodynamics.inflow = InflowModel::kDynamic;
+  Environment still_air;
+  still_air.gravity = 0.0;
+  const BoomerangDynamics dynamics(shape, aerodynamics, still_air);
+  ASSERT_EQ(dynamics.blade_elements()->stations().size(), 1u);
+  const Eigen::Vector3d r = dynamics.blade_elements()->stations()[0].position_body;
+  ASSERT_EQ(r.z(), 0.0);
+  ASSERT_GT(std::abs(r.y()), 0.01) << "the station is off G across the arm (its load line)";
+  const double radius = dynamics.disc_radius();
+  const double r3 = still_air.air_density * radius * radius * radius;
+  // Flows edgewise across the disc with a little downwash, spinning, none along the arm (whose
+  // spanwise part the section does not feel): U_in along -y puts the station (at +y) downwind;
+  // the others put it partly on the lateral side too.
+  for (const Eigen::Vector3d& v :
+       {Eigen::Vector3d(0.0, -15.0, -2.0), Eigen::Vector3d(10.0, -12.0, -2.0),
+        Eigen::Vector3d(-9.0, 11.0, 1.0)}) {
+    StateVector<double> x = StateVector<double>::Zero();
+    PositionInertial(x) = Eigen::Vector3d(0.0, 0.0, 10.0);
+    VelocityInertial(x) = v;  // the body's axes are the field's (the unit quaternion below)
+    AttitudeQuaternion(x) = Eigen::Vector4d(0.0, 0.0, 0.0, 1.0);
+    OmegaBody(x) = Eigen::Vector3d(0.0, 0.0, 30.0);
+    StateVector<double> dxdt;
+    dynamics(x, &dxdt);
+    const double thrust = dynamics.Loads(x).force_body.z();
+    ASSERT_GT(std::abs(thrust), 0.01);
+    const Eigen::Vector3d downwind = Eigen::Vector3d(-v.x(), -v.y(), 0.0).normalized();
+    const Eigen::Vector3d lateral = Eigen::Vector3d::UnitZ().cross(downwind);
+    const Eigen::Vector3d q = thrust * r;
+    const Eigen::Vector3d expected(thrust / (8.0 / 3.0 * r3),
+                                   q.dot(downwind) / radius / (16.0 / 45.0 * r3),
+                                   q.dot(lateral) / radius / (16.0 / 45.0 * r3));
+    // The code's disc axes fade out below 0.1 m/s of in-plane airspeed (boomerang_dynamics.h):
+    // 1 / sqrt(|U_in|^2 + 0.01) against 1 / |U_in|, 0.01 / (2 |U_in|^2) < 3e-5 relative here.
+    const Eigen::Vector3d got = InflowStates(dxdt);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(got(i), expected(i), 3e-5 * expected.norm())
+          << "state " << i << ", v " << v.transpose();
+    }
+  }
 }
 
 }  // namespace

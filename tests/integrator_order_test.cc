@@ -4,6 +4,7 @@
 // must keep order 4 between the steps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -52,17 +53,54 @@ FixedStepRun Integrate(const BoomerangDynamics& dynamics, const State& x0, int n
   return Integrate(dynamics, x0, n, DormandPrince5<double, kStateSize>(1.0));
 }
 
-State Reference(const Problem& p, double t) {
+// The reference: dopri5 at tolerance 1e-14 and the number of steps it took, whose local errors
+// (at most 1e-14 (1 + |x|) each, the tolerance's scaled norm) add up to at most steps 1e-14
+// (1 + max|x|): the bound ReferenceError below.
+struct ReferenceSolution {
+  State state;
+  double error_bound = 0.0;
+};
+
+ReferenceSolution Reference(const Problem& p, double t) {
   Problem tight = p;
   tight.simulation.integrator_tolerance = 1e-14;
   tight.simulation.max_time = t;
   tight.simulation.output_interval = t;
   const FlightResult r = Simulate(tight);
-  return r.samples.back().state;
+  double largest = 0.0;
+  for (const FlightSample& s : r.samples)
+    largest = std::max(largest, s.state.cwiseAbs().maxCoeff());
+  return {r.samples.back().state,
+          static_cast<double>(r.steps) * 1e-14 * (1.0 + largest) * std::sqrt(double(kStateSize))};
 }
 
 double ObservedOrder(double coarse_error, double fine_error) {
   return std::log2(coarse_error / fine_error);
+}
+
+// A method of order p has the global error e(h) = C h^p (1 + a h + b h^2 + ...). From the errors
+// at h and h/2, e / h^p = C (1 + a h) gives C and a (the order's next term), and so the error at
+// h/4 to first order; what is left is the next term, C b h^2 at most 3/16 of it in this
+// extrapolation, bounded by C (a h)^2 (the terms falling geometrically: |b| h^2 <= (|a| h)^2).
+// A method of another order misses the prediction by a factor of two or more. Each error is known
+// to within the reference's bound e_ref, which moves e_k / h_k^p by e_ref / h_k^p: added. The
+// observed orders log2(e(h) / e(h/2)) are printed beside. With at_least, only an error falling
+// slower than order p fails (a method whose error mixes order p with a higher one that takes
+// over as h shrinks, as dopri5's dense output does, falls faster).
+void ExpectOrder(const std::array<double, 3>& errors, double reference_error, double order,
+                 const char* what, bool at_least = false) {
+  // e_k / h_k^p in units of h_0^p: e_k 2^(k p).
+  const double scale[3] = {1.0, std::exp2(order), std::exp2(2.0 * order)};
+  const double r0 = errors[0] * scale[0], r1 = errors[1] * scale[1], r2 = errors[2] * scale[2];
+  const double constant = r1 - (r0 - r1);         // C, from r(h) = C + C a h at h and h/2
+  const double a_h = (r0 - r1) / constant * 2.0;  // a h_0
+  const double predicted = r1 - 0.5 * (r0 - r1);  // C (1 + a h_0 / 4)
+  const double bound = 3.0 / 16.0 * std::abs(constant) * a_h * a_h +
+                       reference_error * (scale[2] + 1.5 * scale[1] + 0.5 * scale[0]);
+  EXPECT_LE(at_least ? r2 - predicted : std::abs(r2 - predicted), bound)
+      << what << ": observed orders " << ObservedOrder(errors[0], errors[1]) << ", "
+      << ObservedOrder(errors[1], errors[2]) << "; errors " << errors[0] << ", " << errors[1]
+      << ", " << errors[2];
 }
 
 class IntegratorOrder : public ::testing::Test {
@@ -71,23 +109,23 @@ class IntegratorOrder : public ::testing::Test {
   BoomerangDynamics dynamics_{problem_.boomerang, problem_.aerodynamics, problem_.environment};
   State x0_ = InitialState(problem_.throw_parameters);
 
-  // The observed orders between n, 2n and 4n fixed steps over [0, kEndTime].
-  std::array<double, 2> ObservedOrders(int n, bool rk4) const {
-    const State reference = Reference(problem_, kEndTime);
-    double e[3];
+  // The errors of n, 2n and 4n fixed steps over [0, kEndTime], and the reference's bound.
+  std::array<double, 3> Errors(int n, bool rk4, double* reference_error) const {
+    const ReferenceSolution reference = Reference(problem_, kEndTime);
+    *reference_error = reference.error_bound;
+    std::array<double, 3> e;
     for (int k = 0; k < 3; ++k) {
-      e[k] = (Integrate(dynamics_, x0_, n << k, rk4).end - reference).norm();
+      e[k] = (Integrate(dynamics_, x0_, n << k, rk4).end - reference.state).norm();
     }
-    return {ObservedOrder(e[0], e[1]), ObservedOrder(e[1], e[2])};
+    return e;
   }
 };
 
-// Error constants vary by O(h) between refinements, so the observed order is the nominal one to
-// within a few tenths once the steps resolve the spin (omega h <= 0.25 here).
+// Once the steps resolve the spin (omega h <= 0.25 here).
 TEST_F(IntegratorOrder, RungeKutta4IsFourthOrder) {
-  const std::array<double, 2> orders = ObservedOrders(250, true);
-  EXPECT_NEAR(orders[0], 4.0, 0.3);
-  EXPECT_NEAR(orders[1], 4.0, 0.3);
+  double reference_error = 0.0;
+  const std::array<double, 3> e = Errors(250, true, &reference_error);
+  ExpectOrder(e, reference_error, 4.0, "rk4");
 }
 
 // The sixth-order error term grows with the spin (omega h), so the asymptotic regime needs
@@ -95,31 +133,35 @@ TEST_F(IntegratorOrder, RungeKutta4IsFourthOrder) {
 // where the point of flow reversal crosses a tip; those few steps stay below the fifth-order
 // error at these step sizes.)
 TEST_F(IntegratorOrder, DormandPrinceIsFifthOrder) {
-  const std::array<double, 2> orders = ObservedOrders(1000, false);
-  EXPECT_NEAR(orders[0], 5.0, 0.3);
-  EXPECT_NEAR(orders[1], 5.0, 0.3);
+  double reference_error = 0.0;
+  const std::array<double, 3> e = Errors(1000, false, &reference_error);
+  ExpectOrder(e, reference_error, 5.0, "dopri5");
 }
 
 // Between the steps: the continuous extensions (Hermite for RK4, Shampine's for DP5) are of order
 // 4, so the error half way through a step falls by 16 per halving (for DP5 the fifth-order step
-// error is smaller still, so the interpolant dominates).
+// error is smaller still, and the mid-step error falls faster than order 4 as the fifth-order
+// part takes over): at least order 4, with the same bound as above.
 TEST_F(IntegratorOrder, DenseOutputIsFourthOrderBetweenSteps) {
   for (bool rk4 : {true, false}) {
-    double errors[3];
+    std::array<double, 3> errors;
+    double reference_error = 0.0;
     const int counts[3] = {125, 250, 500};
     for (int k = 0; k < 3; ++k) {
       const int n = counts[k];
-      const State reference = Reference(problem_, kEndTime - 0.5 * kEndTime / n);
-      errors[k] = (Integrate(dynamics_, x0_, n, rk4).mid_step - reference).norm();
+      const ReferenceSolution reference = Reference(problem_, kEndTime - 0.5 * kEndTime / n);
+      reference_error = std::max(reference_error, reference.error_bound);
+      errors[k] = (Integrate(dynamics_, x0_, n, rk4).mid_step - reference.state).norm();
     }
-    EXPECT_GE(ObservedOrder(errors[1], errors[2]), 3.7)
-        << (rk4 ? "rk4 " : "dopri5 ") << errors[1] << " " << errors[2];
+    ExpectOrder(errors, reference_error, 4.0, rk4 ? "rk4's dense output" : "dopri5's dense output",
+                /*at_least=*/true);
   }
 }
 
 // The two integrators reach the same flight. RK4's error at h/2 is estimated by Richardson from
-// h and h/2, |q_h - q_{h/2}| / (2^4 - 1), for each quantity q; the observed order is 4 +- 0.3
-// (above), which makes that estimate good to a factor 1.3, so twice it bounds RK4's error. dopri5
+// h and h/2, |q_h - q_{h/2}| / (2^4 - 1), for each quantity q; the observed order is 4 within
+// the change between refinements (above), which makes that estimate good to a factor 1.3, so
+// twice it bounds RK4's error. dopri5
 // at tolerance 1e-12 adds at most tolerance (1 + |q|) per step.
 TEST_F(IntegratorOrder, Rk4WithSmallStepAgreesWithTightDopri5OnTheStandardFlight) {
   Problem rk4 = problem_;

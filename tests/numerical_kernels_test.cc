@@ -37,12 +37,16 @@ TEST(GaussLegendre, IsExactToDegreeTwoNMinusOne) {
       }
       weights += rule.weights[i];
     }
+    // Each weight comes from the Legendre recurrence's n steps, forward-stable on [-1, 1] with
+    // about an ulp each (so ~n eps relative), and the n-term sum rounds by n eps more: 4 n eps.
     EXPECT_NEAR(weights, 2.0, 4.0 * n * kEpsilon);
     for (int k = 0; k <= 2 * n; ++k) {
       double sum = 0.0;
       for (int i = 0; i < n; ++i) sum += rule.weights[i] * std::pow(rule.nodes[i], k);
       const double exact = k % 2 == 0 ? 2.0 / (k + 1) : 0.0;
       if (k <= 2 * n - 1) {
+        // Exact in exact arithmetic; the weights' ~n eps and the powers' and the sum's n eps
+        // each, on |x^k| <= 1 and weights summing to 2: 8 n eps.
         EXPECT_NEAR(sum, exact, 8.0 * n * kEpsilon) << "n " << n << ", degree " << k;
       } else {
         // The remainder of x^(2n): 2^(2n+1) (n!)^4 / ((2n+1) ((2n)!)^3) * (2n)!, i.e.
@@ -67,10 +71,13 @@ TEST(BracketedRoot, StaysInTheBracketAndMeetsTheTolerance) {
   const double s = FindBracketedRoot(steep, 0.0, 1.0, steep(0.0), steep(1.0), 1e-12);
   EXPECT_GE(s, 0.0);
   EXPECT_LE(s, 1.0);
+  // The computed tanh changes sign at the double nearest 0.71 (within 6e-17), inside a last
+  // bracket no wider than the 1e-12 asked, one of whose ends is returned: 1e-11 keeps a factor ten.
   EXPECT_NEAR(s, 0.71, 1e-11);
   const auto at_end = [](double x) { return x - 1.0; };
   EXPECT_EQ(FindBracketedRoot(at_end, 0.0, 1.0, -1.0, 0.0, 1e-12), 1.0);
-  // A function that changes sign without a root (a jump): the bracket shrinks onto the jump.
+  // A function that changes sign without a root (a jump): the bracket shrinks onto the jump,
+  // and the end returned is within the 1e-9 width asked of it.
   const auto jump = [](double x) { return x < 0.4 ? -1.0 : 1.0; };
   EXPECT_NEAR(FindBracketedRoot(jump, 0.0, 1.0, -1.0, 1.0, 1e-9), 0.4, 1e-9);
 }

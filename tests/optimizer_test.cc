@@ -61,8 +61,9 @@ TEST(Optimizer, MisuseThrowsWithTheDocumentedPrecondition) {
 }
 
 // The README's default problem: the re-simulated miss is within the tolerance and the outbound
-// leg reaches min_range. The reported miss is that of an independent simulation of the answer
-// with the file's own integrator settings.
+// leg reaches min_range. The reported miss is, to the bit, that of the answer flown again by the
+// same Simulate with the file's own integrator settings: a check that the summary reports the
+// flight it judged, not an independent check of that flight's accuracy.
 TEST(Optimizer, FindsAReturningThrowForThePapersBoomerangInCalmAir) {
   const ProblemFile file = testing::LoadShippedProblemFile("paper_calm.toml");
   const Problem& problem = file.problem;
@@ -73,8 +74,8 @@ TEST(Optimizer, FindsAReturningThrowForThePapersBoomerangInCalmAir) {
   EXPECT_EQ(s.flight.return_point.kind, ReturnKind::kClosestApproach);
   Problem check = problem;
   check.throw_parameters = s.best_throw;
-  const FlightResult independent = Simulate(check);
-  EXPECT_EQ(independent.return_point.miss_distance, s.miss_distance);
+  const FlightResult flown_again = Simulate(check);
+  EXPECT_EQ(flown_again.return_point.miss_distance, s.miss_distance);
   EXPECT_GT(s.global_evaluations, 0);
   EXPECT_FALSE(s.history.empty());
   for (size_t i = 1; i < s.history.size(); ++i) {

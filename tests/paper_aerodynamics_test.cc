@@ -59,6 +59,10 @@ TEST(PaperAerodynamics, ClosedFormsEqualQuadratureOfTheSpanIntegrals) {
     const AerodynamicLoads<double> loads = aero.Loads<double>(v, Eigen::Vector3d(0.0, 0.0, w3));
     const Quadrature q = IntegrateSpan(g, rho, 0.45, 0.12, v, w3);
     const double scale = 1.0 + q.force.norm();
+    // Simpson is exact on the lift integrands (cubics at most) and loses below 1e-10 of the drag
+    // at its kink (above); its sums of 20000 terms round by at most ~n u = 2e-12 of their
+    // absolute values. The torques are lift alone times lever arms below 0.4 m: 1e-9 (1 + |F|)
+    // keeps a margin on both.
     EXPECT_NEAR((loads.force_body - q.force).norm(), 0.0, 1e-9 * scale)
         << v.transpose() << " " << w3;
     EXPECT_NEAR((loads.torque_body - q.torque).norm(), 0.0, 1e-9 * scale);
@@ -73,6 +77,8 @@ TEST(PaperAerodynamics, SignedSquareIntegralIsContinuousAcrossTheSplit) {
   const double below = SignedSquareIntegral<double>(a_edge - 1e-9, s, length);
   const double above = SignedSquareIntegral<double>(a_edge + 1e-9, s, length);
   EXPECT_NEAR(below, above, 1e-6);
+  // With s = 0 the polynomial is 2 (9 + 2 (0 + 0)) = 18 exactly; at a + s x = -1 + x the halves
+  // 2 (1/3) and 2/3 cancel to an ulp of 2/3 (1.1e-16).
   EXPECT_NEAR(SignedSquareIntegral<double>(3.0, 0.0, 2.0), 18.0, 1e-15);
   EXPECT_NEAR(SignedSquareIntegral<double>(-3.0, 0.0, 2.0), -18.0, 1e-15);
   // Antisymmetric flow about mid-span: the two halves cancel.
@@ -88,6 +94,8 @@ TEST(PaperAerodynamics, HessLiftCurveFollowsTheAngleOfAttack) {
   // sin(alpha) = -V_z / |V|: air meeting the lower face (V_z < 0) raises C_L.
   const double alpha = 0.1;
   const Eigen::Vector3d v(20.0 * std::cos(alpha), 0.0, -20.0 * std::sin(alpha));
+  // -V_z / |V| is sin(alpha) to ~4 u (the sines, cosines and the norm's square root), times 2 pi
+  // and added to 0.3: below 2e-15, within 1e-14. With V_z = 0 the lift is exactly C_L0.
   EXPECT_NEAR(aero.LiftCoefficient<double>(v), 0.3 + 2 * 3.141592653589793 * std::sin(alpha),
               1e-14);
   EXPECT_NEAR(aero.LiftCoefficient<double>(Eigen::Vector3d(5.0, 3.0, 0.0)), 0.3, 1e-15);

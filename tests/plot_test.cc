@@ -127,8 +127,9 @@ TEST(FlightPlotData, ThinningKeepsTheEndsAndTheSpacing) {
   const double interval = p.simulation.output_interval;
   for (size_t i = 1; i + 1 < rows.size(); ++i) {
     const double gap = rows[i].time_s - rows[i - 1].time_s;
-    // Greedy thinning of samples output_interval apart: each gap is at least the spacing and
-    // less than the spacing plus one interval.
+    // Greedy thinning of samples output_interval apart: each gap is at least the spacing (less
+    // the thinning's own slack of 5e-10 s, flight_plot_data.cc, within the 1e-9 here) and less
+    // than the spacing plus one interval.
     EXPECT_GE(gap, 0.02 - 1e-9) << i;
     EXPECT_LT(gap, 0.02 + interval) << i;
   }
@@ -148,6 +149,8 @@ TEST(FlightPlotData, LayoverAtReleaseIsTheThrowsLayover) {
     const FlightResult flight = Simulate(p);
     const double expected = RadiansToDegrees(
         std::asin(std::sin(DegreesToRadians(30.0)) * std::cos(DegreesToRadians(elevation_deg))));
+    // Rotation, quaternion and back leave R(2, 2) a few u from sin(phi) cos(gamma), ~1e-15;
+    // asin's slope 1.2 there and 57.3 deg per rad make that ~1e-13 deg, which 1e-9 bounds.
     EXPECT_NEAR(PlotRowFromSample(flight.samples.front()).layover_deg, expected, 1e-9)
         << elevation_deg;
   }
@@ -438,6 +441,8 @@ TEST(DispersionFigure, TheOutlineOfAnErrorEllipseLiesOnIt) {
   const Eigen::Matrix2d covariance =
       rotation * Eigen::Vector2d(4.0, 1.0).asDiagonal() * rotation.transpose();
   const DispersionEllipse e = ErrorEllipseFor(covariance, {1.0, -2.0}, 3.0);
+  // Exact in exact arithmetic; the O(4) entries round to ~1e-15, which moves the semi-axes 3
+  // sqrt(lambda) by about as much: 1e-12 bounds it with a margin.
   EXPECT_NEAR(e.semi_major, 6.0, 1e-12);
   EXPECT_NEAR(e.semi_minor, 3.0, 1e-12);
   // An axis has no sign: the angle is 30 deg modulo 180.
@@ -447,6 +452,8 @@ TEST(DispersionFigure, TheOutlineOfAnErrorEllipseLiesOnIt) {
   const std::vector<Eigen::Vector2d> outline = EllipseOutline(e);
   ASSERT_EQ(outline.size(), static_cast<size_t>(kEllipseSegments + 1));
   EXPECT_EQ(outline.front(), outline.back());
+  // Exact in exact arithmetic: the points round to ~1e-15 of their coordinates (below 8), the
+  // axes and angle as above, the inverse to a few u: a few 1e-15 in the form, which 1e-12 bounds.
   for (const Eigen::Vector2d& p : outline) {
     const Eigen::Vector2d d = p - e.center;
     EXPECT_NEAR(d.dot(inverse * d), 1.0, 1e-12);

@@ -788,6 +788,8 @@ TEST(ProblemFileOptimize, BoundsAndSettingsAreReadAndConverted) {
   EXPECT_EQ(speed->upper, 30.0);
   const auto& layover = p.optimization.bounds[static_cast<int>(ThrowParameter::kLayover)];
   ASSERT_TRUE(layover.has_value());
+  // The reader multiplies by the unit's factor (pi / 180, 2 pi): the same value to one or two
+  // roundings, 1-2 ulp of 1.05 rad (2.2e-16) and of 50 rad/s (7.1e-15).
   EXPECT_NEAR(layover->upper, 60.0 * kPi / 180.0, 1e-15);
   const auto& spin = p.optimization.bounds[static_cast<int>(ThrowParameter::kSpinRate)];
   EXPECT_NEAR(spin->lower, 8.0 * 2.0 * kPi, 1e-13);
@@ -1059,6 +1061,8 @@ wind_exponent = 0.2
   EXPECT_EQ(p.boomerang.planform, PlanformKind::kVShape);
   EXPECT_EQ(p.boomerang.handedness, Handedness::kLeft);
   EXPECT_EQ(*p.boomerang.tip_chord, 0.04);
+  // DegreesToRadians(x) is x (pi / 180), this very product: equal, 1e-15 being a few ulp of
+  // angles below 2 rad.
   EXPECT_NEAR(p.boomerang.fold_angle, 110 * kDegree, 1e-15);
   EXPECT_NEAR(p.boomerang.coning, 2 * kDegree, 1e-15);
   EXPECT_NEAR(p.boomerang.arm_pitch, 1.5 * kDegree, 1e-15);
@@ -1101,11 +1105,13 @@ model = "blade_element"
   ASSERT_TRUE(parsed.ok) << parsed.error;
   const std::vector<ArmSpec>& arms = parsed.file.problem.boomerang.arms;
   ASSERT_EQ(arms.size(), 2u);
+  // Degrees read as x (pi / 180), the test's own product: equal to within an ulp or two.
   EXPECT_NEAR(arms[0].direction, -60 * kDegree, 1e-15);
   EXPECT_EQ(arms[0].tip_chord, 0.035);
   EXPECT_NEAR(arms[0].coning, 1 * kDegree, 1e-15);
   EXPECT_EQ(arms[1].root, Eigen::Vector2d(0.03, 0.05));
   EXPECT_EQ(arms[1].tip_chord, 0.045) << "an untapered arm by default";
+  // As above: the reader's x (pi / 180).
   EXPECT_NEAR(arms[1].pitch, 2 * kDegree, 1e-15);
 }
 

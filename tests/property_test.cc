@@ -9,6 +9,7 @@
 #include <random>
 
 #include "boomerang/core/units.h"
+#include "boomerang/flight/flight_events.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/search/throw_objective.h"
 
@@ -77,10 +78,19 @@ TEST(Properties, EveryRandomFlightEndsWithAReasonAndFiniteFigures) {
     ASSERT_TRUE(r.return_point.position.allFinite());
     for (const FlightSample& s : r.samples) {
       ASSERT_TRUE(s.state.allFinite()) << "t = " << s.time;
+      // Every sample's quaternion is normalised as it is recorded (flight_integrator.h): |Q| is 1
+      // to a few u, ~1e-15, which 1e-12 bounds with a margin.
       EXPECT_NEAR(s.state.segment<4>(6).norm(), 1.0, 1e-12);
     }
     if (r.landing_point) {
-      EXPECT_NEAR((*r.landing_point)(2), 0.0, 1e-6) << "landing is located at Z = 0";
+      // The landing time is bracketed to within EventTimeWidth of the last step (at most 20 ms):
+      // Z is then within |V| times that width of 0, plus its rounding.
+      const double speed = VelocityInertial(r.samples.empty() ? StateVector<double>::Zero().eval()
+                                                              : r.samples.back().state)
+                               .norm();
+      EXPECT_NEAR((*r.landing_point)(2), 0.0,
+                  (speed + 1.0) * internal::EventTimeWidth(0.02) + 1e-12)
+          << "landing is located at Z = 0";
     }
     switch (r.end_reason) {
       case FlightEndReason::kLanded:

@@ -1,10 +1,14 @@
 // The shipped sport boomerangs fly as measured ones do (Pomeroy & Uhlig, "Boomerang Flight
-// Tests", AIAA 2014-3127): thrown by their files' [throw] (the optimizer's answer within the
-// throwers' rules), the two-blade V's come back, and on the way their speed, their spin and their
-// bank (the disc's angle to the horizontal) all fall. The two-blade V goes out the 20-40 m of a
-// sport throw. The small tri-blade has no returning throw within its rules in the model
-// (docs/validation.md §5): its file's best throw is flown to the ground, and the same trends
-// must hold until it lands.
+// Tests", AIAA 2014-3127): on the way their speed, their spin and their bank (the disc's angle to
+// the horizontal) all fall, and the two-blade V goes out the 20-40 m of a sport throw.
+//
+// Two kinds of test, kept apart (issue 31). The physics: the optimizer is asked the thrower's
+// question within each file's throwers' rules ([optimize.bounds], the boomerang as the file
+// describes it) and its answer is flown; nothing the optimizer once printed is used. The stored
+// answers: the [throw] of each file is an earlier answer pasted in, and flying it again is a
+// regression test (suite SportProblemStoredAnswer, left out of scripts/mutation-check, which
+// asks the physics tests alone to catch a mutation), with bands that say "the answer did not move
+// far", not what the physics must do.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -12,6 +16,7 @@
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/attitude.h"
 #include "boomerang/model/state.h"
+#include "boomerang/search/optimizer.h"
 #include "test_problems.h"
 
 namespace boomerang {
@@ -41,8 +46,6 @@ double BankDegrees(const FlightSample& s) {
   return RadiansToDegrees(std::acos(std::abs(r_bi.row(2)(2))));
 }
 
-class SportProblem : public ::testing::TestWithParam<std::string> {};
-
 // Speed, spin and bank fall between the first and the last fifth of a second of [0, t_end].
 void ExpectSpeedSpinAndBankFall(const FlightResult& r, double t_end) {
   const auto early = [&](auto value) { return MeanOver(r, 0.0, 0.2, value); };
@@ -52,32 +55,60 @@ void ExpectSpeedSpinAndBankFall(const FlightResult& r, double t_end) {
   EXPECT_LT(late(BankDegrees), early(BankDegrees));
 }
 
-TEST_P(SportProblem, ComesBackWithSpeedSpinAndBankFalling) {
-  const Problem p = testing::LoadShippedProblem(GetParam());
-  const FlightResult r = Simulate(p);
+// The optimizer's answer to the file's question, flown whole with its samples.
+OptimizationSummary Answer(const std::string& file) {
+  const ProblemFile f = testing::LoadShippedProblemFile(file);
+  OptimizerOptions options = f.optimizer;
+  options.record_trajectory = true;
+  return Optimize(f.problem, options, f.dispersion, f.family);
+}
+
+class SportProblem : public ::testing::TestWithParam<std::string> {};
+
+// Within the throwers' rules a returning throw exists, it goes out the 20-40 m of a sport throw
+// (min_range holds the 20 m; the 40 m is the physics), and its speed, spin and bank fall.
+TEST_P(SportProblem, TheThrowersRulesHoldAReturnFromTwentyToFortyMetresThatSlowsAndLiesDown) {
+  const OptimizationSummary s = Answer(GetParam());
+  ASSERT_TRUE(s.IsConverged()) << s.message;
+  const FlightResult& r = s.flight;
   ASSERT_EQ(r.return_point.kind, ReturnKind::kClosestApproach) << r.Message();
-  // Back to the hand: within the default catch radius (dispersion.catch_radius_m), the
-  // answer's throw being given to the file's digits.
-  EXPECT_LT(r.return_point.miss_distance, 2.0);
-  EXPECT_GE(r.outbound_range, p.optimization.min_range - 0.1);
+  EXPECT_LE(r.outbound_range, 40.0);
   ExpectSpeedSpinAndBankFall(r, r.return_point.time);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, SportProblem,
                          ::testing::Values("sport_v.toml", "sport_v_wind.toml"));
 
-TEST(SportProblem, TheTriBladesBestThrowLosesSpeedSpinAndBankUntilItLands) {
-  const FlightResult r = Simulate(testing::LoadShippedProblem("sport_tri_blade.toml"));
-  EXPECT_EQ(r.end_reason, FlightEndReason::kLanded) << r.Message();
-  ExpectSpeedSpinAndBankFall(r, r.flight_time);
+// The small tri-blade's best throw within its rules, returning or not, loses speed, spin and bank
+// until its flight ends.
+TEST(SportProblem, TheTriBladesBestThrowLosesSpeedSpinAndBank) {
+  const OptimizationSummary s = Answer("sport_tri_blade.toml");
+  const FlightResult& r = s.flight;
+  ASSERT_TRUE(r.IsPhysical()) << r.Message();
+  const double end =
+      r.return_point.kind == ReturnKind::kClosestApproach ? r.return_point.time : r.flight_time;
+  ExpectSpeedSpinAndBankFall(r, end);
 }
 
-TEST(SportProblem, TheVGoesOutTheTwentyToFortyMetresOfASportThrow) {
-  for (const char* file : {"sport_v.toml", "sport_v_wind.toml"}) {
-    const FlightResult r = Simulate(testing::LoadShippedProblem(file));
-    EXPECT_GE(r.outbound_range, 20.0 - 0.1) << file;
-    EXPECT_LE(r.outbound_range, 40.0) << file;
-  }
+class SportProblemStoredAnswer : public ::testing::TestWithParam<std::string> {};
+
+// Regression: the file's stored throw (an earlier answer) still comes back within the catch
+// radius, from beyond min_range.
+TEST_P(SportProblemStoredAnswer, TheStoredThrowStillComesBack) {
+  const Problem p = testing::LoadShippedProblem(GetParam());
+  const FlightResult r = Simulate(p);
+  ASSERT_EQ(r.return_point.kind, ReturnKind::kClosestApproach) << r.Message();
+  EXPECT_LT(r.return_point.miss_distance, 2.0);
+  EXPECT_GE(r.outbound_range, p.optimization.min_range - 0.1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, SportProblemStoredAnswer,
+                         ::testing::Values("sport_v.toml", "sport_v_wind.toml"));
+
+// Regression: the tri-blade's stored best throw still lands.
+TEST(SportProblemStoredAnswer, TheTriBladesStoredThrowStillLands) {
+  const FlightResult r = Simulate(testing::LoadShippedProblem("sport_tri_blade.toml"));
+  EXPECT_EQ(r.end_reason, FlightEndReason::kLanded) << r.Message();
 }
 
 }  // namespace

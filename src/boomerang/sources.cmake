@@ -17,7 +17,8 @@
 # include dispersion/, search/ or family/; search/ and family/ use each other.
 #   folder       target                  role
 #   core/        boomerang_simulation    units, scalar, clock and stop condition, enum names, the
-#                                        parallel loop, root finding, quadrature, did-you-mean
+#                                        parallel loop, root finding, quadrature, did-you-mean,
+#                                        control characters shown in messages
 #   options/     boomerang_simulation*   how to answer: the optimizer's, the family's and the
 #                                        dispersion's settings (handed beside a Problem)
 #   model/       boomerang_simulation    the question: Problem, the throw and its units, the
