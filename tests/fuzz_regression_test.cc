@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <vector>
 
 #include "boomerang/aero/airfoil_polar.h"
 #include "boomerang/core/visible_text.h"
@@ -33,53 +35,54 @@ std::string Contents(const std::filesystem::path& path) {
   return text.str();
 }
 
-TEST(FuzzRegressions, EveryKeptInputIsAcceptedOrRefusedWithAMessage) {
+// The kept inputs of tests/fuzz_regressions/ whose names end in `extension`.
+std::vector<std::filesystem::path> KeptInputs(std::string_view extension) {
   const std::filesystem::path dir =
       std::filesystem::path(testing::SourceDir()) / "tests" / "fuzz_regressions";
-  int count = 0;
+  std::vector<std::filesystem::path> kept;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != ".toml") continue;
-    const std::string text = Contents(entry.path());
+    if (entry.path().extension() == extension) kept.push_back(entry.path());
+  }
+  return kept;
+}
+
+TEST(FuzzRegressions, EveryKeptInputIsAcceptedOrRefusedWithAMessage) {
+  const std::vector<std::filesystem::path> kept = KeptInputs(".toml");
+  for (const std::filesystem::path& path : kept) {
     ProblemFile file;
     std::string error;
     bool accepted = false;
-    EXPECT_NO_THROW(accepted =
-                        ParseProblemText(text, entry.path().filename().string(), {}, &file, &error))
-        << entry.path();
+    EXPECT_NO_THROW(
+        accepted = ParseProblemText(Contents(path), path.filename().string(), {}, &file, &error))
+        << path;
     if (!accepted) {
-      EXPECT_FALSE(error.empty()) << entry.path();
-      EXPECT_TRUE(ShowsItsControlCharacters(error)) << entry.path();
+      EXPECT_FALSE(error.empty()) << path;
+      EXPECT_TRUE(ShowsItsControlCharacters(error)) << path;
     } else if (IsValid(file.problem, &error)) {
       file.problem.simulation.max_steps = 20000;
       const FlightResult r = Simulate(file.problem);
-      EXPECT_FALSE(r.Message().empty()) << entry.path();
+      EXPECT_FALSE(r.Message().empty()) << path;
     }
-    ++count;
   }
-  EXPECT_GE(count, 8) << "the kept inputs are missing";
+  EXPECT_GE(kept.size(), 8u) << "the kept inputs are missing";
 }
 
 // The kept polar tables (.csv), through the polar-table reader: accepted, or refused with
 // "file:line: why".
 TEST(FuzzRegressions, EveryKeptPolarTableIsAcceptedOrRefusedWithItsLine) {
-  const std::filesystem::path dir =
-      std::filesystem::path(testing::SourceDir()) / "tests" / "fuzz_regressions";
-  int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != ".csv") continue;
-    const std::string name = entry.path().filename().string();
+  const std::vector<std::filesystem::path> kept = KeptInputs(".csv");
+  for (const std::filesystem::path& path : kept) {
+    const std::string name = path.filename().string();
     PolarTable table;
     std::string error;
     bool accepted = false;
-    EXPECT_NO_THROW(accepted = ParsePolarTable(Contents(entry.path()), name, &table, &error))
-        << name;
+    EXPECT_NO_THROW(accepted = ParsePolarTable(Contents(path), name, &table, &error)) << name;
     if (!accepted) {
       EXPECT_EQ(error.rfind(name + ":", 0), 0u) << error;
       EXPECT_TRUE(ShowsItsControlCharacters(error)) << name;
     }
-    ++count;
   }
-  EXPECT_GE(count, 2) << "the kept polar tables are missing";
+  EXPECT_GE(kept.size(), 2u) << "the kept polar tables are missing";
 }
 
 }  // namespace
