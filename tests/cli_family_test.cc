@@ -47,10 +47,10 @@ std::vector<std::string> Fields(const std::string& line) {
   return fields;
 }
 
-// The family's own wall-clock limit (family.max_time_s, 300 s by default) lifted as kNoTimeLimit
-// lifts the optimizer's: on a slow or loaded machine it would cut the tracing short and change the
-// members, the words and the exit status these tests check.
-const std::string kNoFamilyTimeLimit = " --set family.max_time_s=86400";
+// The family's own wall-clock limit is lifted too (testing::kNoFamilyTimeLimit): on a slow or
+// loaded machine it would cut the tracing short and change the members, the words and the exit
+// status these tests check.
+using testing::kNoFamilyTimeLimit;
 
 // paper_wind.toml from near its answer (docs/optimizer.md, to the digits shown): the [throw]
 // returns within optimize.tolerance (1 cm), so it is the family's start; optimize's polish alone

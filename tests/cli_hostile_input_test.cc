@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 using testing::CommandResult;
 using testing::ProblemPath;
 using testing::RunCli;
+using testing::RunCliScript;
 
 // Under AddressSanitizer a virtual-memory limit (ulimit -v) stops the process before main: its
 // shadow memory alone reserves terabytes. The tests that set one are run by the first pass.
@@ -49,33 +50,6 @@ constexpr bool kAddressSanitizer = false;
 
 const std::string kStandard = ProblemPath("paper_standard.toml");
 const std::string kCalmDispersion = ProblemPath("paper_calm_dispersion.toml");
-
-// Runs `script` with sh, the binary's path in $B and the command's stderr captured; stdout is
-// what the script's own redirections leave on the pipe.
-CommandResult RunInShell(const std::string& script) {
-  static int calls = 0;
-  const fs::path err_file =
-      fs::path(::testing::TempDir()) /
-      ("boomerang_hostile_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".err");
-  std::string quoted;
-  for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  const std::string command =
-      "B='" + testing::CliPath() + "' sh -c '" + quoted + "' 2>" + err_file.string();
-  CommandResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  std::ifstream err(err_file);
-  std::stringstream ss;
-  ss << err.rdbuf();
-  result.err = ss.str();
-  fs::remove(err_file);
-  return result;
-}
 
 std::string Contents(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -105,12 +79,12 @@ TEST(HostileSweep, AFailedWriteToStdoutIsAnErrorForEveryCommand) {
       "--help",
   };
   for (const std::string& command : commands) {
-    const CommandResult full = RunInShell("exec $B " + command + " >/dev/full");
+    const CommandResult full = RunCliScript("exec $B " + command + " >/dev/full");
     EXPECT_EQ(full.exit_status, 2) << command << "\n" << full.err;
     EXPECT_TRUE(Contains(full.err, "cannot write to stdout: No space left on device"))
         << command << "\n"
         << full.err;
-    const CommandResult closed = RunInShell("exec $B " + command + " >&-");
+    const CommandResult closed = RunCliScript("exec $B " + command + " >&-");
     EXPECT_EQ(closed.exit_status, 2) << command << "\n" << closed.err;
     EXPECT_TRUE(Contains(closed.err, "cannot write to stdout")) << command << "\n" << closed.err;
   }
@@ -123,7 +97,7 @@ TEST(HostileSweep, AClosedStdoutLendsItsNumberToNoFile) {
   const fs::path dir = testing::FreshTestDirectory("hostile_closed_stdout");
   const fs::path csv = dir / "flight.csv";
   const CommandResult r =
-      RunInShell("exec $B simulate " + kStandard + " --json --csv " + csv.string() + " >&-");
+      RunCliScript("exec $B simulate " + kStandard + " --json --csv " + csv.string() + " >&-");
   EXPECT_EQ(r.exit_status, 2) << r.err;
   EXPECT_TRUE(Contains(r.err, "cannot write to stdout: stdout is closed (>&-)")) << r.err;
   EXPECT_TRUE(EntriesIn(dir).empty()) << "an output was written after the answer was lost";
@@ -135,18 +109,18 @@ TEST(HostileSweep, DevStdoutIsStdout) {
   const fs::path dir = testing::FreshTestDirectory("hostile_dev_stdout");
   const fs::path out = dir / "out.json";
   const CommandResult both =
-      RunInShell("exec $B simulate " + kStandard + " --json --csv /dev/stdout > " + out.string());
+      RunCliScript("exec $B simulate " + kStandard + " --json --csv /dev/stdout > " + out.string());
   EXPECT_EQ(both.exit_status, 2) << both.err;
   EXPECT_TRUE(Contains(both.err, "--json and --csv /dev/stdout: both want stdout")) << both.err;
-  const CommandResult same_file = RunInShell("exec $B simulate " + kStandard + " --json --csv " +
-                                             out.string() + " > " + out.string());
+  const CommandResult same_file = RunCliScript("exec $B simulate " + kStandard + " --json --csv " +
+                                               out.string() + " > " + out.string());
   EXPECT_EQ(same_file.exit_status, 2) << same_file.err;
   EXPECT_TRUE(Contains(same_file.err, "both want stdout")) << same_file.err;
 
   // Its twin /dev/stderr onto a file would replace the file the messages go to.
   const fs::path err = dir / "err.txt";
   const CommandResult onto_stderr =
-      RunInShell("exec $B simulate " + kStandard + " --csv /dev/stderr 2>" + err.string());
+      RunCliScript("exec $B simulate " + kStandard + " --csv /dev/stderr 2>" + err.string());
   EXPECT_EQ(onto_stderr.exit_status, 2);
   EXPECT_TRUE(Contains(Contents(err), "--csv /dev/stderr: is the command's stderr"))
       << Contents(err);
@@ -167,7 +141,7 @@ TEST(HostileSweep, ThreadsThatCannotStartAreFewerThreadsNotACrash) {
   const CommandResult one = RunCli(command + "1");
   ASSERT_EQ(one.exit_status, 0) << one.err;
   // 64 stacks of 8 MiB do not fit in 400 MB of address space beside the program.
-  const CommandResult limited = RunInShell("ulimit -v 400000; exec $B " + command + "64");
+  const CommandResult limited = RunCliScript("ulimit -v 400000; exec $B " + command + "64");
   ASSERT_EQ(limited.exit_status, 0) << limited.err;
   const nlohmann::json a = nlohmann::json::parse(one.out);
   const nlohmann::json b = nlohmann::json::parse(limited.out);
@@ -178,8 +152,9 @@ TEST(HostileSweep, ThreadsThatCannotStartAreFewerThreadsNotACrash) {
   for (const char* key : {"mean_return_point", "covariance", "rms_miss", "catch_probability"}) {
     EXPECT_EQ(a.at(key), b.at(key)) << key;
   }
-  const CommandResult words = RunInShell("ulimit -v 400000; exec $B dispersion " + kCalmDispersion +
-                                         " --set dispersion.samples=200 --quiet --threads 64");
+  const CommandResult words =
+      RunCliScript("ulimit -v 400000; exec $B dispersion " + kCalmDispersion +
+                   " --set dispersion.samples=200 --quiet --threads 64");
   EXPECT_EQ(words.exit_status, 0) << words.err;
   EXPECT_TRUE(Contains(words.out, "more would not start: a memory or process limit"))
       << words.out.substr(0, 300);
@@ -204,7 +179,7 @@ TEST(HostileSweep, AFlightKeepsOnlyWhatItsOutputsNeed) {
   EXPECT_TRUE(EntriesIn(dir).empty());
   if (kAddressSanitizer) return;
   // 300 MB of address space: the program and its libraries, and no room for the samples.
-  const CommandResult summary = RunInShell("ulimit -v 300000; exec $B " + hour);
+  const CommandResult summary = RunCliScript("ulimit -v 300000; exec $B " + hour);
   EXPECT_EQ(summary.exit_status, 0) << summary.err;
   EXPECT_TRUE(Contains(summary.out, "still flying at the time limit of 3600.00 s")) << summary.out;
 }
@@ -215,10 +190,10 @@ TEST(HostileSweep, OutOfMemoryNamesTheKeysThatTakeIt) {
   const fs::path dir = testing::FreshTestDirectory("hostile_out_of_memory");
   // A million samples (144 MB, and as much again while the vector grows) in 300 MB.
   const CommandResult r =
-      RunInShell("ulimit -v 300000; exec $B simulate " + kStandard +
-                 " --set simulation.max_time=999 --set simulation.output_interval=0.001 --set "
-                 "environment.gravity=0 --quiet --csv " +
-                 (dir / "big.csv").string());
+      RunCliScript("ulimit -v 300000; exec $B simulate " + kStandard +
+                   " --set simulation.max_time=999 --set simulation.output_interval=0.001 --set "
+                   "environment.gravity=0 --quiet --csv " +
+                   (dir / "big.csv").string());
   // Whether 300 MB are too few depends on the memory layout (as above), not on speed or load.
   if (r.exit_status == 0) GTEST_SKIP() << "a million samples fit in 300 MB here";
   EXPECT_EQ(r.exit_status, 2) << r.err;
@@ -232,17 +207,17 @@ TEST(HostileSweep, OutOfMemoryNamesTheKeysThatTakeIt) {
 TEST(HostileSweep, AFileSizeLimitIsAWriteErrorAndLeavesNothing) {
   const fs::path dir = testing::FreshTestDirectory("hostile_file_size");
   const fs::path tmp = testing::FreshTestDirectory("hostile_file_size_tmp");
-  const CommandResult csv = RunInShell("ulimit -f 10; exec $B simulate " + kStandard + " --csv " +
-                                       (dir / "big.csv").string());
+  const CommandResult csv = RunCliScript("ulimit -f 10; exec $B simulate " + kStandard + " --csv " +
+                                         (dir / "big.csv").string());
   EXPECT_EQ(csv.exit_status, 2) << csv.err;
   EXPECT_TRUE(Contains(csv.err, "--csv " + (dir / "big.csv").string())) << csv.err;
   EXPECT_TRUE(Contains(csv.err, "File too large")) << csv.err;
   EXPECT_TRUE(EntriesIn(dir).empty());
   // The picture's data and script go to $TMPDIR first; gnuplot's output is the limit's too.
   const CommandResult plot =
-      RunInShell("ulimit -f 10; TMPDIR=" + tmp.string() + " exec $B simulate " + kStandard +
-                 " --set simulation.output_interval=0.0005 --plot-interval 0 --plot " +
-                 (dir / "big.svg").string());
+      RunCliScript("ulimit -f 10; TMPDIR=" + tmp.string() + " exec $B simulate " + kStandard +
+                   " --set simulation.output_interval=0.0005 --plot-interval 0 --plot " +
+                   (dir / "big.svg").string());
   EXPECT_EQ(plot.exit_status, 2) << plot.err;
   EXPECT_TRUE(Contains(plot.err, "File too large")) << plot.err;
   EXPECT_TRUE(EntriesIn(tmp).empty()) << "a boomerang-plot.* directory was left";
@@ -252,7 +227,7 @@ TEST(HostileSweep, AFileSizeLimitIsAWriteErrorAndLeavesNothing) {
 // 5. The soft CPU-time limit (SIGXCPU) stops the work as Ctrl-C does: the best throw so far is
 // printed, exit 1. (The hard limit is SIGKILL, which nothing outlives.)
 TEST(HostileSweep, TheCpuTimeLimitKeepsTheWorkSoFar) {
-  const CommandResult r = RunInShell(
+  const CommandResult r = RunCliScript(
       "ulimit -S -t 1; exec $B optimize " + ProblemPath("paper_calm.toml") +
       " --json --quiet --set optimize.max_time_s=86400 --set optimize.max_evaluations=100000000 "
       "--set optimize.global_stage_tolerance=1e-8 --set optimize.tolerance=1e-9");
@@ -285,8 +260,8 @@ TEST(HostileSweep, AnInputUnderTheTemporaryNameIsNotTouched) {
   const fs::path dir = testing::FreshTestDirectory("hostile_temporary_name");
   // $$ is the shell's process id, and exec keeps it for boomerang.
   const CommandResult r =
-      RunInShell("cd " + dir.string() + " && cp " + kStandard +
-                 " .x.csv.tmp-$$ && exec $B simulate .x.csv.tmp-$$ --csv x.csv --quiet");
+      RunCliScript("cd " + dir.string() + " && cp " + kStandard +
+                   " .x.csv.tmp-$$ && exec $B simulate .x.csv.tmp-$$ --csv x.csv --quiet");
   EXPECT_EQ(r.exit_status, 0) << r.err;
   std::vector<std::string> names = EntriesIn(dir);
   ASSERT_EQ(names.size(), 2u) << "the input and the CSV, nothing else";
@@ -339,8 +314,8 @@ TEST(HostileSweep, AFifoWhoseReaderLeavesEarlyIsAWriteError) {
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // The CSV (a sample every ms: megabytes) cannot fit in the pipe while the reader reads 10 bytes.
   const CommandResult r =
-      RunInShell("head -c 10 " + fifo.string() + " >/dev/null & exec $B simulate " + kStandard +
-                 " --quiet --set simulation.output_interval=0.001 --csv " + fifo.string());
+      RunCliScript("head -c 10 " + fifo.string() + " >/dev/null & exec $B simulate " + kStandard +
+                   " --quiet --set simulation.output_interval=0.001 --csv " + fifo.string());
   EXPECT_EQ(r.exit_status, 2) << r.err;
   EXPECT_TRUE(Contains(r.err, "--csv " + fifo.string() + ": cannot write: Broken pipe")) << r.err;
 }

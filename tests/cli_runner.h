@@ -31,18 +31,16 @@ struct CommandResult {
   std::string err;
 };
 
-// Runs the CLI with the given arguments (already shell-quoted where needed). environment is put
-// before the command, e.g. "PATH=/some/dir" (variable assignments for that run only).
-inline CommandResult RunCli(const std::string& arguments, const std::string& environment = "") {
-  // ctest runs tests in parallel processes: each call gets its own stderr file.
+// Runs `command` through the shell with stdout captured and stderr sent to a file of its own
+// (ctest runs tests in parallel processes: each call gets its own). exit_status is -1 when the
+// command died by a signal.
+inline CommandResult RunShellCommand(const std::string& command) {
   static int calls = 0;
   const std::filesystem::path err_file =
       std::filesystem::path(::testing::TempDir()) /
       ("boomerang_cli_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(++calls));
-  const std::string command = (environment.empty() ? "" : environment + " ") + CliPath() + " " +
-                              arguments + " 2>" + err_file.string();
   CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen((command + " 2>" + err_file.string()).c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer;
   size_t n;
@@ -58,9 +56,26 @@ inline CommandResult RunCli(const std::string& arguments, const std::string& env
   return result;
 }
 
+// Runs the CLI with the given arguments (already shell-quoted where needed). environment is put
+// before the command, e.g. "PATH=/some/dir" (variable assignments for that run only).
+inline CommandResult RunCli(const std::string& arguments, const std::string& environment = "") {
+  return RunShellCommand((environment.empty() ? "" : environment + " ") + CliPath() + " " +
+                         arguments);
+}
+
+// Runs `script` with sh, the CLI's path in $B (for what RunCli cannot say: a limit set with
+// ulimit, a redirection of stdout, `exec` to keep the shell's process id).
+inline CommandResult RunCliScript(const std::string& script) {
+  std::string quoted;
+  for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return RunShellCommand("B='" + CliPath() + "' sh -c '" + quoted + "'");
+}
+
 // For commands whose answer a test checks: a wall-clock limit (a day) that cannot bind, so that
 // the answer does not depend on how loaded the machine is (issue 11).
 inline constexpr const char* kNoTimeLimit = " --set optimize.max_time_s=86400";
+// The same for the family's own limit (family.max_time_s, 300 s by default).
+inline constexpr const char* kNoFamilyTimeLimit = " --set family.max_time_s=86400";
 // The same as arguments, for the family's limit too: for commands that only a signal the test
 // sends may end (the verdict then depends on the signal, never on the clock).
 inline std::vector<std::string> NoTimeLimitArguments() {

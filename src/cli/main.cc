@@ -22,19 +22,21 @@ namespace {
 
 // The options every command shares: --json, --csv, --plot, --report and --set (the problem
 // file positional is the command's own: simulate takes several).
+// An output option (--csv, --plot, --report): a path, never an empty one (NonEmptyPath).
+void AddOutputOption(CLI::App* command, const char* name, std::string& path,
+                     const std::string& help) {
+  command->add_option(name, path, help)->check(boomerang::cli::NonEmptyPath());
+}
+
 template <typename Arguments>
 void AddSharedOptions(CLI::App* command, Arguments& arguments, const char* csv_help,
                       const char* set_example) {
   command->add_flag("--json", arguments.json, "Print one JSON object instead of words");
-  command->add_option("--csv", arguments.csv_path, csv_help)->check(boomerang::cli::NonEmptyPath());
-  command
-      ->add_option("--plot", arguments.plot_path,
-                   "Draw the flight with gnuplot into this .svg or .png file")
-      ->check(boomerang::cli::NonEmptyPath());
-  command
-      ->add_option("--report", arguments.report_path,
-                   "Write a self-contained HTML page (words, picture, tables) to this .html file")
-      ->check(boomerang::cli::NonEmptyPath());
+  AddOutputOption(command, "--csv", arguments.csv_path, csv_help);
+  AddOutputOption(command, "--plot", arguments.plot_path,
+                  "Draw the flight with gnuplot into this .svg or .png file");
+  AddOutputOption(command, "--report", arguments.report_path,
+                  "Write a self-contained HTML page (words, picture, tables) to this .html file");
   command
       ->add_option("--plot-interval", arguments.plot_interval_s,
                    "Seconds between the samples drawn by --plot/--report (default 0.02; 0: all)")
@@ -81,15 +83,11 @@ int RunCommandLine(int argc, char** argv) {
   dispersion_command->add_option("file", dispersion.problem_file, "Problem file (TOML)")
       ->required();
   dispersion_command->add_flag("--json", dispersion.json, "Print one JSON object instead of words");
-  dispersion_command
-      ->add_option("--csv", dispersion.csv_path,
-                   "Write every sample (throw and outcome) as CSV to this path")
-      ->check(boomerang::cli::NonEmptyPath());
-  dispersion_command
-      ->add_option(
-          "--plot", dispersion.plot_path,
-          "Draw the return points and their 1/2/3-sigma ellipses with gnuplot (.svg or .png)")
-      ->check(boomerang::cli::NonEmptyPath());
+  AddOutputOption(dispersion_command, "--csv", dispersion.csv_path,
+                  "Write every sample (throw and outcome) as CSV to this path");
+  AddOutputOption(
+      dispersion_command, "--plot", dispersion.plot_path,
+      "Draw the return points and their 1/2/3-sigma ellipses with gnuplot (.svg or .png)");
   dispersion_command
       ->add_option("--set", dispersion.overrides,
                    "Override a key of the file, e.g. --set dispersion.samples=200")
@@ -107,14 +105,10 @@ int RunCommandLine(int argc, char** argv) {
       "family", "Trace every returning throw in [optimize.bounds] and say how forgiving each is");
   family_command->add_option("file", family.problem_file, "Problem file (TOML)")->required();
   family_command->add_flag("--json", family.json, "Print one JSON object instead of words");
-  family_command
-      ->add_option("--csv", family.csv_path,
-                   "Write one row per member (throw, flight, forgiveness) as CSV")
-      ->check(boomerang::cli::NonEmptyPath());
-  family_command
-      ->add_option("--plot", family.plot_path,
-                   "Draw the family across its parameters and some members' flights (.svg or .png)")
-      ->check(boomerang::cli::NonEmptyPath());
+  AddOutputOption(family_command, "--csv", family.csv_path,
+                  "Write one row per member (throw, flight, forgiveness) as CSV");
+  AddOutputOption(family_command, "--plot", family.plot_path,
+                  "Draw the family across its parameters and some members' flights (.svg or .png)");
   family_command
       ->add_option("--set", family.overrides,
                    "Override a key of the file, e.g. --set family.max_members=50")
