@@ -24,6 +24,7 @@ add_executable(boomerang_tests
   induced_inflow_test.cc
   integrator_order_test.cc
   interrupt_test.cc
+  model_parameter_derivative_test.cc
   optimizer_test.cc
   search_stages_test.cc
   numerical_kernels_test.cc
@@ -38,6 +39,7 @@ add_executable(boomerang_tests
   progress_line_test.cc
   spelling_suggestion_test.cc
   sport_problems_test.cc
+  state_layout_test.cc
   throw_state_test.cc
   two_wing_geometry_test.cc
   visible_text_test.cc

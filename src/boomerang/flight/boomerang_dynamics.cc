@@ -115,15 +115,13 @@ BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
       inflow_model_(aerodynamics.inflow),
       planform_(shape),
       environment_(environment),
-      gravity_inertial_(0.0, 0.0, -environment.gravity),
-      wind_varies_with_height_(environment.wind_profile != WindProfile::kUniform &&
-                               environment.wind_speed != 0.0),
-      mean_wind_(environment.MeanWindInertial()),
-      wind_at_reference_(environment.WindVelocityInertial()),
-      pitt_peters_disc_(planform_.tip_radius(), environment.air_density),
-      inverse_mass_(1.0 / planform_.mass()),
-      inertia_(planform_.inertia_body()),
-      inverse_inertia_(inertia_.inverse()) {
+      pitt_peters_disc_(planform_.tip_radius(), environment.air_density) {
+  parameters_.mass = planform_.mass();
+  parameters_.inertia_body = planform_.inertia_body();
+  parameters_.gravity = environment.gravity;
+  parameters_.wind_speed = environment.wind_speed;
+  parameters_.wind_from = environment.wind_from;
+  terms_ = DynamicsTermsOf<double>(parameters_, environment);
   std::string error;
   if (!IsValid(shape, aerodynamics, &error)) {
     throw std::invalid_argument("BoomerangDynamics: " + error);
@@ -143,20 +141,30 @@ BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
 }
 
 double BoomerangDynamics::KineticEnergy(const StateVector<double>& x) const {
-  const Eigen::Vector3d v = VelocityInertial(x);
-  const Eigen::Vector3d w = OmegaBody(x);
-  return 0.5 * mass() * v.squaredNorm() + 0.5 * w.dot(inertia_ * w);
+  return KineticEnergyWith(x, terms_);
 }
 
 double BoomerangDynamics::MechanicalEnergy(const StateVector<double>& x) const {
-  return KineticEnergy(x) + mass() * environment_.gravity * PositionInertial(x)(2);
+  return MechanicalEnergyWith(x, terms_);
+}
+
+double BoomerangDynamics::KineticEnergyWith(const StateVector<double>& x,
+                                            const DynamicsTerms<double>& m) const {
+  const Eigen::Vector3d v = VelocityInertial(x);
+  const Eigen::Vector3d w = OmegaBody(x);
+  return 0.5 * m.mass * v.squaredNorm() + 0.5 * w.dot(m.inertia * w);
+}
+
+double BoomerangDynamics::MechanicalEnergyWith(const StateVector<double>& x,
+                                               const DynamicsTerms<double>& m) const {
+  return KineticEnergyWith(x, m) + m.mass * m.gravity * PositionInertial(x)(2);
 }
 
 Eigen::Vector3d BoomerangDynamics::AngularMomentumInertial(const StateVector<double>& x) const {
   const Quaternion4<double> q = AttitudeQuaternion(x);
   const Eigen::Matrix3d r_bi = RotationBodyFromInertial<double>(q / q.norm());
   const Eigen::Vector3d w = OmegaBody(x);
-  return r_bi.transpose() * (inertia_ * w);
+  return r_bi.transpose() * (terms_.inertia * w);
 }
 
 }  // namespace boomerang

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -24,6 +25,7 @@
 #include "boomerang/aero/induced_inflow.h"
 #include "boomerang/aero/paper_aerodynamics.h"
 #include "boomerang/body/planform.h"
+#include "boomerang/flight/model_parameters.h"
 #include "boomerang/model/attitude.h"
 #include "boomerang/model/problem.h"
 #include "boomerang/model/state.h"
@@ -75,6 +77,10 @@ std::shared_ptr<const AveragedLoadTable> SharedAveragedLoadTable(
 
 class BoomerangDynamics {
  public:
+  // The state's layout: the rigid body and the inflow (model/state.h); a model with states of
+  // its own declares more blocks (FlightIntegrator's Dynamics).
+  static constexpr std::array<StateBlock, 2> kStateBlocks = kBuiltInStateBlocks;
+
   // Precondition: IsValid(shape, aerodynamics, &error); throws std::invalid_argument otherwise.
   BoomerangDynamics(const BoomerangShape& shape, const AerodynamicsConfig& aerodynamics,
                     const Environment& environment);
@@ -87,8 +93,11 @@ class BoomerangDynamics {
   AerodynamicModel model() const { return model_; }
   const Planform& planform() const { return planform_; }
   double mass() const { return planform_.mass(); }
-  const Eigen::Matrix3d& inertia_body() const { return inertia_; }
+  const Eigen::Matrix3d& inertia_body() const { return terms_.inertia; }
   const Environment& environment() const { return environment_; }
+  // The model parameters it flies with (the planform's mass and inertia, the environment's
+  // gravity and wind): where BoomerangDynamicsWith starts from.
+  const ModelParameters<double>& parameters() const { return parameters_; }
   // The blade elements (blade_element and averaged models; null for the paper model).
   const BladeElementAerodynamics* blade_elements() const { return blade_ ? &*blade_ : nullptr; }
 
@@ -96,11 +105,17 @@ class BoomerangDynamics {
   // wind's direction resolved once (it costs a sine and a cosine) instead of on every call.
   template <typename T>
   Vector3<T> WindAt(const T& z) const {
-    if (!wind_varies_with_height_) return wind_at_reference_.cast<T>();
+    return WindAtWith<T, double>(z, terms_);
+  }
+
+  // WindAt with the wind of terms m (in P: double, or T itself).
+  template <typename T, typename P>
+  Vector3<T> WindAtWith(const T& z, const DynamicsTerms<P>& m) const {
+    if (!m.wind_varies_with_height) return m.wind_at_reference.template cast<T>();
     using std::pow;
     const T clamped =
         ScalarPart(z) > Environment::kMinWindHeight ? z : T(Environment::kMinWindHeight);
-    return mean_wind_.cast<T>() *
+    return m.mean_wind.template cast<T>() *
                pow(clamped / T(environment_.wind_reference_height), T(environment_.wind_exponent)) +
            environment_.gust_inertial.cast<T>();
   }
@@ -116,23 +131,32 @@ class BoomerangDynamics {
   // dx/dt at state x. Time does not appear: the air is steady.
   template <typename T>
   void operator()(const StateVector<T>& x, StateVector<T>* dxdt) const {
+    RatesWith<T, double>(x, dxdt, terms_);
+  }
+
+  // dx/dt with the model parameters' terms m in P (double, or T itself: a fit's free parameters
+  // as Jets; BoomerangDynamicsWith).
+  template <typename T, typename P>
+  void RatesWith(const StateVector<T>& x, StateVector<T>* dxdt, const DynamicsTerms<P>& m) const {
+    static_assert(std::is_same_v<P, double> || std::is_same_v<P, T>);
     if constexpr (std::is_same_v<T, double>) {
-      Rates<T>(x, dxdt);
+      Rates<T, P>(x, dxdt, m);
     } else {
-      RatesPerInstructionSet<T>(x, dxdt);
+      RatesPerInstructionSet<T, P>(x, dxdt, m);
     }
   }
 
  private:
   // The right-hand side on derivative scalars: Rates, compiled per instruction set.
-  template <typename T>
-  BOOMERANG_FLATTEN_PER_INSTRUCTION_SET void RatesPerInstructionSet(const StateVector<T>& x,
-                                                                    StateVector<T>* dxdt) const {
-    Rates<T>(x, dxdt);
+  template <typename T, typename P>
+  BOOMERANG_FLATTEN_PER_INSTRUCTION_SET void RatesPerInstructionSet(
+      const StateVector<T>& x, StateVector<T>* dxdt, const DynamicsTerms<P>& m) const {
+    Rates<T, P>(x, dxdt, m);
   }
 
-  template <typename T>
-  BOOMERANG_FLATTEN void Rates(const StateVector<T>& x, StateVector<T>* dxdt) const {
+  template <typename T, typename P>
+  BOOMERANG_FLATTEN void Rates(const StateVector<T>& x, StateVector<T>* dxdt,
+                               const DynamicsTerms<P>& m) const {
     const Quaternion4<T> q = AttitudeQuaternion(x);
     // [7] is used on Q as it stands, without dividing by |Q|^2. The exact flow keeps |Q| = 1
     // (dQ/dt = 1/2 Omega Q is norm-preserving), and there [7] is exact; the integrator
@@ -145,7 +169,7 @@ class BoomerangDynamics {
     PositionInertial(*dxdt) = VelocityInertial(x);
     InflowStates(*dxdt).setZero();
     if (model_ == AerodynamicModel::kAveraged) {
-      AveragedRates<T>(x, r_bi, dxdt);
+      AveragedRates<T, P>(x, r_bi, dxdt, m);
       return;
     }
     // Whatever does not need the loads comes first: the quaternion's rate, Euler's gyroscopic
@@ -153,8 +177,8 @@ class BoomerangDynamics {
     // them off while the blade elements' loop runs, where after the loop they were the tail of
     // the critical path (docs/performance.md, issue 13).
     AttitudeQuaternion(*dxdt) = QuaternionRate<T>(q, omega_body);
-    const Vector3<T> gyroscopic_body = omega_body.cross(ConstantTimes<T>(inertia_, omega_body));
-    const DiscAir<T> air = AirAt<T>(x, r_bi);
+    const Vector3<T> gyroscopic_body = omega_body.cross(MatrixTimes<T, P>(m.inertia, omega_body));
+    const DiscAir<T> air = AirAt<T, P>(x, r_bi, m);
     const bool dynamic_inflow = UsesDynamicInflow();
     PittPetersDamping<T> damping;
     if (dynamic_inflow) {
@@ -163,9 +187,9 @@ class BoomerangDynamics {
                                          y(0), y(1), y(2));
     }
     const AerodynamicLoads<T> loads = LoadsInAir<T>(x, air);
-    VelocityInertial(*dxdt) =
-        r_bi.transpose() * (loads.force_body * inverse_mass_) + gravity_inertial_.cast<T>();
-    OmegaBody(*dxdt) = ConstantTimes<T>(inverse_inertia_, loads.torque_body - gyroscopic_body);
+    VelocityInertial(*dxdt) = r_bi.transpose() * (loads.force_body * m.inverse_mass) +
+                              m.gravity_inertial.template cast<T>();
+    OmegaBody(*dxdt) = MatrixTimes<T, P>(m.inverse_inertia, loads.torque_body - gyroscopic_body);
     if (dynamic_inflow) DynamicInflowRates<T>(air, loads, damping, dxdt);
   }
 
@@ -178,6 +202,11 @@ class BoomerangDynamics {
     LoadsGivenRotation<T>(x, RotationBodyFromInertial<T>(AttitudeQuaternion(x)), &inflow);
     return inflow;
   }
+
+  // KineticEnergy and MechanicalEnergy with the mass, inertia and gravity of terms m (the scalar
+  // parts of a BoomerangDynamicsWith's).
+  double KineticEnergyWith(const StateVector<double>& x, const DynamicsTerms<double>& m) const;
+  double MechanicalEnergyWith(const StateVector<double>& x, const DynamicsTerms<double>& m) const;
 
   // The disc the arms sweep: its radius (the farthest tip from G) [m] and area pi R^2 [m^2].
   double disc_radius() const { return planform_.tip_radius(); }
@@ -200,9 +229,10 @@ class BoomerangDynamics {
   // the arms sweep up and down through the air as the disc turns, which damps the precession and
   // makes the boomerang lie down. The table gives the loads at (p, q) = 0 and their derivatives
   // in (p, q); the 2 x 2 linear system then gives the consistent (p, q).
-  template <typename T>
-  void AveragedRates(const StateVector<T>& x, const Matrix3<T>& r_bi, StateVector<T>* dxdt) const {
-    const Vector3<T> wind = WindAt<T>(PositionInertial(x)(2));
+  template <typename T, typename P>
+  void AveragedRates(const StateVector<T>& x, const Matrix3<T>& r_bi, StateVector<T>* dxdt,
+                     const DynamicsTerms<P>& m) const {
+    const Vector3<T> wind = WindAtWith<T, P>(PositionInertial(x)(2), m);
     const Vector3<T> v_air_disc = r_bi * (VelocityInertial(x) - wind);
     const T& spin = OmegaBody(x)(2);
     const LinearizedAveragedLoads<T> l = averaged_table_->Lookup<T>(v_air_disc, spin);
@@ -214,7 +244,7 @@ class BoomerangDynamics {
     // The spin angular momentum I_zz r. Exact for a rotor whose in-plane moments are equal
     // (tri_blade, cross); a two-blade boomerang with I_1 != I_2 also wobbles at twice the spin,
     // which an average over the spin cannot represent (docs/physics.md §10.4, validation.md).
-    const T h = T(inertia_(2, 2)) * limited;
+    const T h = T(m.inertia(2, 2)) * limited;
     // h p = -M_y(p, q), h q = M_x(p, q) with M = M0 + M_p p + M_q q.
     const T a11 = h + l.torque_p(1), a12 = l.torque_q(1), b1 = -l.at_rest.torque_body(1);
     const T a21 = -l.torque_p(0), a22 = h - l.torque_q(0), b2 = l.at_rest.torque_body(0);
@@ -225,9 +255,9 @@ class BoomerangDynamics {
     const Vector3<T> torque = l.at_rest.torque_body + l.torque_p * p + l.torque_q * q;
 
     VelocityInertial(*dxdt) =
-        r_bi.transpose() * (force * T(inverse_mass_)) + gravity_inertial_.cast<T>();
+        r_bi.transpose() * (force * T(m.inverse_mass)) + m.gravity_inertial.template cast<T>();
     AttitudeQuaternion(*dxdt) = QuaternionRate<T>(AttitudeQuaternion(x), Vector3<T>(p, q, T(0)));
-    OmegaBody(*dxdt) = Vector3<T>(T(0), T(0), torque(2) * T(1.0 / inertia_(2, 2)));
+    OmegaBody(*dxdt) = Vector3<T>(T(0), T(0), torque(2) * T(P(1.0) / m.inertia(2, 2)));
   }
 
   // The air at the disc, as the loads meet it: computed once per right-hand side.
@@ -246,10 +276,11 @@ class BoomerangDynamics {
     return model_ == AerodynamicModel::kBladeElement && inflow_model_ == InflowModel::kDynamic;
   }
 
-  template <typename T>
-  DiscAir<T> AirAt(const StateVector<T>& x, const Matrix3<T>& r_bi) const {
+  template <typename T, typename P>
+  DiscAir<T> AirAt(const StateVector<T>& x, const Matrix3<T>& r_bi,
+                   const DynamicsTerms<P>& m) const {
     DiscAir<T> air;
-    const Vector3<T> wind = WindAt<T>(PositionInertial(x)(2));
+    const Vector3<T> wind = WindAtWith<T, P>(PositionInertial(x)(2), m);
     air.v_air_body = r_bi * (VelocityInertial(x) - wind);
     if (UsesDynamicInflow()) {
       const Vector3<T>& u = air.v_air_body;
@@ -259,10 +290,10 @@ class BoomerangDynamics {
     return air;
   }
 
-  // m v for a constant matrix m: for a Jet, nine products with a double instead of nine Jet
-  // products.
-  template <typename T>
-  static Vector3<T> ConstantTimes(const Eigen::Matrix3d& m, const Vector3<T>& v) {
+  // m v, written out: for a Jet state and a double matrix (P = double, a given model), nine
+  // products with a double instead of nine Jet products.
+  template <typename T, typename P>
+  static Vector3<T> MatrixTimes(const Eigen::Matrix<P, 3, 3>& m, const Vector3<T>& v) {
     return Vector3<T>(m(0, 0) * v(0) + m(0, 1) * v(1) + m(0, 2) * v(2),
                       m(1, 0) * v(0) + m(1, 1) * v(1) + m(1, 2) * v(2),
                       m(2, 0) * v(0) + m(2, 1) * v(1) + m(2, 2) * v(2));
@@ -346,7 +377,7 @@ class BoomerangDynamics {
   template <typename T>
   AerodynamicLoads<T> LoadsGivenRotation(const StateVector<T>& x, const Matrix3<T>& r_bi,
                                          InducedInflow<T>* inflow_used = nullptr) const {
-    return LoadsInAir<T>(x, AirAt<T>(x, r_bi), inflow_used);
+    return LoadsInAir<T>(x, AirAt<T, double>(x, r_bi, terms_), inflow_used);
   }
 
   template <typename T>
@@ -393,15 +424,57 @@ class BoomerangDynamics {
   // Shared between the dynamics of one boomerang in one air (a dispersion's samples, a robust
   // objective's): the table depends on neither the wind nor the throw (docs/physics.md §10.4).
   std::shared_ptr<const AveragedLoadTable> averaged_table_;
-  Eigen::Vector3d gravity_inertial_;
-  // WindAt's: the environment's mean wind and its velocity at the reference height.
-  bool wind_varies_with_height_;
-  Eigen::Vector3d mean_wind_;
-  Eigen::Vector3d wind_at_reference_;
   PittPetersDisc pitt_peters_disc_;
-  double inverse_mass_;
-  Eigen::Matrix3d inertia_;
-  Eigen::Matrix3d inverse_inertia_;
+  ModelParameters<double> parameters_;
+  DynamicsTerms<double> terms_;
+};
+
+// A BoomerangDynamics flown with its model parameters in P (double, or a ceres::Jet: a fit's or
+// a design's free parameters): the same right-hand side, so their derivatives are exact. The
+// events' and the energy's double figures use the parameters' scalar parts. Holds a reference:
+// base outlives it.
+template <typename P>
+class BoomerangDynamicsWith {
+ public:
+  static constexpr std::array<StateBlock, 2> kStateBlocks = BoomerangDynamics::kStateBlocks;
+
+  BoomerangDynamicsWith(const BoomerangDynamics& base, const ModelParameters<P>& parameters)
+      : base_(base),
+        terms_(DynamicsTermsOf<P>(parameters, base.environment())),
+        scalar_terms_(DynamicsTermsOf<double>(ScalarParameters(parameters), base.environment())) {}
+
+  template <typename T>
+  void operator()(const StateVector<T>& x, StateVector<T>* dxdt) const {
+    if constexpr (std::is_same_v<P, double>) {
+      base_.RatesWith<T, double>(x, dxdt, terms_);
+    } else if constexpr (std::is_same_v<T, double>) {
+      base_.RatesWith<double, double>(x, dxdt, scalar_terms_);
+    } else {
+      base_.RatesWith<T, P>(x, dxdt, terms_);
+    }
+  }
+
+  double MechanicalEnergy(const StateVector<double>& x) const {
+    return base_.MechanicalEnergyWith(x, scalar_terms_);
+  }
+  Eigen::Vector3d WindAt(double z) const {
+    return base_.WindAtWith<double, double>(z, scalar_terms_);
+  }
+
+ private:
+  static ModelParameters<double> ScalarParameters(const ModelParameters<P>& p) {
+    ModelParameters<double> d;
+    d.mass = ScalarPart(p.mass);
+    for (int i = 0; i < 9; ++i) d.inertia_body(i) = ScalarPart(p.inertia_body(i));
+    d.gravity = ScalarPart(p.gravity);
+    d.wind_speed = ScalarPart(p.wind_speed);
+    d.wind_from = ScalarPart(p.wind_from);
+    return d;
+  }
+
+  const BoomerangDynamics& base_;
+  DynamicsTerms<P> terms_;
+  DynamicsTerms<double> scalar_terms_;
 };
 
 }  // namespace boomerang

@@ -54,14 +54,18 @@ inline bool CountsAsReturn(double distance_m, double largest_peak_m) {
   return distance_m <= (1.0 - kReturnDistanceDrop) * largest_peak_m;
 }
 
-inline double EventValue(EventKind kind, const StateVector<double>& x, const Eigen::Vector3d& c) {
+// x is a model's whole state (N components); the events read its built-in blocks, which every
+// layout begins with (model/state.h).
+template <int N>
+double EventValue(EventKind kind, const Eigen::Matrix<double, N, 1>& x, const Eigen::Vector3d& c) {
+  static_assert(N >= kStateSize);
   switch (kind) {
     case EventKind::kApex:
       return x(5);  // V_Z
     case EventKind::kRangePeak:
       return x(0) * x(3) + x(1) * x(4);  // ½ d/dt (X² + Y²)
     case EventKind::kDistanceRate:       // ½ d/dt |P - C|²
-      return (x.segment<3>(0) - c).dot(x.segment<3>(3));
+      return (x.template segment<3>(0) - c).dot(x.template segment<3>(3));
     case EventKind::kGround:
       return x(2);  // Z
   }
@@ -69,9 +73,11 @@ inline double EventValue(EventKind kind, const StateVector<double>& x, const Eig
 }
 
 // d/dt of an event function, from the state x and its derivative f.
-inline double EventRate(EventKind kind, const StateVector<double>& x, const StateVector<double>& f,
-                        const Eigen::Vector3d& c) {
-  const Eigen::Vector3d p = x.segment<3>(0), v = x.segment<3>(3), a = f.segment<3>(3);
+template <int N>
+double EventRate(EventKind kind, const Eigen::Matrix<double, N, 1>& x,
+                 const Eigen::Matrix<double, N, 1>& f, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d p = x.template segment<3>(0), v = x.template segment<3>(3),
+                        a = f.template segment<3>(3);
   switch (kind) {
     case EventKind::kApex:
       return a(2);
@@ -103,8 +109,8 @@ class EventWatcher {
   // At release. derivative() gives x' there, asked for only when a function starts at exactly
   // zero (the distance rate when C is the release point: its slope is |V0|² > 0), whose sign is
   // then its slope's.
-  template <typename Derivative>
-  void Start(const StateVector<double>& x, const Eigen::Vector3d& catch_point,
+  template <int N, typename Derivative>
+  void Start(const Eigen::Matrix<double, N, 1>& x, const Eigen::Vector3d& catch_point,
              const Derivative& derivative) {
     catch_point_ = catch_point;
     for (int k = 0; k < kEventCount; ++k) {
@@ -119,7 +125,8 @@ class EventWatcher {
 
   // Each function once per step, at the step's end x1; true when one of them changed sign since
   // the last step's end. Then Locate must follow, else Advance.
-  bool Crossed(const StateVector<double>& x1) {
+  template <int N>
+  bool Crossed(const Eigen::Matrix<double, N, 1>& x1) {
     bool any = false;
     for (int k = 0; k < kEventCount; ++k) {
       end_value_[k] = EventValue(static_cast<EventKind>(k), x1, catch_point_);
@@ -138,7 +145,8 @@ class EventWatcher {
   // Locates every crossing of the step [t0, t1] on its dense output, by a bracketing method (a
   // root cannot escape its step), writes them into events in time order, returns their number,
   // and moves on to the step's end.
-  int Locate(const DenseSegment<double, kStateSize>& segment, double t0, double t1,
+  template <int N>
+  int Locate(const DenseSegment<double, N>& segment, double t0, double t1,
              LocatedEvent events[kEventCount]) {
     int count = 0;
     for (int k = 0; k < kEventCount; ++k) {
@@ -177,12 +185,12 @@ class EventWatcher {
 // moving time to first order (P + V delta, V + A delta) and sets *delta, so that quantities
 // read off it carry the derivative of the event time too. Only the closest approach
 // (kDistanceRate) and the ground (kGround) end a leg this way.
-template <typename T>
-StateVector<T> StateAtMovingEventTime(EventKind kind, const StateVector<T>& x_event,
-                                      const StateVector<double>& slope_d,
-                                      const Vector3<T>& catch_point, T* delta) {
-  const StateVector<double> xd = ScalarParts(x_event);
-  const Eigen::Vector3d v = xd.segment<3>(3), a = slope_d.segment<3>(3);
+template <typename T, int N>
+Eigen::Matrix<T, N, 1> StateAtMovingEventTime(EventKind kind, const Eigen::Matrix<T, N, 1>& x_event,
+                                              const Eigen::Matrix<double, N, 1>& slope_d,
+                                              const Vector3<T>& catch_point, T* delta) {
+  const Eigen::Matrix<double, N, 1> xd = ScalarParts(x_event);
+  const Eigen::Vector3d v = xd.template segment<3>(3), a = slope_d.template segment<3>(3);
   *delta = T(0);
   if (kind == EventKind::kDistanceRate) {
     const T g = (x_event.template segment<3>(0) - catch_point).dot(x_event.template segment<3>(3));
@@ -191,7 +199,7 @@ StateVector<T> StateAtMovingEventTime(EventKind kind, const StateVector<T>& x_ev
   } else if (kind == EventKind::kGround) {
     if (v(2) != 0.0) *delta = -(x_event(2) - T(xd(2))) / T(v(2));
   }
-  StateVector<T> corrected = x_event;
+  Eigen::Matrix<T, N, 1> corrected = x_event;
   corrected.template segment<3>(0) += v.cast<T>() * *delta;
   corrected.template segment<3>(3) += a.cast<T>() * *delta;
   return corrected;

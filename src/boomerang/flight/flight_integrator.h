@@ -11,7 +11,9 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 #include "boomerang/core/scalar.h"
 #include "boomerang/core/stop_condition.h"
@@ -28,8 +30,9 @@
 
 namespace boomerang {
 
-// The result, plus the quantities an optimizer differentiates, in the scalar type T.
-template <typename T>
+// The result, plus the quantities an optimizer differentiates, in the scalar type T, for a
+// model whose state has N components (kStateSize for the built-in models).
+template <typename T, int N = kStateSize>
 struct FlightRun {
   FlightResult result;
   T return_time = T(0);
@@ -37,44 +40,79 @@ struct FlightRun {
   Vector3<T> return_velocity = Vector3<T>::Zero();
   T outbound_range = T(0);
   T max_height = T(0);
+  // The whole state at each of FlightRunOptions::state_times that the flight reached, in order,
+  // read off the steps' dense output (what a fit compares with observed positions): at a fixed
+  // time, so a Jet's derivatives are those of the state at that time. The quaternion is as
+  // integrated, of unit norm to the integrator's tolerance.
+  std::vector<double> state_times;
+  std::vector<Eigen::Matrix<T, N, 1>> states;
 };
 
 namespace internal {
 
-inline double HorizontalRange(const StateVector<double>& x) {
+template <int N>
+double HorizontalRange(const Eigen::Matrix<double, N, 1>& x) {
   return std::sqrt(x(0) * x(0) + x(1) * x(1));  // no overflow at field scales; hypot is slow
+}
+
+// The built-in blocks of a model's state (the first kStateSize components): the state itself for
+// a built-in model, without a copy.
+template <int N>
+decltype(auto) BuiltInPart(const Eigen::Matrix<double, N, 1>& x) {
+  if constexpr (N == kStateSize) {
+    return (x);
+  } else {
+    return StateVector<double>(x.template head<kStateSize>());
+  }
 }
 
 }  // namespace internal
 
-template <typename T>
+// Dynamics is the model: BoomerangDynamics, or any type that declares its state's blocks as
+// `static constexpr std::array<StateBlock, K> kStateBlocks` (beginning with
+// kBuiltInStateBlocks, model/state.h), gives dx/dt through a templated
+// `operator()(const Eigen::Matrix<T, N, 1>&, Eigen::Matrix<T, N, 1>*)`, and answers
+// `MechanicalEnergy(const StateVector<double>&)` and `WindAt(double)` for the built-in blocks.
+template <typename T, typename Dynamics = BoomerangDynamics>
 class FlightIntegrator {
  public:
-  using State = StateVector<T>;
-  using Segment = DenseSegment<T, kStateSize>;
+  static constexpr int N = StateSizeOf(Dynamics::kStateBlocks);
+  static_assert(IsValidStateLayout(Dynamics::kStateBlocks),
+                "a model's state begins with the rigid body's and the inflow's blocks");
+  using State = Eigen::Matrix<T, N, 1>;
+  using ScalarState = Eigen::Matrix<double, N, 1>;
+  using Segment = DenseSegment<T, N>;
 
   // catch_point is in T because it may depend on the parameters being differentiated (by default
   // it is the release point, whose height the optimizer may vary); events use its scalar part.
-  FlightIntegrator(const BoomerangDynamics& dynamics, const Vector3<T>& catch_point,
+  // Precondition: run_options.state_times ascending (std::invalid_argument otherwise).
+  FlightIntegrator(const Dynamics& dynamics, const Vector3<T>& catch_point,
                    const SimulationOptions& options, const FlightRunOptions& run_options)
       : dynamics_(dynamics),
         catch_point_(ScalarPart(catch_point(0)), ScalarPart(catch_point(1)),
                      ScalarPart(catch_point(2))),
         catch_point_t_(catch_point),
         options_(options),
-        run_options_(run_options) {}
-
-  FlightRun<T> Run(const State& x0) {
-    if (options_.integrator == IntegratorType::kRk4) {
-      return RunWith(RungeKutta4<T, kStateSize>(options_.time_step), x0);
+        run_options_(run_options) {
+    if (!std::is_sorted(run_options_.state_times.begin(), run_options_.state_times.end())) {
+      throw std::invalid_argument("FlightIntegrator: state_times must be ascending");
     }
-    return RunWith(DormandPrince5<T, kStateSize>(options_.integrator_tolerance), x0);
+  }
+
+  FlightRun<T, N> Run(const State& x0) {
+    if (options_.integrator == IntegratorType::kRk4) {
+      return RunWith(RungeKutta4<T, N>(options_.time_step), x0);
+    }
+    return RunWith(DormandPrince5<T, N>(options_.integrator_tolerance,
+                                        ErrorScalesOf<N>(Dynamics::kStateBlocks)),
+                   x0);
   }
 
  private:
   template <DenseOutputStepper Stepper>
-  FlightRun<T> RunWith(Stepper stepper, const State& x0) {
-    run_ = FlightRun<T>();
+  FlightRun<T, N> RunWith(Stepper stepper, const State& x0) {
+    run_ = FlightRun<T, N>();
+    next_state_time_ = 0;
     return_found_ = false;
     peak_distance_ = 0.0;
     event_time_ = -1.0;
@@ -87,15 +125,17 @@ class FlightIntegrator {
 
     State x = x0;
     Normalize(&x);
-    const StateVector<double> xd0 = internal::ScalarParts(x);
+    const ScalarState xd0 = internal::ScalarParts(x);
     InitialiseTracking(x, xd0);
     if (!IsSane(xd0)) return Finish(0.0, x, FlightEndReason::kNonFiniteState);
     if (xd0(2) <= 0.0) return Finish(0.0, x, FlightEndReason::kReleasedBelowGround);
     if (run_options_.record_samples) {
       const double expected = options_.max_time / options_.output_interval + 2.0;
       result.samples.reserve(static_cast<size_t>(std::min(expected, 1e5)));
-      result.samples.push_back({0.0, xd0, dynamics_.MechanicalEnergy(xd0)});
+      result.samples.push_back({0.0, internal::BuiltInPart(xd0),
+                                dynamics_.MechanicalEnergy(internal::BuiltInPart(xd0))});
     }
+    RecordStatesUpTo(0.0, [&](double) { return x; });
 
     State f;
     sys(x, &f);
@@ -148,7 +188,7 @@ class FlightIntegrator {
         return segment;
       };
       Normalize(&x_new);
-      const StateVector<double> xd_new = internal::ScalarParts(x_new);
+      const ScalarState xd_new = internal::ScalarParts(x_new);
       if (!IsSane(xd_new)) return Finish(t, x, FlightEndReason::kNonFiniteState);
 
       if (ProcessStep(t, t_new, xd_new, x_new, dense)) return run_;
@@ -166,7 +206,7 @@ class FlightIntegrator {
   // Finite, and below a bound no flight reaches (10^9 m, m/s, rad/s): an unstable integration
   // (RK4 with too large a step on a stiff, heavily damped body) grows without limit long before it
   // overflows, and derived figures such as |V| would overflow first.
-  static bool IsSane(const StateVector<double>& x) {
+  static bool IsSane(const ScalarState& x) {
     return x.allFinite() && x.cwiseAbs().maxCoeff() < 1e9;
   }
 
@@ -175,9 +215,9 @@ class FlightIntegrator {
     q /= q.norm();
   }
 
-  void InitialiseTracking(const State& x, const StateVector<double>& xd) {
+  void InitialiseTracking(const State& x, const ScalarState& xd) {
     FlightResult& r = run_.result;
-    const double e = dynamics_.MechanicalEnergy(xd);
+    const double e = dynamics_.MechanicalEnergy(internal::BuiltInPart(xd));
     r.energy = {e, e, e, 0.0};
     r.max_height = xd(2);
     run_.max_height = x(2);
@@ -185,7 +225,7 @@ class FlightIntegrator {
     r.outbound_range = r.max_range;
     run_.outbound_range = HorizontalRangeT(x);
     events_.Start(xd, catch_point_, [&] {
-      StateVector<double> f;
+      ScalarState f;
       dynamics_.template operator()<double>(xd, &f);
       return f;
     });
@@ -198,7 +238,7 @@ class FlightIntegrator {
     return ScalarPart(r2) > 0.0 ? T(sqrt(r2)) : T(0);
   }
 
-  const DenseSegment<double, kStateSize>& ScalarSegment(const Segment& segment) {
+  const DenseSegment<double, N>& ScalarSegment(const Segment& segment) {
     if constexpr (std::is_same_v<T, double>) {
       return segment;
     } else {
@@ -211,12 +251,14 @@ class FlightIntegrator {
   // `dense` builds the step's DenseSegment<T> on demand: sign changes are found from the end
   // values alone, and only a step with an event or an output sample needs the interpolant.
   template <typename DenseOutput>
-  bool ProcessStep(double t0, double t1, const StateVector<double>& xd_new, const State& x_new,
+  bool ProcessStep(double t0, double t1, const ScalarState& xd_new, const State& x_new,
                    const DenseOutput& dense) {
     FlightResult& result = run_.result;
     const bool any_crossed = events_.Crossed(xd_new);
     const bool sample_due = run_options_.record_samples && NextSampleTime() <= t1;
-    if (!any_crossed && !sample_due) {
+    const bool state_due = next_state_time_ < run_options_.state_times.size() &&
+                           run_options_.state_times[next_state_time_] <= t1;
+    if (!any_crossed && !sample_due && !state_due) {
       events_.Advance();
       UpdateMaxHeight(xd_new, x_new);
       UpdateRange(xd_new, x_new);
@@ -225,7 +267,7 @@ class FlightIntegrator {
 
     const Segment& segment = dense();
     // The double interpolant for root finding: the segment itself when T is double.
-    const DenseSegment<double, kStateSize>& sd = ScalarSegment(segment);
+    const DenseSegment<double, N>& sd = ScalarSegment(segment);
     internal::LocatedEvent events[internal::kEventCount];
     const int count = events_.Locate(sd, t0, t1, events);
 
@@ -274,10 +316,11 @@ class FlightIntegrator {
     }
 
     RecordSamples(sd, end_time, ended);
+    RecordStatesUpTo(end_time, [&](double t) { return segment.At(t); });
     if (ended) {
       // A landing or a stop at the return ends at a moving event time: use the corrected state.
       const State x_end = event_time_ == end_time ? event_state_ : segment.At(end_time);
-      const StateVector<double> xe = internal::ScalarParts(x_end);
+      const ScalarState xe = internal::ScalarParts(x_end);
       UpdateMaxHeight(xe, x_end);
       UpdateRange(xe, x_end);
       FinishAt(end_time, x_end, xe, reason);
@@ -289,23 +332,23 @@ class FlightIntegrator {
   }
 
   // The energy at an accepted step's end (and at the last state).
-  void UpdateEnergy(double t, const StateVector<double>& xd) {
+  void UpdateEnergy(double t, const ScalarState& xd) {
     MechanicalEnergy& e = run_.result.energy;
-    e.final = dynamics_.MechanicalEnergy(xd);
+    e.final = dynamics_.MechanicalEnergy(internal::BuiltInPart(xd));
     if (e.final > e.max) {
       e.max = e.final;
       e.max_time = t;
     }
   }
 
-  void UpdateMaxHeight(const StateVector<double>& xd, const State& x) {
+  void UpdateMaxHeight(const ScalarState& xd, const State& x) {
     if (xd(2) > run_.result.max_height) {
       run_.result.max_height = xd(2);
       run_.max_height = x(2);
     }
   }
 
-  void UpdateRange(const StateVector<double>& xd, const State& x) {
+  void UpdateRange(const ScalarState& xd, const State& x) {
     const double range = internal::HorizontalRange(xd);
     run_.result.max_range = std::max(run_.result.max_range, range);
     if (!return_found_ && range > run_.result.outbound_range) {
@@ -316,10 +359,10 @@ class FlightIntegrator {
 
   // The return point (a closest approach or a landing) at a located event time t_e; in T it
   // moves with the parameters (internal::StateAtMovingEventTime).
-  void SetReturnPoint(ReturnKind kind, double te, const DenseSegment<double, kStateSize>& sd,
+  void SetReturnPoint(ReturnKind kind, double te, const DenseSegment<double, N>& sd,
                       const Segment& segment) {
     const State xt = segment.At(te);
-    const StateVector<double> xd = internal::ScalarParts(xt);
+    const ScalarState xd = internal::ScalarParts(xt);
     const internal::EventKind event = kind == ReturnKind::kClosestApproach
                                           ? internal::EventKind::kDistanceRate
                                           : internal::EventKind::kGround;
@@ -337,16 +380,16 @@ class FlightIntegrator {
     return_found_ = true;
   }
 
-  void FillReturnSummary(ReturnKind kind, double te, const StateVector<double>& xd) {
+  void FillReturnSummary(ReturnKind kind, double te, const ScalarState& xd) {
     ReturnPoint& rp = run_.result.return_point;
     rp.kind = kind;
     rp.time = te;
-    rp.position = xd.segment<3>(0);
+    rp.position = xd.template segment<3>(0);
     rp.miss_vector = rp.position - catch_point_;
     rp.miss_distance = rp.miss_vector.norm();
-    rp.velocity = xd.segment<3>(3);
+    rp.velocity = xd.template segment<3>(3);
     rp.ground_speed = rp.velocity.norm();
-    rp.airspeed = (xd.segment<3>(3) - dynamics_.WindAt(xd(2))).norm();
+    rp.airspeed = (xd.template segment<3>(3) - dynamics_.WindAt(xd(2))).norm();
   }
 
   // The next output time. Sample k sits at k * dt exactly (no accumulated rounding), and the
@@ -355,24 +398,34 @@ class FlightIntegrator {
     return static_cast<double>(next_sample_) * options_.output_interval;
   }
 
-  void RecordSamples(const DenseSegment<double, kStateSize>& sd, double t_end, bool ended) {
+  void RecordSamples(const DenseSegment<double, N>& sd, double t_end, bool ended) {
     if (!run_options_.record_samples) return;
     auto& samples = run_.result.samples;
     for (;; ++next_sample_) {
       const double tk = NextSampleTime();
       if (tk > t_end || (ended && tk >= t_end)) break;
-      StateVector<double> xs = sd.At(tk);
+      StateVector<double> xs = internal::BuiltInPart(ScalarState(sd.At(tk)));
       xs.segment<4>(6).normalize();
       samples.push_back({tk, xs, dynamics_.MechanicalEnergy(xs)});
     }
   }
 
-  FlightRun<T>& Finish(double t, const State& x, FlightEndReason reason) {
+  // The requested states at the times up to t (inclusive) not yet recorded, from state_at(time).
+  template <typename StateAt>
+  void RecordStatesUpTo(double t, const StateAt& state_at) {
+    const std::vector<double>& times = run_options_.state_times;
+    for (; next_state_time_ < times.size() && times[next_state_time_] <= t; ++next_state_time_) {
+      run_.state_times.push_back(times[next_state_time_]);
+      run_.states.push_back(state_at(times[next_state_time_]));
+    }
+  }
+
+  FlightRun<T, N>& Finish(double t, const State& x, FlightEndReason reason) {
     return FinishAt(t, x, internal::ScalarParts(x), reason);
   }
 
-  FlightRun<T>& FinishAt(double t, const State& x, const StateVector<double>& xd,
-                         FlightEndReason reason) {
+  FlightRun<T, N>& FinishAt(double t, const State& x, const ScalarState& xd,
+                            FlightEndReason reason) {
     FlightResult& result = run_.result;
     result.end_reason = reason;
     result.flight_time = t;
@@ -384,30 +437,31 @@ class FlightIntegrator {
       FillReturnSummary(ReturnKind::kEndedFirst, t, xd);
     }
     if (run_options_.record_samples && (result.samples.empty() || result.samples.back().time < t)) {
-      StateVector<double> xs = xd;
+      StateVector<double> xs = internal::BuiltInPart(xd);
       xs.segment<4>(6).normalize();
       result.samples.push_back({t, xs, dynamics_.MechanicalEnergy(xs)});
     }
     return run_;
   }
 
-  double DistanceToCatchPoint(const DenseSegment<double, kStateSize>& sd, double t) const {
+  double DistanceToCatchPoint(const DenseSegment<double, N>& sd, double t) const {
     return (sd.At(t).template segment<3>(0) - catch_point_).norm();
   }
 
-  const BoomerangDynamics& dynamics_;
+  const Dynamics& dynamics_;
   Eigen::Vector3d catch_point_;
   Vector3<T> catch_point_t_;
   SimulationOptions options_;
   FlightRunOptions run_options_;
-  FlightRun<T> run_;
+  FlightRun<T, N> run_;
   internal::EventWatcher events_;
   bool return_found_ = false;
   double peak_distance_ = 0.0;  // the largest local maximum of |P - C| so far [m]
   State event_state_;           // the state at the last located return or landing, corrected
   double event_time_ = -1.0;
-  DenseSegment<double, kStateSize> scalar_segment_;  // scratch for T != double
-  long next_sample_ = 1;  // index k of the next output time k * output_interval
+  DenseSegment<double, N> scalar_segment_;  // scratch for T != double
+  long next_sample_ = 1;                    // index k of the next output time k * output_interval
+  std::size_t next_state_time_ = 0;         // index of the next of run_options_.state_times
 };
 
 }  // namespace boomerang

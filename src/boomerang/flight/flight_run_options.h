@@ -5,6 +5,7 @@
 #define BOOMERANG_FLIGHT_FLIGHT_RUN_OPTIONS_H_
 
 #include <functional>
+#include <vector>
 
 #include "boomerang/core/stop_condition.h"
 
@@ -24,6 +25,9 @@ struct FlightRunOptions {
   StopCondition stop;
   // Called after every kStopCheckInterval steps, on the flight's thread; may be empty.
   std::function<void(const FlightProgress&)> progress;
+  // Times [s], ascending, at which the integrator keeps the whole state (FlightRun::states,
+  // flight_integrator.h): a fit's observation times. Those after the flight's end are not kept.
+  std::vector<double> state_times;
 
   static constexpr long kStopCheckInterval = 256;
 };

@@ -25,13 +25,16 @@ class DormandPrince5 {
   using Vector = Eigen::Matrix<T, N, 1>;
   static constexpr int kOrder = 5;
 
-  // integrator_tolerance: the relative and absolute tolerance of each step's local error.
-  explicit DormandPrince5(double integrator_tolerance)
-      : integrator_tolerance_(integrator_tolerance) {}
+  // integrator_tolerance: the relative and absolute tolerance of each step's local error;
+  // error_scales: each component's absolute scale (StateBlock::error_scale), 1 by default.
+  explicit DormandPrince5(
+      double integrator_tolerance,
+      const Eigen::Matrix<double, N, 1>& error_scales = Eigen::Matrix<double, N, 1>::Ones())
+      : integrator_tolerance_(integrator_tolerance), error_scales_(error_scales) {}
 
   // One trial step of size h from x with k1 = sys(x). On return *x_new and *k7 = sys(x_new)
   // hold the proposed solution; the error norm is the RMS of the local error scaled by
-  // (tolerance + tolerance * |x|), and the step is accepted when it is <= 1. The stages are
+  // tolerance * (error_scale + |x|), and the step is accepted when it is <= 1. The stages are
   // kept, so that DenseOutput can describe the step afterwards; it is only asked for the steps
   // that hold an event or an output sample, which saves a fifth of the work of a flight that
   // records none.
@@ -82,7 +85,9 @@ class DormandPrince5 {
           h * ((71.0 / 57600.0) * k1 - (71.0 / 16695.0) * k3_ + (71.0 / 1920.0) * k4_ -
                (17253.0 / 339200.0) * k5_ + (22.0 / 525.0) * k6_ - (1.0 / 40.0) * *k7);
       // Vectorised: the per-component divisions are a tenth of a step's work otherwise.
-      const auto scale = tolerance * (1.0 + x.array().abs().max(x_new->array().abs()));
+      // With every error scale 1 this rounds as tolerance * (1 + |x|) did: 1 + a is the same sum.
+      const auto scale =
+          tolerance * (error_scales_.array() + x.array().abs().max(x_new->array().abs()));
       sum = (error.array() / scale).square().sum();
     } else {
       // Only the values decide the step, so the error is formed from the stages' values alone
@@ -93,8 +98,9 @@ class DormandPrince5 {
             h * ((71.0 / 57600.0) * ScalarPart(k1(i)) - (71.0 / 16695.0) * ScalarPart(k3_(i)) +
                  (71.0 / 1920.0) * ScalarPart(k4_(i)) - (17253.0 / 339200.0) * ScalarPart(k5_(i)) +
                  (22.0 / 525.0) * ScalarPart(k6_(i)) - (1.0 / 40.0) * ScalarPart((*k7)(i)));
-        const double scale = tolerance * (1.0 + std::max(std::abs(ScalarPart(x(i))),
-                                                         std::abs(ScalarPart((*x_new)(i)))));
+        const double scale =
+            tolerance * (error_scales_(i) +
+                         std::max(std::abs(ScalarPart(x(i))), std::abs(ScalarPart((*x_new)(i)))));
         const double scaled = e / scale;
         sum += scaled * scaled;
       }
@@ -103,6 +109,7 @@ class DormandPrince5 {
   }
 
   double integrator_tolerance_;
+  Eigen::Matrix<double, N, 1> error_scales_;
   StepSizeController controller_;
   Vector k3_, k4_, k5_, k6_;
 };

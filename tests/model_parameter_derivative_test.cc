@@ -1,0 +1,143 @@
+// Model parameters as Jets (flight/model_parameters.h, BoomerangDynamicsWith): a flight whose
+// mass and wind speed carry derivatives gives the derivatives of its states at fixed times, and
+// they agree with central differences of flights rebuilt from the problem's keys
+// (`boomerang.mass`, `environment.wind_speed`): the Jet path and the model a file describes are
+// the same function of these keys.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "boomerang/core/units.h"
+#include "boomerang/flight/boomerang_dynamics.h"
+#include "boomerang/flight/flight_integrator.h"
+#include "boomerang/flight/model_parameters.h"
+#include "boomerang/model/throw_state.h"
+#include "boomerang/search/jet_scalar.h"  // first: the Jets' ScalarTraits (its header says why)
+#include "test_problems.h"
+
+namespace boomerang {
+namespace {
+
+using J = ceres::Jet<double, 2>;  // derivative 0: boomerang.mass; 1: environment.wind_speed
+
+const std::vector<double> kTimes = {0.3, 0.6, 0.9};
+
+// The sport-type V in a 3 m/s wind from 30 degrees, flown by RK4 with a fixed step: the steps do
+// not depend on the parameters (an adaptive stepper's steps would jump). The section is the flat
+// plate, whose coefficients are analytic in the angle of attack, so the flight is a smooth
+// function of the parameters and a central difference's error is c delta^2 + O(delta^4); the
+// Hess polar's smoothstep is only C1, and a table's kinks C0, where the difference converges at
+// a lower order that Richardson's estimate below would not bound.
+Problem WindyFixedStepFlight() {
+  Problem p = testing::AzumaVShapeProblem();
+  p.aerodynamics.polar.kind = PolarKind::kFlatPlate;
+  // Released high, so that the plate, which lifts only at incidence, is still flying at the last
+  // time.
+  p.throw_parameters.release_height = 10.0;
+  p.environment.wind_speed = 3.0;
+  p.environment.wind_from = DegreesToRadians(30.0);
+  p.simulation.integrator = IntegratorType::kRk4;
+  p.simulation.time_step = 1e-3;
+  p.simulation.max_time = kTimes.back();
+  return p;
+}
+
+FlightRunOptions AtTimes() {
+  FlightRunOptions run;
+  run.record_samples = false;
+  run.state_times = kTimes;
+  return run;
+}
+
+FlightRun<double> FlyDouble(const Problem& p) {
+  const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
+  return FlightIntegrator<double>(dynamics, p.CatchPoint(), p.simulation, AtTimes())
+      .Run(InitialState(p.throw_parameters, p.boomerang.handedness));
+}
+
+// The same model with its nominal parameters, through BoomerangDynamicsWith<double>: the same
+// right-hand side, so the same flight to the last bit.
+TEST(ModelParameters, TheNominalParametersFlyTheModelsOwnFlight) {
+  const Problem p = WindyFixedStepFlight();
+  const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
+  const BoomerangDynamicsWith<double> with(dynamics, dynamics.parameters());
+  const StateVector<double> x0 = InitialState(p.throw_parameters, p.boomerang.handedness);
+  const FlightRun<double> a =
+      FlightIntegrator<double>(dynamics, p.CatchPoint(), p.simulation, AtTimes()).Run(x0);
+  const FlightRun<double> b = FlightIntegrator<double, BoomerangDynamicsWith<double>>(
+                                  with, p.CatchPoint(), p.simulation, AtTimes())
+                                  .Run(x0);
+  ASSERT_EQ(a.states.size(), kTimes.size());
+  ASSERT_EQ(b.states.size(), kTimes.size());
+  for (std::size_t k = 0; k < kTimes.size(); ++k) EXPECT_EQ(a.states[k], b.states[k]);
+}
+
+// The Jet derivatives against central differences with step delta. The bound is the difference
+// itself's error, estimated from the method: its truncation error is (CD(2 delta) - CD(delta)) / 3
+// by Richardson's argument (the error is c delta^2 + O(delta^4)), taken in full, a factor 3 of
+// margin; its rounding noise is that of two flights' states, each a sum of `steps` roundings of
+// 2.2e-16 (1 + |x|) that add as a random walk, over 2 delta, taken ten times.
+TEST(ModelParameters, TheJetDerivativesOfMassAndWindAreTheFlightsOwn) {
+  const Problem p = WindyFixedStepFlight();
+  const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
+  const double m0 = dynamics.mass();
+  ModelParameters<J> parameters;
+  parameters.mass = J(m0, 0);
+  // boomerang.mass spreads the mass uniformly over the planform: the inertia scales with it.
+  parameters.inertia_body = dynamics.inertia_body().cast<J>() * (parameters.mass / m0);
+  parameters.gravity = J(p.environment.gravity);
+  parameters.wind_speed = J(p.environment.wind_speed, 1);
+  parameters.wind_from = J(p.environment.wind_from);
+  const BoomerangDynamicsWith<J> with(dynamics, parameters);
+  const StateVector<J> x0 = InitialState(p.throw_parameters, p.boomerang.handedness).cast<J>();
+  const FlightRun<J> jet = FlightIntegrator<J, BoomerangDynamicsWith<J>>(
+                               with, p.CatchPoint().cast<J>(), p.simulation, AtTimes())
+                               .Run(x0);
+  ASSERT_EQ(jet.states.size(), kTimes.size());
+
+  struct Key {
+    const char* name;
+    double delta;
+    void (*set)(Problem*, double);
+    double nominal;
+  };
+  const Key keys[2] = {
+      {"boomerang.mass", 1e-4 * m0, [](Problem* q, double v) { q->boomerang.mass = v; }, m0},
+      {"environment.wind_speed", 1e-4, [](Problem* q, double v) { q->environment.wind_speed = v; },
+       p.environment.wind_speed}};
+  for (int j = 0; j < 2; ++j) {
+    const Key& key = keys[j];
+    const auto central = [&](double delta) {
+      Problem plus = p, minus = p;
+      key.set(&plus, key.nominal + delta);
+      key.set(&minus, key.nominal - delta);
+      const FlightRun<double> a = FlyDouble(plus), b = FlyDouble(minus);
+      EXPECT_EQ(a.states.size(), kTimes.size());
+      EXPECT_EQ(b.states.size(), kTimes.size());
+      std::vector<StateVector<double>> d;
+      for (std::size_t k = 0; k < a.states.size() && k < b.states.size(); ++k) {
+        d.push_back((a.states[k] - b.states[k]) / (2.0 * delta));
+      }
+      return d;
+    };
+    const std::vector<StateVector<double>> cd = central(key.delta), cd2 = central(2.0 * key.delta);
+    ASSERT_EQ(cd.size(), kTimes.size());
+    ASSERT_EQ(cd2.size(), kTimes.size());
+    const double steps = static_cast<double>(jet.result.steps);
+    for (std::size_t k = 0; k < kTimes.size(); ++k) {
+      for (int i = 0; i < kRigidBodyStateSize + kInflowStateSize; ++i) {
+        const double x = std::abs(jet.states[k](i).a);
+        const double rounding = 10.0 * std::sqrt(steps) * 2.2e-16 * (1.0 + x) / key.delta;
+        const double bound = std::abs(cd2[k](i) - cd[k](i)) + rounding;
+        EXPECT_NEAR(jet.states[k](i).v[j], cd[k](i), bound)
+            << key.name << " state " << i << " at t = " << kTimes[k];
+      }
+    }
+    // Not a vacuous check: the mass and the wind move the boomerang by millimetres or more.
+    EXPECT_GT(PositionInertial(cd.back()).norm() * key.delta, 1e-6) << key.name;
+  }
+}
+
+}  // namespace
+}  // namespace boomerang
