@@ -27,6 +27,7 @@ add_executable(boomerang_tests
   model_parameter_derivative_test.cc
   optimizer_test.cc
   search_stages_test.cc
+  section_scales_test.cc
   numerical_kernels_test.cc
   paper_aerodynamics_test.cc
   paper_reproduction_test.cc

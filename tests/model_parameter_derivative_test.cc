@@ -1,11 +1,12 @@
 // Model parameters as Jets (flight/model_parameters.h, BoomerangDynamicsWith): a flight whose
-// mass and wind speed carry derivatives gives the derivatives of its states at fixed times, and
-// they agree with central differences of flights rebuilt from the problem's keys
-// (`boomerang.mass`, `environment.wind_speed`): the Jet path and the model a file describes are
-// the same function of these keys.
+// mass, wind speed and section scales carry derivatives gives the derivatives of its states at
+// fixed times, and they agree with central differences of flights rebuilt from the problem's
+// settings (the mass, the wind speed, AerodynamicsConfig's lift_scale and drag_scale): the Jet
+// path and the model a file describes are the same function of them.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "boomerang/core/units.h"
@@ -19,7 +20,8 @@
 namespace boomerang {
 namespace {
 
-using J = ceres::Jet<double, 2>;  // derivative 0: boomerang.mass; 1: environment.wind_speed
+// Derivatives: 0 the mass, 1 the wind speed, 2 the lift scale, 3 the drag scale.
+using J = ceres::Jet<double, 4>;
 
 const std::vector<double> kTimes = {0.3, 0.6, 0.9};
 
@@ -29,8 +31,7 @@ const std::vector<double> kTimes = {0.3, 0.6, 0.9};
 // function of the parameters and a central difference's error is c delta^2 + O(delta^4); the
 // Hess polar's smoothstep is only C1, and a table's kinks C0, where the difference converges at
 // a lower order that Richardson's estimate below would not bound.
-Problem WindyFixedStepFlight() {
-  Problem p = testing::AzumaVShapeProblem();
+Problem WindyFixedStepFlight(Problem p = testing::AzumaVShapeProblem()) {
   p.aerodynamics.polar.kind = PolarKind::kFlatPlate;
   // Released high, so that the plate, which lifts only at incidence, is still flying at the last
   // time.
@@ -78,8 +79,26 @@ TEST(ModelParameters, TheNominalParametersFlyTheModelsOwnFlight) {
 // by Richardson's argument (the error is c delta^2 + O(delta^4)), taken in full, a factor 3 of
 // margin; its rounding noise is that of two flights' states, each a sum of `steps` roundings of
 // 2.2e-16 (1 + |x|) that add as a random walk, over 2 delta, taken ten times.
-TEST(ModelParameters, TheJetDerivativesOfMassAndWindAreTheFlightsOwn) {
-  const Problem p = WindyFixedStepFlight();
+void CheckJetDerivatives(const Problem& p);
+
+// Each model the Jet passes through: the blade elements with Pitt-Peters' inflow states (the
+// default) and the paper's closed-form loads. Not the uniform inflow: its induced velocity is a
+// root found in double whose derivative takes the secant's last slope for dG/dv
+// (BoomerangDynamics::UniformInducedVelocity), exact only to that slope's error (about 1e-9 of
+// the derivative here), which no bound of this test's kind accounts for.
+std::vector<Problem> ModelsToDifferentiate() {
+  return {WindyFixedStepFlight(), WindyFixedStepFlight(testing::PaperStandardProblem())};
+}
+
+TEST(ModelParameters, TheJetDerivativesOfMassWindAndSectionScalesAreTheFlightsOwn) {
+  for (const Problem& p : ModelsToDifferentiate()) {
+    SCOPED_TRACE("model " + std::to_string(static_cast<int>(p.aerodynamics.model)) + " inflow " +
+                 std::to_string(static_cast<int>(p.aerodynamics.inflow)));
+    CheckJetDerivatives(p);
+  }
+}
+
+void CheckJetDerivatives(const Problem& p) {
   const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
   const double m0 = dynamics.mass();
   ModelParameters<J> parameters;
@@ -89,6 +108,8 @@ TEST(ModelParameters, TheJetDerivativesOfMassAndWindAreTheFlightsOwn) {
   parameters.gravity = J(p.environment.gravity);
   parameters.wind_speed = J(p.environment.wind_speed, 1);
   parameters.wind_from = J(p.environment.wind_from);
+  parameters.lift_scale = J(p.aerodynamics.lift_scale, 2);
+  parameters.drag_scale = J(p.aerodynamics.drag_scale, 3);
   const BoomerangDynamicsWith<J> with(dynamics, parameters);
   const StateVector<J> x0 = InitialState(p.throw_parameters, p.boomerang.handedness).cast<J>();
   const FlightRun<J> jet = FlightIntegrator<J, BoomerangDynamicsWith<J>>(
@@ -102,11 +123,15 @@ TEST(ModelParameters, TheJetDerivativesOfMassAndWindAreTheFlightsOwn) {
     void (*set)(Problem*, double);
     double nominal;
   };
-  const Key keys[2] = {
+  const Key keys[4] = {
       {"boomerang.mass", 1e-4 * m0, [](Problem* q, double v) { q->boomerang.mass = v; }, m0},
       {"environment.wind_speed", 1e-4, [](Problem* q, double v) { q->environment.wind_speed = v; },
-       p.environment.wind_speed}};
-  for (int j = 0; j < 2; ++j) {
+       p.environment.wind_speed},
+      {"aerodynamics.lift_scale", 1e-4,
+       [](Problem* q, double v) { q->aerodynamics.lift_scale = v; }, p.aerodynamics.lift_scale},
+      {"aerodynamics.drag_scale", 1e-4,
+       [](Problem* q, double v) { q->aerodynamics.drag_scale = v; }, p.aerodynamics.drag_scale}};
+  for (int j = 0; j < 4; ++j) {
     const Key& key = keys[j];
     const auto central = [&](double delta) {
       Problem plus = p, minus = p;
@@ -134,7 +159,7 @@ TEST(ModelParameters, TheJetDerivativesOfMassAndWindAreTheFlightsOwn) {
             << key.name << " state " << i << " at t = " << kTimes[k];
       }
     }
-    // Not a vacuous check: the mass and the wind move the boomerang by millimetres or more.
+    // Not a vacuous check: each parameter moves the boomerang by millimetres or more.
     EXPECT_GT(PositionInertial(cd.back()).norm() * key.delta, 1e-6) << key.name;
   }
 }

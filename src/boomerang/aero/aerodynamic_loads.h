@@ -12,6 +12,15 @@ struct AerodynamicLoads {
   Vector3<T> torque_body;  // [N m], about G
 };
 
+// What every section's lift and drag coefficients are multiplied by (AerodynamicsConfig's
+// lift_scale and drag_scale; the paper model's C_L and C_D too): the calibration knobs of a fit.
+// In P, the scalar of the model parameters (double, or a Jet when a fit frees them).
+template <typename P>
+struct SectionScales {
+  P lift = P(1.0);
+  P drag = P(1.0);
+};
+
 }  // namespace boomerang
 
 #endif  // BOOMERANG_AERO_AERODYNAMIC_LOADS_H_

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "boomerang/aero/dual2.h"
@@ -56,8 +57,8 @@ constexpr double kStationAtRest = 1e-20;
 // (u_c, u_n). `at_rest` says the station carries no load (its outputs are then to be ignored).
 template <typename S, typename Section>
 inline void SectionLoads(const Section& section, const S& u_chord, const S& u_normal,
-                         double lift_factor, double moment_factor, S* along_chord, S* along_normal,
-                         S* moment, bool* at_rest) {
+                         double lift_factor, double drag_scale, double moment_factor,
+                         S* along_chord, S* along_normal, S* moment, bool* at_rest) {
   using std::sqrt;
   const S speed_squared = u_chord * u_chord + u_normal * u_normal;
   // A NaN speed is not at rest: it must reach the state, where the integrator sees it.
@@ -67,8 +68,9 @@ inline void SectionLoads(const Section& section, const S& u_chord, const S& u_no
   // alpha = atan2(-u_n, u_c): positive when the air meets the lower face.
   const SectionCoefficients<S> c = section.At(u_chord * inverse_speed, -u_normal * inverse_speed);
   const S lift = c.lift * lift_factor;
-  *along_chord = speed * (-lift * u_normal - c.drag * u_chord);
-  *along_normal = speed * (lift * u_chord - c.drag * u_normal);
+  const S drag = c.drag * drag_scale;  // times 1 it rounds as c.drag
+  *along_chord = speed * (-lift * u_normal - drag * u_chord);
+  *along_normal = speed * (lift * u_chord - drag * u_normal);
   *moment = (moment_factor * speed_squared) * c.moment;
 }
 
@@ -106,8 +108,10 @@ inline void StationLoadsBlock(const BladeStationArrays& s, const Section& sectio
     double u_chord, u_normal, along_chord, along_normal, moment;
     bool at_rest;
     StationAirspeed(s, in, k, &u_chord, &u_normal);
-    SectionLoads<double>(section, u_chord, u_normal, s.lift_factor[k], s.moment_factor[k],
-                         &along_chord, &along_normal, &moment, &at_rest);
+    // The lift scale joins the station's lift factor (times 1 it rounds as before).
+    SectionLoads<double>(section, u_chord, u_normal, s.lift_factor[k] * in.lift_scale,
+                         in.drag_scale, s.moment_factor[k], &along_chord, &along_normal, &moment,
+                         &at_rest);
     // A product, not a select: a select lets the compiler skip the station's work under a mask,
     // and masked table lookups do not vectorise. The outputs of a station at rest are finite.
     // Applied to the force factor and the moment, two products instead of six (times 1 they
@@ -165,8 +169,8 @@ inline void StationLoadDerivativesBlock(const BladeStationArrays& s, const Secti
     Dual2 along_chord, along_normal, moment;
     bool at_rest;
     SectionLoads<Dual2>(section, Dual2(u_chord, 1.0, 0.0), Dual2(u_normal, 0.0, 1.0),
-                        s.lift_factor[k], s.moment_factor[k], &along_chord, &along_normal, &moment,
-                        &at_rest);
+                        s.lift_factor[k] * in.lift_scale, in.drag_scale, s.moment_factor[k],
+                        &along_chord, &along_normal, &moment, &at_rest);
     const double ff = s.force_factor[k];
     const double cx = s.chord_x[k], cy = s.chord_y[k], cz = s.chord_z[k];
     const double nx = s.normal_x[k], ny = s.normal_y[k], nz = s.normal_z[k];
@@ -311,8 +315,13 @@ BladeElementAerodynamics::BladeElementAerodynamics(const std::vector<AeroStrip>&
                                                    const AirfoilPolar& polar, double air_density,
                                                    int stations_per_strip,
                                                    double load_line_chord_fraction, int phases,
-                                                   bool tip_loss)
-    : polar_(polar) {
+                                                   bool tip_loss,
+                                                   const SectionScales<double>& scales)
+    : polar_(polar), scales_(scales) {
+  if (!(std::isfinite(scales.lift) && scales.lift >= 0.0 && std::isfinite(scales.drag) &&
+        scales.drag >= 0.0)) {
+    throw std::invalid_argument("BladeElementAerodynamics: scales must be finite and >= 0");
+  }
   if (phases < 1 || phases > 256) {
     throw std::invalid_argument("BladeElementAerodynamics: phases must be in [1, 256]");
   }

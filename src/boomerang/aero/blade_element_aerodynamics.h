@@ -50,13 +50,17 @@ struct InducedInflow {
 };
 
 // What the loads depend on, in this order: v_air_body (3), omega_body (3), inflow.uniform,
-// inflow.gradient_body (3).
+// inflow.gradient_body (3); and the section's scales, in which the loads are affine (each
+// station's lift is linear in the lift scale, its drag in the drag scale), so that their
+// derivatives need no column of the Jacobian (BladeElementAerodynamics::Loads).
 inline constexpr int kBladeLoadInputs = 10;
 struct BladeLoadInputs {
   double v_air_body[3];
   double omega_body[3];
   double inflow_uniform;
   double inflow_gradient_body[3];
+  double lift_scale = 1.0;
+  double drag_scale = 1.0;
 };
 
 // d(force_body, torque_body) / d(BladeLoadInputs): rows force then torque.
@@ -90,20 +94,35 @@ AerodynamicLoads<double> StationLoadSum(const BladeStationArrays& s, const Airfo
 class BladeElementAerodynamics {
  public:
   // Precondition: stations_per_strip in [1, 256], phases in [1, 256], load_line_chord_fraction
-  // in [0, 1]; throws std::invalid_argument otherwise. With tip_loss each strip's lift is its
-  // lifting-line share (tip_loss.h).
+  // in [0, 1], scales finite and >= 0; throws std::invalid_argument otherwise. With tip_loss
+  // each strip's lift is its lifting-line share (tip_loss.h); scales multiply every station's
+  // C_L and C_D (Loads without scales uses these).
   BladeElementAerodynamics(const std::vector<AeroStrip>& strips, const AirfoilPolar& polar,
                            double air_density, int stations_per_strip,
-                           double load_line_chord_fraction, int phases = 1, bool tip_loss = false);
+                           double load_line_chord_fraction, int phases = 1, bool tip_loss = false,
+                           const SectionScales<double>& scales = {});
 
   const std::vector<BladeStation>& stations() const { return stations_; }
   const AirfoilPolar& polar() const { return polar_; }
+  const SectionScales<double>& scales() const { return scales_; }
 
   // v_air_body: G's velocity relative to the undisturbed air, body frame [m/s]; omega_body
-  // [rad/s]; inflow: the wake's induced velocity at the disc.
+  // [rad/s]; inflow: the wake's induced velocity at the disc. With the constructor's scales.
   template <typename T>
   AerodynamicLoads<T> Loads(const Vector3<T>& v_air_body, const Vector3<T>& omega_body,
                             const InducedInflow<T>& inflow = {}) const {
+    return LoadsWithScales<T, double>(v_air_body, omega_body, inflow, scales_);
+  }
+
+  // Loads with the section's scales given, in P: double, or T itself when a fit frees them. The
+  // loads are affine in the scales, F = F(0, 0) + s_L (F(1, 0) - F(0, 0)) + s_D (F(0, 1) - F(0,
+  // 0)), so a free scale's derivative is two more evaluations in double, not a Jacobian column that
+  // every Jet flight would pay for.
+  template <typename T, typename P>
+  AerodynamicLoads<T> LoadsWithScales(const Vector3<T>& v_air_body, const Vector3<T>& omega_body,
+                                      const InducedInflow<T>& inflow,
+                                      const SectionScales<P>& scales) const {
+    static_assert(std::is_same_v<P, double> || std::is_same_v<P, T>);
     const T* inputs[kBladeLoadInputs] = {&v_air_body(0),           &v_air_body(1),
                                          &v_air_body(2),           &omega_body(0),
                                          &omega_body(1),           &omega_body(2),
@@ -116,6 +135,8 @@ class BladeElementAerodynamics {
                                         &in.inflow_uniform,          &in.inflow_gradient_body[0],
                                         &in.inflow_gradient_body[1], &in.inflow_gradient_body[2]};
     for (int j = 0; j < kBladeLoadInputs; ++j) *values[j] = ScalarPart(*inputs[j]);
+    in.lift_scale = ScalarPart(scales.lift);
+    in.drag_scale = ScalarPart(scales.drag);
     if constexpr (std::is_same_v<T, double>) {
       return Loads(in);
     } else {
@@ -130,6 +151,7 @@ class BladeElementAerodynamics {
         for (int j = 0; j < kBladeLoadInputs; ++j) sum += jacobian(i, j) * derivative[j];
         (i < 3 ? loads.force_body(i) : loads.torque_body(i - 3)) = sum;
       }
+      if constexpr (!std::is_same_v<P, double>) AddScaleDerivatives(in, scales, &loads);
       return loads;
     }
   }
@@ -142,7 +164,31 @@ class BladeElementAerodynamics {
                                             BladeLoadJacobian* jacobian) const;
 
  private:
+  // The free scales' derivative parts, from the loads' affinity in them (LoadsWithScales).
+  template <typename T>
+  void AddScaleDerivatives(const BladeLoadInputs& in, const SectionScales<T>& scales,
+                           AerodynamicLoads<T>* loads) const {
+    BladeLoadInputs neither = in, lift_only = in, drag_only = in;
+    neither.lift_scale = neither.drag_scale = 0.0;
+    lift_only.lift_scale = 1.0;
+    lift_only.drag_scale = 0.0;
+    drag_only.lift_scale = 0.0;
+    drag_only.drag_scale = 1.0;
+    const AerodynamicLoads<double> base = Loads(neither);
+    const AerodynamicLoads<double> lift = Loads(lift_only);
+    const AerodynamicLoads<double> drag = Loads(drag_only);
+    const T d_lift = scales.lift - T(ScalarPart(scales.lift));
+    const T d_drag = scales.drag - T(ScalarPart(scales.drag));
+    for (int i = 0; i < 3; ++i) {
+      loads->force_body(i) += (lift.force_body(i) - base.force_body(i)) * d_lift +
+                              (drag.force_body(i) - base.force_body(i)) * d_drag;
+      loads->torque_body(i) += (lift.torque_body(i) - base.torque_body(i)) * d_lift +
+                               (drag.torque_body(i) - base.torque_body(i)) * d_drag;
+    }
+  }
+
   AirfoilPolar polar_;
+  SectionScales<double> scales_;
   std::vector<BladeStation> stations_;
   BladeStationArrays arrays_;
 };

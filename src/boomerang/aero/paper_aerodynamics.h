@@ -45,16 +45,19 @@ class PaperAerodynamics {
         lift_coefficient_(config.lift_coefficient),
         hess_lift_curve_(config.lift_curve == LiftCurve::kHess) {}
 
-  // v_air_body: velocity of G relative to the air, body frame [m/s]; omega_body [rad/s].
-  template <typename T>
-  AerodynamicLoads<T> Loads(const Vector3<T>& v_air_body, const Vector3<T>& omega_body) const {
+  // v_air_body: velocity of G relative to the air, body frame [m/s]; omega_body [rad/s];
+  // scales: C_L's and C_D's multipliers, in P (double, or T itself when they are free).
+  template <typename T, typename P = double>
+  AerodynamicLoads<T> Loads(const Vector3<T>& v_air_body, const Vector3<T>& omega_body,
+                            const SectionScales<P>& scales = {}) const {
     const T& vx = v_air_body(0);
     const T& vy = v_air_body(1);
     const T& w3 = omega_body(2);
     const double lb = lifting_span_;
     const double lb2 = lb * lb, lb3 = lb2 * lb, lb4 = lb3 * lb;
 
-    const T c_lift = T(lift_factor_) * LiftCoefficient(v_air_body);  // C_a = 1/2 rho C_L l
+    // C_a = 1/2 rho C_L l (times a scale of 1 it rounds as without).
+    const T c_lift = T(lift_factor_) * LiftCoefficient(v_air_body) * scales.lift;
     // [18]: ∫_0^Lb (x w3 + vy)^2 dx and ∫_0^Lb (vx - y w3)^2 dy.
     const T lift1 = c_lift * (vy * vy * lb + vy * w3 * lb2 + w3 * w3 * (lb3 / 3.0));
     const T lift2 = c_lift * (vx * vx * lb - vx * w3 * lb2 + w3 * w3 * (lb3 / 3.0));
@@ -68,8 +71,9 @@ class PaperAerodynamics {
         lift2 * d;
     // Drag against each element's chordwise motion: u1 = vy + w3 x on arm 1 (chord along y),
     // u2 = vx - w3 y on arm 2 (chord along x).
-    const T drag1 = -T(drag_factor_) * SignedSquareIntegral<T>(vy, w3, lb);
-    const T drag2 = -T(drag_factor_) * SignedSquareIntegral<T>(vx, -w3, lb);
+    const T drag_factor = T(drag_factor_) * scales.drag;
+    const T drag1 = -drag_factor * SignedSquareIntegral<T>(vy, w3, lb);
+    const T drag2 = -drag_factor * SignedSquareIntegral<T>(vx, -w3, lb);
 
     AerodynamicLoads<T> loads;
     loads.force_body << drag2, drag1, lift1 + lift2;

@@ -21,7 +21,8 @@ std::vector<double> TableKey(const BladeElementAerodynamics& blades, const Planf
                              planform.spin_sign(), static_cast<double>(a.polar.kind),
                              a.polar.lift_at_zero, a.polar.lift_slope,
                              a.polar.drag_minimum, a.polar.drag_factor,
-                             a.polar.stall_angle,  a.polar.stall_blend};
+                             a.polar.stall_angle,  a.polar.stall_blend,
+                             a.lift_scale,         a.drag_scale};
   for (const std::vector<double>* column :
        {&a.polar.table.alpha, &a.polar.table.lift, &a.polar.table.drag, &a.polar.table.moment}) {
     key.push_back(static_cast<double>(column->size()));
@@ -72,6 +73,10 @@ bool BoomerangDynamics::IsValid(const BoomerangShape& shape, const AerodynamicsC
     return false;
   };
   if (!Planform::IsValid(shape, error)) return false;
+  if (!(std::isfinite(a.lift_scale) && a.lift_scale >= 0.0 && std::isfinite(a.drag_scale) &&
+        a.drag_scale >= 0.0)) {
+    return fail("lift_scale and drag_scale must be finite and at least 0");
+  }
   if (a.model == AerodynamicModel::kPaper) {
     if (shape.planform != PlanformKind::kTwoWing) {
       return fail(
@@ -121,6 +126,8 @@ BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
   parameters_.gravity = environment.gravity;
   parameters_.wind_speed = environment.wind_speed;
   parameters_.wind_from = environment.wind_from;
+  parameters_.lift_scale = aerodynamics.lift_scale;
+  parameters_.drag_scale = aerodynamics.drag_scale;
   terms_ = DynamicsTermsOf<double>(parameters_, environment);
   std::string error;
   if (!IsValid(shape, aerodynamics, &error)) {
@@ -132,7 +139,8 @@ BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
     blade_.emplace(planform_.strips(), AirfoilPolar(aerodynamics.polar), environment.air_density,
                    aerodynamics.stations_per_arm, aerodynamics.load_line_chord_fraction,
                    model_ == AerodynamicModel::kAveraged ? aerodynamics.averaged_phases : 1,
-                   aerodynamics.tip_loss);
+                   aerodynamics.tip_loss,
+                   SectionScales<double>{aerodynamics.lift_scale, aerodynamics.drag_scale});
     if (model_ == AerodynamicModel::kAveraged) {
       averaged_table_ =
           SharedAveragedLoadTable(*blade_, planform_, aerodynamics, environment.air_density);

@@ -186,7 +186,7 @@ class BoomerangDynamics {
       damping = PittPetersWakeDamping<T>(pitt_peters_disc_, air.in_plane_squared, air.v_air_body(2),
                                          y(0), y(1), y(2));
     }
-    const AerodynamicLoads<T> loads = LoadsInAir<T>(x, air);
+    const AerodynamicLoads<T> loads = LoadsInAir<T, P>(x, air, m);
     VelocityInertial(*dxdt) = r_bi.transpose() * (loads.force_body * m.inverse_mass) +
                               m.gravity_inertial.template cast<T>();
     OmegaBody(*dxdt) = MatrixTimes<T, P>(m.inverse_inertia, loads.torque_body - gyroscopic_body);
@@ -335,17 +335,21 @@ class BoomerangDynamics {
   // of the loads with v. Solved on the scalar parts by the secant method to rounding; for a Jet
   // the root's derivative then comes from the implicit function theorem, v' = G_p / (1 - G_v):
   // one more evaluation of G in T at the root, and the secant's slope for G_v.
-  template <typename T>
-  T UniformInducedVelocity(const Vector3<T>& u, const Vector3<T>& omega_body) const {
+  template <typename T, typename P>
+  T UniformInducedVelocity(const Vector3<T>& u, const Vector3<T>& omega_body,
+                           const SectionScales<P>& scales) const {
     const double k_per_thrust = 1.0 / (2.0 * environment_.air_density * disc_area());
     const auto scalar_u = Vector3<double>(ScalarPart(u(0)), ScalarPart(u(1)), ScalarPart(u(2)));
     const auto scalar_omega = Vector3<double>(ScalarPart(omega_body(0)), ScalarPart(omega_body(1)),
                                               ScalarPart(omega_body(2)));
     const double u_in_squared = scalar_u(0) * scalar_u(0) + scalar_u(1) * scalar_u(1);
+    const SectionScales<double> scalar_scales{ScalarPart(scales.lift), ScalarPart(scales.drag)};
     const auto g = [&](double v) {
       InducedInflow<double> inflow;
       inflow.uniform = v;
-      const double thrust = blade_->Loads<double>(scalar_u, scalar_omega, inflow).force_body(2);
+      const double thrust =
+          blade_->LoadsWithScales<double, double>(scalar_u, scalar_omega, inflow, scalar_scales)
+              .force_body(2);
       return GlauertInducedVelocity<double>(k_per_thrust * thrust, u_in_squared, scalar_u(2));
     };
     double v0 = 0.0, g0 = g(v0);
@@ -366,7 +370,7 @@ class BoomerangDynamics {
     } else {
       InducedInflow<T> inflow;
       inflow.uniform = T(v1);
-      const T thrust = blade_->Loads<T>(u, omega_body, inflow).force_body(2);
+      const T thrust = blade_->LoadsWithScales<T, P>(u, omega_body, inflow, scales).force_body(2);
       const T g_t =
           GlauertInducedVelocity<T>(T(k_per_thrust) * thrust, u(0) * u(0) + u(1) * u(1), u(2));
       return T(v1) + (g_t - T(ScalarPart(g_t))) / T(1.0 - std::min(slope, 0.0));
@@ -377,24 +381,25 @@ class BoomerangDynamics {
   template <typename T>
   AerodynamicLoads<T> LoadsGivenRotation(const StateVector<T>& x, const Matrix3<T>& r_bi,
                                          InducedInflow<T>* inflow_used = nullptr) const {
-    return LoadsInAir<T>(x, AirAt<T, double>(x, r_bi, terms_), inflow_used);
+    return LoadsInAir<T, double>(x, AirAt<T, double>(x, r_bi, terms_), terms_, inflow_used);
   }
 
-  template <typename T>
+  template <typename T, typename P>
   AerodynamicLoads<T> LoadsInAir(const StateVector<T>& x, const DiscAir<T>& air,
+                                 const DynamicsTerms<P>& m,
                                  InducedInflow<T>* inflow_used = nullptr) const {
     const Vector3<T>& v_air_body = air.v_air_body;
     const Vector3<T> omega_body = OmegaBody(x);
     switch (model_) {
       case AerodynamicModel::kPaper:
-        return paper_->Loads<T>(v_air_body, omega_body);
+        return paper_->Loads<T, P>(v_air_body, omega_body, m.section_scales);
       case AerodynamicModel::kBladeElement: {
         InducedInflow<T> inflow;
         switch (inflow_model_) {
           case InflowModel::kNone:
             break;
           case InflowModel::kUniform:
-            inflow.uniform = UniformInducedVelocity<T>(v_air_body, omega_body);
+            inflow.uniform = UniformInducedVelocity<T, P>(v_air_body, omega_body, m.section_scales);
             break;
           case InflowModel::kDynamic: {
             const auto y = InflowStates(x);
@@ -405,7 +410,7 @@ class BoomerangDynamics {
           }
         }
         if (inflow_used != nullptr) *inflow_used = inflow;
-        return blade_->Loads<T>(v_air_body, omega_body, inflow);
+        return blade_->LoadsWithScales<T, P>(v_air_body, omega_body, inflow, m.section_scales);
       }
       case AerodynamicModel::kAveraged:
         // The disc frame does not spin; the arms sweep past at omega_3 alone. (The flight
@@ -469,6 +474,8 @@ class BoomerangDynamicsWith {
     d.gravity = ScalarPart(p.gravity);
     d.wind_speed = ScalarPart(p.wind_speed);
     d.wind_from = ScalarPart(p.wind_from);
+    d.lift_scale = ScalarPart(p.lift_scale);
+    d.drag_scale = ScalarPart(p.drag_scale);
     return d;
   }
 

@@ -4,10 +4,11 @@
 // on P beside the state's scalar T, so a parameter's derivative comes from the same code path as
 // its value, not from a second flight (docs/architecture.md, "Model parameters as Jets").
 //
-// What is here enters the right-hand side outside the blade elements' station loop: the rigid
-// body's mass and inertia, gravity and the wind. The section's scales and the geometry enter
-// every station's loads, whose derivative the loop forms on its own numbers (Dual2, in the
-// station's airspeed only); they are not here yet (docs/architecture.md says what they need).
+// Here: the rigid body's mass and inertia, gravity, the wind, and the section's lift and drag
+// scales (which the blade elements' loads are affine in, so their derivatives cost two more
+// evaluations of the loads in double, BladeElementAerodynamics::LoadsWithScales). Not here yet:
+// the polar's own coefficients and the geometry, which enter every station's loads inside the
+// station loop (docs/architecture.md says what they need).
 #ifndef BOOMERANG_FLIGHT_MODEL_PARAMETERS_H_
 #define BOOMERANG_FLIGHT_MODEL_PARAMETERS_H_
 
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "boomerang/aero/aerodynamic_loads.h"
 #include "boomerang/core/scalar.h"
 #include "boomerang/model/problem.h"
 
@@ -28,6 +30,8 @@ struct ModelParameters {
   P gravity = P(0);                     // |g| [m/s^2], along -Z
   P wind_speed = P(0);                  // [m/s], at the reference height
   P wind_from = P(0);                   // [rad], as Environment::wind_from
+  P lift_scale = P(1);                  // AerodynamicsConfig::lift_scale
+  P drag_scale = P(1);                  // AerodynamicsConfig::drag_scale
 };
 
 // What the right-hand side reads, derived once per flight from ModelParameters: the inverse
@@ -45,6 +49,7 @@ struct DynamicsTerms {
   bool wind_varies_with_height = false;
   Eigen::Matrix<P, 3, 1> mean_wind;
   Eigen::Matrix<P, 3, 1> wind_at_reference;
+  SectionScales<P> section_scales;
 };
 
 // The terms of parameters p in the air of environment (its profile, reference height, exponent
@@ -66,6 +71,7 @@ DynamicsTerms<P> DynamicsTermsOf(const ModelParameters<P>& p, const Environment&
                               (!std::is_same_v<P, double> || ScalarPart(p.wind_speed) != 0.0);
   t.mean_wind = -p.wind_speed * Eigen::Matrix<P, 3, 1>(cos(p.wind_from), sin(p.wind_from), P(0.0));
   t.wind_at_reference = t.mean_wind + environment.gust_inertial.cast<P>();
+  t.section_scales = {p.lift_scale, p.drag_scale};
   return t;
 }
 

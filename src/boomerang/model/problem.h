@@ -163,6 +163,10 @@ struct AerodynamicsConfig {
   // quarter chord for a real airfoil; the paper puts them at mid-chord, 0.5).
   double load_line_chord_fraction = 0.25;
   int averaged_phases = 8;  // Spin phases the averaged model samples per revolution.
+  // Every section's C_L and C_D (the paper model's too) is multiplied by these: the knobs a
+  // calibration to measured flights reaches for first. Finite and at least 0.
+  double lift_scale = 1.0;
+  double drag_scale = 1.0;
 };
 
 enum class WindProfile {
