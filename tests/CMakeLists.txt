@@ -35,6 +35,7 @@ add_executable(boomerang_tests
   property_test.cc
   return_point_shift_test.cc
   problem_file_test.cc
+  problem_key_registry_test.cc
   progress_line_test.cc
   spelling_suggestion_test.cc
   sport_problems_test.cc

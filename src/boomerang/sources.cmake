@@ -21,8 +21,10 @@
 #                                        control characters shown in messages
 #   options/     boomerang_simulation*   how to answer: the optimizer's, the family's and the
 #                                        dispersion's settings (handed beside a Problem)
-#   model/       boomerang_simulation    the question: Problem, the throw and its units, the
-#                                        state and attitude, the search box's rules
+#   model/       boomerang_simulation    the question: Problem, the key registry (each number's
+#                                        key, unit, range, default, get/set, ineffective rule),
+#                                        the throw and its units, the state and attitude, the
+#                                        search box's rules
 #   body/        boomerang_simulation    the boomerang's geometry and inertia
 #   aero/        boomerang_simulation    the loads: the paper's, the blade elements (polars, tip
 #                                        loss, inflow), the averaged table
@@ -56,9 +58,12 @@ set(boomerang_simulation_sources
   core/visible_text.cc
   options/family_options.cc
   options/optimizer_options.cc
+  model/ineffective_keys.cc
   model/problem.cc
+  model/problem_key_registry.cc
   model/search_box_rules.cc
   model/throw_state.cc
+  model/value_range.cc
   body/planform.cc
   body/two_wing_geometry.cc
   aero/airfoil_polar.cc
@@ -110,9 +115,12 @@ set(boomerang_public_headers
   options/family_options.h
   options/optimizer_options.h
   model/attitude.h
+  model/file_unit.h
   model/problem.h
+  model/problem_key_registry.h
   model/state.h
   model/throw_state.h
+  model/value_range.h
   flight/flight_result.h
   flight/flight_run_options.h
   flight/simulation.h

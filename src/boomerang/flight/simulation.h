@@ -10,15 +10,12 @@
 
 namespace boomerang {
 
-// Below this a sheet is lighter than any a boomerang is made of (tissue paper is about
-// 0.012 kg/m^2, card 0.2, plywood 2.5) [kg/m^2].
-inline constexpr double kMinArealDensity = 0.005;
 // A principal moment of inertia below mass * (this * tip radius)^2 is no body of that size (a
 // thin stick's smallest is about its width / sqrt(12), some 5 % of its half-length).
 inline constexpr double kMinGyrationFraction = 1e-3;
 
 // Whether a valid shape (Planform::IsValid) is a body that can fly at all: its mass over its
-// area at least kMinArealDensity, and its smallest principal moment of inertia at least
+// area at least kMinArealDensity (problem.h), and its smallest principal moment of inertia at least
 // mass * (kMinGyrationFraction * tip radius)^2. Values in range but absurd together (a boomerang
 // of 1e-300 kg) would otherwise diverge at t = 0. false with why, naming the keys.
 bool CanFly(const BoomerangShape& shape, std::string* error);

@@ -89,20 +89,8 @@ std::string_view TypeName(toml::node_type type) {
   return "nothing";
 }
 
-std::string RangeText(const Range& range, std::string_view unit) {
-  std::string text = fmt::format("{}{}, {}{}", range.lo_open ? '(' : '[', range.lo, range.hi,
-                                 range.hi_open ? ')' : ']');
-  if (!unit.empty()) {
-    text += fmt::format(" ({})", unit);
-  }
-  return text;
-}
-
 std::string VectorRangeText(const KeySpec& spec) {
-  const auto same = [](const Range& a, const Range& b) {
-    return a.lo == b.lo && a.hi == b.hi && a.lo_open == b.lo_open && a.hi_open == b.hi_open;
-  };
-  if (same(spec.ranges[0], spec.ranges[1]) && same(spec.ranges[0], spec.ranges[2])) {
+  if (spec.ranges[0] == spec.ranges[1] && spec.ranges[0] == spec.ranges[2]) {
     return "each in " + RangeText(spec.ranges[0], "");
   }
   std::string text;

@@ -25,8 +25,6 @@ std::string UnknownSectionMessage(std::string_view path);
 std::string UnknownKeyMessage(std::string_view section, std::string_view name);
 
 std::string_view TypeName(toml::node_type type);  // "a string", "an array", ...
-// "[lo, hi] (unit)", an open end with ( or ).
-std::string RangeText(const Range& range, std::string_view unit);
 // "each in [lo, hi]", or each element's own range by name.
 std::string VectorRangeText(const KeySpec& spec);
 std::string ChoicesText(const KeySpec& spec);  // "\"a\", \"b\""

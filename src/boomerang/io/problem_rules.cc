@@ -8,6 +8,8 @@
 #include "boomerang/body/planform.h"
 #include "boomerang/core/units.h"
 #include "boomerang/io/problem_schema.h"
+#include "boomerang/model/ineffective_keys.h"
+#include "boomerang/model/problem_key_registry.h"
 #include "boomerang/model/search_box_rules.h"
 #include "boomerang/model/throw_state.h"
 
@@ -33,96 +35,6 @@ const std::vector<Conflict>& Conflicts() {
        "spin_phase_deg and pitch_deg"},
   };
   return conflicts;
-}
-
-// Keys that some settings of other keys make pointless: a file that gives one of them expects it
-// to matter, so it is refused with the reason rather than silently ignored.
-struct IneffectiveKey {
-  std::string_view key;
-  bool (*ineffective)(const Problem&);
-  std::string_view reason;
-};
-
-bool IsPaperModel(const Problem& p) { return p.aerodynamics.model == AerodynamicModel::kPaper; }
-
-const std::vector<IneffectiveKey>& IneffectiveKeys() {
-  using P = Problem;
-  static const auto not_paper = [](const P& p) { return !IsPaperModel(p); };
-  static const auto not_hess = [](const P& p) {
-    return !IsPaperModel(p) && p.aerodynamics.polar.kind != PolarKind::kHess;
-  };
-  // C_L0 belongs to the analytic polars that have one, C_D0 to those that have a minimum drag;
-  // a table (built in or a file) has its own.
-  static const auto no_cl0 = [](const P& p) {
-    const PolarKind k = p.aerodynamics.polar.kind;
-    return k != PolarKind::kHess && k != PolarKind::kConstant;
-  };
-  static const auto no_cd0 = [](const P& p) {
-    const PolarKind k = p.aerodynamics.polar.kind;
-    return k == PolarKind::kTable || k == PolarKind::kAzuma2004;
-  };
-  static const auto built_in_tapered = [](const P& p) {
-    return p.boomerang.planform == PlanformKind::kTwoWing ||
-           p.boomerang.planform == PlanformKind::kArms;
-  };
-  static const std::string_view kPaperOnly =
-      "with a blade-element model (the paper model's coefficient; the blade elements take the "
-      "polar_ keys)";
-  static const std::string_view kBladeOnly =
-      "with the paper model (it applies to aerodynamics.model = \"blade_element\" or "
-      "\"averaged\")";
-  static const std::string_view kHessOnly = "unless aerodynamics.polar = \"hess\"";
-  static const std::vector<IneffectiveKey> keys = {
-      {"aerodynamics.lift_coefficient", not_paper, kPaperOnly},
-      {"aerodynamics.drag_coefficient", not_paper, kPaperOnly},
-      {"aerodynamics.lift_curve", not_paper, kPaperOnly},
-      {"boomerang.thickness", not_paper,
-       "with a blade-element model (only the paper model's drag uses it)"},
-      {"aerodynamics.polar", IsPaperModel, kBladeOnly},
-      {"aerodynamics.polar_cl0", IsPaperModel, kBladeOnly},
-      {"aerodynamics.polar_cl0", no_cl0,
-       "unless aerodynamics.polar = \"hess\" or \"constant\" (a table has its own lift)"},
-      {"aerodynamics.polar_cd0", IsPaperModel, kBladeOnly},
-      {"aerodynamics.polar_cd0", no_cd0,
-       "unless aerodynamics.polar = \"hess\", \"flat_plate\" or \"constant\" (a table has its "
-       "own drag)"},
-      {"aerodynamics.stations_per_arm", IsPaperModel, kBladeOnly},
-      {"aerodynamics.tip_loss", IsPaperModel, kBladeOnly},
-      {"aerodynamics.inflow",
-       [](const P& p) { return p.aerodynamics.model != AerodynamicModel::kBladeElement; },
-       "unless aerodynamics.model = \"blade_element\" (the paper model has no wake; the averaged "
-       "model's table is of the undisturbed air)"},
-      {"aerodynamics.load_line_chord_fraction", IsPaperModel, kBladeOnly},
-      {"aerodynamics.averaged_phases",
-       [](const P& p) { return p.aerodynamics.model != AerodynamicModel::kAveraged; },
-       "unless aerodynamics.model = \"averaged\""},
-      {"aerodynamics.polar_lift_slope_per_rad", not_hess, kHessOnly},
-      {"aerodynamics.polar_drag_factor", not_hess, kHessOnly},
-      {"aerodynamics.polar_stall_deg", not_hess, kHessOnly},
-      {"aerodynamics.polar_stall_blend_deg", not_hess, kHessOnly},
-      {"boomerang.fold_angle_deg",
-       [](const P& p) { return p.boomerang.planform != PlanformKind::kVShape; },
-       "unless boomerang.shape = \"v_shape\""},
-      {"boomerang.tip_chord", built_in_tapered,
-       "with this shape (two_wing is untapered; the arms of \"arms\" have their own)"},
-      {"boomerang.coning_deg", built_in_tapered,
-       "with this shape (two_wing is flat; the arms of \"arms\" have their own)"},
-      {"boomerang.arm_pitch_deg", built_in_tapered,
-       "with this shape (two_wing is flat; the arms of \"arms\" have their own)"},
-      {"boomerang.arm_length",
-       [](const P& p) { return p.boomerang.planform == PlanformKind::kArms; },
-       "with boomerang.shape = \"arms\" (each arm has its length)"},
-      {"boomerang.arm_width",
-       [](const P& p) { return p.boomerang.planform == PlanformKind::kArms; },
-       "with boomerang.shape = \"arms\" (each arm has its chords)"},
-      {"environment.wind_reference_height",
-       [](const P& p) { return p.environment.wind_profile != WindProfile::kPowerLaw; },
-       "unless environment.wind_profile = \"power_law\""},
-      {"environment.wind_exponent",
-       [](const P& p) { return p.environment.wind_profile != WindProfile::kPowerLaw; },
-       "unless environment.wind_profile = \"power_law\""},
-  };
-  return keys;
 }
 
 // smaller < larger must hold between two numbers of the same unit once every key is known.
@@ -202,7 +114,7 @@ std::optional<std::string> CheckModelRules(const TomlWalker& given, const Proble
                        why);
   }
   const AirfoilPolarSpec& polar = aero.polar;
-  if (!IsPaperModel(*problem) && polar.kind == PolarKind::kHess &&
+  if (aero.model != AerodynamicModel::kPaper && polar.kind == PolarKind::kHess &&
       !(polar.stall_angle + polar.stall_blend < DegreesToRadians(90.0))) {
     return fmt::format(
         "{}: aerodynamics.polar_stall_deg + polar_stall_blend_deg = {} deg must "
@@ -269,26 +181,22 @@ std::optional<std::string> CheckModelRules(const TomlWalker& given, const Proble
 }
 
 std::optional<std::string> CheckOrderings(const TomlWalker& given, const Problem& problem) {
-  const auto ineffective = [&](std::string_view key) {
-    for (const IneffectiveKey& k : IneffectiveKeys()) {
-      if (k.key == key && k.ineffective(problem)) return true;
-    }
-    return false;
-  };
   for (const Ordering& ordering : Orderings()) {
-    if (ineffective(ordering.smaller) || ineffective(ordering.larger)) continue;
-    const KeySpec& smaller_spec = Schema()[*FindSpec(ordering.smaller)];
-    const KeySpec& larger_spec = Schema()[*FindSpec(ordering.larger)];
+    if (WhyIneffective(ordering.smaller, problem) || WhyIneffective(ordering.larger, problem)) {
+      continue;
+    }
+    // Numbers of a Problem, in the file's unit: the registry's rows.
+    const ProblemKey& smaller_key = *FindProblemKey(ordering.smaller);
+    const ProblemKey& larger_key = *FindProblemKey(ordering.larger);
     const Given* smaller = given.GivenFor(ordering.smaller);
     const Given* larger = given.GivenFor(ordering.larger);
     // An optional key (no default) that was not given has nothing to compare.
-    if ((smaller == nullptr && !smaller_spec.default_value) ||
-        (larger == nullptr && !larger_spec.default_value)) {
+    if ((smaller == nullptr && !smaller_key.default_value()) ||
+        (larger == nullptr && !larger_key.default_value())) {
       continue;
     }
-    const double smaller_value =
-        smaller ? smaller->value.number : smaller_spec.default_value->number;
-    const double larger_value = larger ? larger->value.number : larger_spec.default_value->number;
+    const double smaller_value = smaller ? smaller->value.number : *smaller_key.default_value();
+    const double larger_value = larger ? larger->value.number : *larger_key.default_value();
     if (smaller_value < larger_value) {
       continue;
     }
@@ -300,8 +208,8 @@ std::optional<std::string> CheckOrderings(const TomlWalker& given, const Problem
                               : larger   ? larger->where.label
                                          : given.source_name();
     return fmt::format("{}: {} = {} {} must be less than {} = {} {} ({} {})", label,
-                       ordering.smaller, smaller_value, smaller_spec.unit, ordering.larger,
-                       larger_value, larger_spec.unit, other_key,
+                       ordering.smaller, smaller_value, smaller_key.unit().name, ordering.larger,
+                       larger_value, larger_key.unit().name, other_key,
                        other ? "at " + other->where.label : std::string("by default"));
   }
   return std::nullopt;

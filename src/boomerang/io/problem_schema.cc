@@ -3,13 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 #include "boomerang/core/integrator_tolerance.h"
 #include "boomerang/core/units.h"
-#include "boomerang/flight/simulation.h"
-#include "boomerang/model/throw_parameter_units.h"
-#include "boomerang/model/throw_state.h"
+#include "boomerang/model/problem_key_registry.h"
 #include "boomerang/options/dispersion_spec.h"
 #include "boomerang/options/family_options.h"
 #include "boomerang/options/optimizer_options.h"
@@ -17,8 +16,8 @@
 namespace boomerang::internal {
 namespace {
 
-KeySpec Number(std::string_view section, std::string_view name, std::string_view unit, Range range,
-               double default_value, Setter set) {
+KeySpec Number(std::string_view section, std::string_view name, std::string_view unit,
+               ValueRange range, double default_value, Setter set) {
   KeySpec spec;
   spec.section = section;
   spec.name = name;
@@ -31,7 +30,7 @@ KeySpec Number(std::string_view section, std::string_view name, std::string_view
   return spec;
 }
 
-KeySpec Integer(std::string_view section, std::string_view name, Range range,
+KeySpec Integer(std::string_view section, std::string_view name, ValueRange range,
                 std::int64_t default_value, Setter set) {
   KeySpec spec = Number(section, name, "", range, 0.0, set);
   spec.kind = Kind::kInteger;
@@ -74,7 +73,7 @@ KeySpec Text(std::string_view section, std::string_view name, Setter set) {
 
 // A number whose absence means "not set" (an optional constraint): no default.
 KeySpec OptionalNumber(std::string_view section, std::string_view name, std::string_view unit,
-                       Range range, Setter set) {
+                       ValueRange range, Setter set) {
   KeySpec spec = Number(section, name, unit, range, 0.0, set);
   spec.default_value.reset();
   return spec;
@@ -82,7 +81,7 @@ KeySpec OptionalNumber(std::string_view section, std::string_view name, std::str
 
 // A free parameter's bounds: absent means the parameter is fixed.
 KeySpec Interval(std::string_view section, std::string_view name, std::string_view unit,
-                 Range range, Setter set) {
+                 ValueRange range, Setter set) {
   KeySpec spec = OptionalNumber(section, name, unit, range, set);
   spec.kind = Kind::kInterval;
   return spec;
@@ -90,7 +89,7 @@ KeySpec Interval(std::string_view section, std::string_view name, std::string_vi
 
 // Vectors have no default: the Problem field is an optional whose absence means something.
 KeySpec Vector3(std::string_view section, std::string_view name, std::string_view unit,
-                std::array<std::string_view, 3> element_names, std::array<Range, 3> ranges,
+                std::array<std::string_view, 3> element_names, std::array<ValueRange, 3> ranges,
                 Setter set) {
   KeySpec spec;
   spec.section = section;
@@ -111,52 +110,45 @@ KeySpec ArmList(std::string_view section, std::string_view name, Setter set) {
   return spec;
 }
 
-void SetBounds(ProblemFile& p, ThrowParameter parameter, const Value& v, double to_si) {
-  p.problem.optimization.bounds[static_cast<int>(parameter)] =
-      ParameterBounds{v.vector.x() * to_si, v.vector.y() * to_si};
+// A number of a Problem: the key registry's row gives its unit, range and default, converts the
+// value to SI and sets it.
+KeySpec Registered(std::string_view key) {
+  const ProblemKey* row = FindProblemKey(key);
+  if (row == nullptr) {
+    throw std::logic_error(fmt::format("the schema names {}, which the key registry lacks", key));
+  }
+  const Setter set = [row](ProblemFile& p, const Value& v) {
+    row->SetInUnit(v.number, &p.problem);
+  };
+  KeySpec spec = row->default_value() ? Number(row->Section(), row->Name(), row->unit().name,
+                                               row->range(), *row->default_value(), set)
+                                      : OptionalNumber(row->Section(), row->Name(),
+                                                       row->unit().name, row->range(), set);
+  spec.problem_key = row;
+  return spec;
 }
 
-// The keys of the throw parameters, in [throw] and in [optimize.bounds], from the one table of
-// their names and units (throw_parameter_units.h): the range a file may give (the same for a
-// throw and for its bounds) and the [throw] defaults, in file units, in ThrowParameter's order.
-constexpr std::array<Range, kThrowParameterCount> kThrowParameterRanges = {
-    AboveZero(1000),  // release height: a release at or below the ground has nothing to fly
-    Closed(0, 200),    Closed(-90, 90),   Closed(-360, 360), Closed(-180, 180),
-    Closed(-100, 100), Closed(-360, 360), Closed(-90, 90),
-};
-constexpr std::array<double, kThrowParameterCount> kThrowParameterDefaults = {1.5, 25.0, 0.0, 0.0,
-                                                                              0.0, 10.0, 0.0, 0.0};
-
-template <std::size_t I>
-void SetThrowParameter(ProblemFile& p, const Value& v) {
-  ThrowVector<double> t = ToThrowVector(p.problem.throw_parameters);
-  t[I] = v.number * kThrowParameterNames[I].unit.si_per_unit;
-  SetFromThrowVector(t, &p.problem.throw_parameters);
-}
-
-template <std::size_t I>
-void SetThrowParameterBounds(ProblemFile& p, const Value& v) {
-  SetBounds(p, kThrowParameterNames[I].parameter, v, kThrowParameterNames[I].unit.si_per_unit);
-}
-
-template <std::size_t... I>
-void AppendThrowParameterKeys(std::string_view section, bool bounds, std::vector<KeySpec>* schema,
-                              std::index_sequence<I...>) {
-  (schema->push_back(
-       bounds
-           ? Interval(section, kThrowParameterNames[I].key, kThrowParameterNames[I].unit.name,
-                      kThrowParameterRanges[I], &SetThrowParameterBounds<I>)
-           : Number(section, kThrowParameterNames[I].key, kThrowParameterNames[I].unit.name,
-                    kThrowParameterRanges[I], kThrowParameterDefaults[I], &SetThrowParameter<I>)),
-   ...);
+// [optimize.bounds]: the bounds of a row that can be free, named like its [throw] key, in its
+// unit and range.
+KeySpec RegisteredBounds(const ProblemKey& row) {
+  const ProblemKey* key = &row;
+  KeySpec spec = Interval("optimize.bounds", row.Name(), row.unit().name, row.range(),
+                          [key](ProblemFile& p, const Value& v) {
+                            BoundsOf(p.problem.optimization, *key) =
+                                ParameterBounds{key->ToSi(v.vector.x()), key->ToSi(v.vector.y())};
+                          });
+  spec.problem_key = key;
+  return spec;
 }
 
 // The schema: one line per key, in the order the documentation and the messages list them.
 // Sections, "valid keys" lists, defaults and --set all follow from this table, so adding a
 // section (e.g. [optimize] and [optimize.bounds]) is one line per key here, with section
-// "optimize" or "optimize.bounds", and nothing else. Ranges and defaults are in file units (the
-// unit column); the setters convert to the Problem's SI units and radians. The defaults must
-// equal a default-constructed Problem's (a test checks).
+// "optimize" or "optimize.bounds", and nothing else. A number of a Problem is a row of the key
+// registry (problem_key_registry.h), named here by its dotted key where it is listed, and a new
+// one is added there. The other keys' ranges and defaults are in file units (the unit column);
+// their setters convert to SI units and radians. The defaults must equal a default-constructed
+// Problem's (a test checks).
 std::vector<KeySpec> MakeSchema() {
   using P = ProblemFile;
   using V = Value;
@@ -181,28 +173,18 @@ std::vector<KeySpec> MakeSchema() {
                p.problem.boomerang.handedness =
                    v.text == "left" ? Handedness::kLeft : Handedness::kRight;
              }),
-      Number("boomerang", "arm_length", "m", Closed(0.001, 10), 0.40,
-             [](P& p, const V& v) { p.problem.boomerang.arm_length = v.number; }),
-      Number("boomerang", "arm_width", "m", Closed(0.0005, 2), 0.05,
-             [](P& p, const V& v) { p.problem.boomerang.arm_width = v.number; }),
-      OptionalNumber("boomerang", "tip_chord", "m", Closed(0.0005, 2),
-                     [](P& p, const V& v) { p.problem.boomerang.tip_chord = v.number; }),
-      Number("boomerang", "thickness", "m", Closed(0.0001, 0.2), 0.004,
-             [](P& p, const V& v) { p.problem.boomerang.thickness = v.number; }),
-      // The floor is the library's (flight/simulation.h, kMinArealDensity): lighter than any sheet.
-      Number("boomerang", "areal_density", "kg/m^2", Closed(kMinArealDensity, 100), 2.56,
-             [](P& p, const V& v) { p.problem.boomerang.areal_density = v.number; }),
-      Number("boomerang", "fold_angle_deg", "deg", Closed(45, 170), 120.0,
-             [](P& p, const V& v) { p.problem.boomerang.fold_angle = DegreesToRadians(v.number); }),
-      Number("boomerang", "coning_deg", "deg", Closed(-45, 45), 0.0,
-             [](P& p, const V& v) { p.problem.boomerang.coning = DegreesToRadians(v.number); }),
-      Number("boomerang", "arm_pitch_deg", "deg", Closed(-45, 45), 0.0,
-             [](P& p, const V& v) { p.problem.boomerang.arm_pitch = DegreesToRadians(v.number); }),
+      Registered("boomerang.arm_length"),
+      Registered("boomerang.arm_width"),
+      Registered("boomerang.tip_chord"),
+      Registered("boomerang.thickness"),
+      Registered("boomerang.areal_density"),
+      Registered("boomerang.fold_angle_deg"),
+      Registered("boomerang.coning_deg"),
+      Registered("boomerang.arm_pitch_deg"),
       ArmList("boomerang", "arms", [](P& p, const V& v) { p.problem.boomerang.arms = v.arms; }),
-      OptionalNumber("boomerang", "mass", "kg", AboveZero(100),
-                     [](P& p, const V& v) { p.problem.boomerang.mass = v.number; }),
+      Registered("boomerang.mass"),
       Vector3("boomerang", "inertia_diagonal", "kg m^2", {"Ixx", "Iyy", "Izz"},
-              {AboveZero(100), AboveZero(100), AboveZero(100)},
+              {ValueRange::AboveZero(100), ValueRange::AboveZero(100), ValueRange::AboveZero(100)},
               [](P& p, const V& v) {
                 Eigen::Matrix3d inertia =
                     p.problem.boomerang.inertia.value_or(Eigen::Matrix3d::Zero());
@@ -210,7 +192,8 @@ std::vector<KeySpec> MakeSchema() {
                 p.problem.boomerang.inertia = inertia;
               }),
       Vector3("boomerang", "inertia_products", "kg m^2", {"Ixy", "Ixz", "Iyz"},
-              {Closed(-100, 100), Closed(-100, 100), Closed(-100, 100)},
+              {ValueRange::Closed(-100, 100), ValueRange::Closed(-100, 100),
+               ValueRange::Closed(-100, 100)},
               [](P& p, const V& v) {
                 Eigen::Matrix3d inertia =
                     p.problem.boomerang.inertia.value_or(Eigen::Matrix3d::Zero());
@@ -227,10 +210,8 @@ std::vector<KeySpec> MakeSchema() {
                                               : v.text == "averaged" ? AerodynamicModel::kAveraged
                                                                      : AerodynamicModel::kPaper;
              }),
-      Number("aerodynamics", "lift_coefficient", "", Closed(-3, 3), 0.4,
-             [](P& p, const V& v) { p.problem.aerodynamics.lift_coefficient = v.number; }),
-      Number("aerodynamics", "drag_coefficient", "", Closed(0, 10), 0.1,
-             [](P& p, const V& v) { p.problem.aerodynamics.drag_coefficient = v.number; }),
+      Registered("aerodynamics.lift_coefficient"),
+      Registered("aerodynamics.drag_coefficient"),
       Choice("aerodynamics", "lift_curve", {"constant", "hess"}, "constant",
              [](P& p, const V& v) {
                p.problem.aerodynamics.lift_curve =
@@ -242,23 +223,13 @@ std::vector<KeySpec> MakeSchema() {
       // Read after the file is validated, relative to the problem file's directory.
       Text("aerodynamics", "polar_file",
            [](P& p, const V& v) { p.problem.aerodynamics.polar.table.source = v.text; }),
-      Number("aerodynamics", "polar_cl0", "", Closed(-3, 3), 0.40,
-             [](P& p, const V& v) { p.problem.aerodynamics.polar.lift_at_zero = v.number; }),
-      Number("aerodynamics", "polar_lift_slope_per_rad", "1/rad", Closed(0, 20), 5.74,
-             [](P& p, const V& v) { p.problem.aerodynamics.polar.lift_slope = v.number; }),
-      Number("aerodynamics", "polar_cd0", "", Closed(0, 5), 0.028,
-             [](P& p, const V& v) { p.problem.aerodynamics.polar.drag_minimum = v.number; }),
-      Number("aerodynamics", "polar_drag_factor", "", Closed(0, 10), 0.0,
-             [](P& p, const V& v) { p.problem.aerodynamics.polar.drag_factor = v.number; }),
-      Number("aerodynamics", "polar_stall_deg", "deg", Closed(1, 60), 5.0,
-             [](P& p, const V& v) {
-               p.problem.aerodynamics.polar.stall_angle = DegreesToRadians(v.number);
-             }),
-      Number("aerodynamics", "polar_stall_blend_deg", "deg", Closed(1, 45), 1.0,
-             [](P& p, const V& v) {
-               p.problem.aerodynamics.polar.stall_blend = DegreesToRadians(v.number);
-             }),
-      Integer("aerodynamics", "stations_per_arm", Closed(1, 64), 8,
+      Registered("aerodynamics.polar_cl0"),
+      Registered("aerodynamics.polar_lift_slope_per_rad"),
+      Registered("aerodynamics.polar_cd0"),
+      Registered("aerodynamics.polar_drag_factor"),
+      Registered("aerodynamics.polar_stall_deg"),
+      Registered("aerodynamics.polar_stall_blend_deg"),
+      Integer("aerodynamics", "stations_per_arm", ValueRange::Closed(1, 64), 8,
               [](P& p, const V& v) {
                 p.problem.aerodynamics.stations_per_arm = static_cast<int>(v.integer);
               }),
@@ -266,41 +237,35 @@ std::vector<KeySpec> MakeSchema() {
               [](P& p, const V& v) { p.problem.aerodynamics.tip_loss = v.boolean; }),
       Choice("aerodynamics", "inflow", InflowModelNames(), ToString(InflowModel::kDynamic),
              [](P& p, const V& v) { StringToInflowModel(v.text, &p.problem.aerodynamics.inflow); }),
-      Number("aerodynamics", "load_line_chord_fraction", "", Closed(0, 1), 0.25,
-             [](P& p, const V& v) { p.problem.aerodynamics.load_line_chord_fraction = v.number; }),
-      Integer("aerodynamics", "averaged_phases", Closed(3, 64), 8,
+      Registered("aerodynamics.load_line_chord_fraction"),
+      Integer("aerodynamics", "averaged_phases", ValueRange::Closed(3, 64), 8,
               [](P& p, const V& v) {
                 p.problem.aerodynamics.averaged_phases = static_cast<int>(v.integer);
               }),
 
-      Number("environment", "air_density", "kg/m^3", Closed(0, 10), 1.225,
-             [](P& p, const V& v) { p.problem.environment.air_density = v.number; }),
-      Number("environment", "gravity", "m/s^2", Closed(0, 100), 9.81,
-             [](P& p, const V& v) { p.problem.environment.gravity = v.number; }),
-      Number("environment", "wind_speed", "m/s", Closed(0, 50), 0.0,
-             [](P& p, const V& v) { p.problem.environment.wind_speed = v.number; }),
-      Number(
-          "environment", "wind_from_deg", "deg", Closed(-360, 360), 0.0,
-          [](P& p, const V& v) { p.problem.environment.wind_from = DegreesToRadians(v.number); }),
+      Registered("environment.air_density"),
+      Registered("environment.gravity"),
+      Registered("environment.wind_speed"),
+      Registered("environment.wind_from_deg"),
       Choice("environment", "wind_profile", {"uniform", "power_law"}, "uniform",
              [](P& p, const V& v) {
                p.problem.environment.wind_profile =
                    v.text == "power_law" ? WindProfile::kPowerLaw : WindProfile::kUniform;
              }),
-      Number("environment", "wind_reference_height", "m", AboveZero(1000), 10.0,
-             [](P& p, const V& v) { p.problem.environment.wind_reference_height = v.number; }),
-      Number("environment", "wind_exponent", "", Closed(0, 1), 0.14,
-             [](P& p, const V& v) { p.problem.environment.wind_exponent = v.number; }),
+      Registered("environment.wind_reference_height"),
+      Registered("environment.wind_exponent"),
 
   };
-  // [throw]: one key per throw parameter (kThrowParameterNames).
-  AppendThrowParameterKeys("throw", false, &schema,
-                           std::make_index_sequence<kThrowParameterCount>());
+  // [throw]: one key per throw parameter, the registry's first rows.
+  for (int i = 0; i < kThrowParameterCount; ++i) {
+    schema.push_back(Registered(ProblemKeyOf(static_cast<ThrowParameter>(i)).key()));
+  }
   schema.insert(
       schema.end(),
       {
           Vector3("throw", "attitude_zxz_deg", "deg", {"beta", "i", "theta"},
-                  {Closed(-360, 360), Closed(0, 180), Closed(-360, 360)},
+                  {ValueRange::Closed(-360, 360), ValueRange::Closed(0, 180),
+                   ValueRange::Closed(-360, 360)},
                   [](P& p, const V& v) {
                     p.problem.throw_parameters.attitude_zxz = Eigen::Vector3d(
                         DegreesToRadians(v.vector.x()), DegreesToRadians(v.vector.y()),
@@ -312,31 +277,32 @@ std::vector<KeySpec> MakeSchema() {
                    p.problem.simulation.integrator =
                        v.text == "rk4" ? IntegratorType::kRk4 : IntegratorType::kDormandPrince5;
                  }),
-          Number("simulation", "time_step", "s", AboveZero(1), 0.001,
+          Number("simulation", "time_step", "s", ValueRange::AboveZero(1), 0.001,
                  [](P& p, const V& v) { p.problem.simulation.time_step = v.number; }),
           Number("simulation", "tolerance", "",
-                 Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 1e-8,
+                 ValueRange::Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 1e-8,
                  [](P& p, const V& v) { p.problem.simulation.integrator_tolerance = v.number; }),
-          Number("simulation", "max_time", "s", AboveZero(3600), 20.0,
+          Number("simulation", "max_time", "s", ValueRange::AboveZero(3600), 20.0,
                  [](P& p, const V& v) { p.problem.simulation.max_time = v.number; }),
-          Number("simulation", "output_interval", "s", AboveZero(60), 0.01,
+          Number("simulation", "output_interval", "s", ValueRange::AboveZero(60), 0.01,
                  [](P& p, const V& v) { p.problem.simulation.output_interval = v.number; }),
-          Integer("simulation", "max_steps", Closed(1, 1'000'000'000), 2'000'000,
+          Integer("simulation", "max_steps", ValueRange::Closed(1, 1'000'000'000), 2'000'000,
                   [](P& p, const V& v) {
                     p.problem.simulation.max_steps = static_cast<long>(v.integer);
                   }),
-          OptionalNumber("simulation", "max_wall_time_s", "s", AboveZero(86400),
+          OptionalNumber("simulation", "max_wall_time_s", "s", ValueRange::AboveZero(86400),
                          [](P& p, const V& v) { p.problem.simulation.max_wall_time = v.number; }),
 
           Vector3("objective", "catch_point", "m", {"x", "y", "z"},
-                  {Closed(-10000, 10000), Closed(-10000, 10000), Closed(-10000, 10000)},
+                  {ValueRange::Closed(-10000, 10000), ValueRange::Closed(-10000, 10000),
+                   ValueRange::Closed(-10000, 10000)},
                   [](P& p, const V& v) { p.problem.objective.catch_point = v.vector; }),
-          Number("objective", "catch_speed_weight", "s", Closed(0, 100), 0.0,
+          Number("objective", "catch_speed_weight", "s", ValueRange::Closed(0, 100), 0.0,
                  [](P& p, const V& v) { p.problem.objective.catch_speed_weight = v.number; }),
           Boolean("objective", "robust", false,
                   [](P& p, const V& v) { p.problem.objective.robust = v.boolean; }),
           // The library's range (kMaxRobustSamples, problem.h; search_box_rules.h checks it).
-          Integer("objective", "robust_samples", Closed(1, kMaxRobustSamples), 16,
+          Integer("objective", "robust_samples", ValueRange::Closed(1, kMaxRobustSamples), 16,
                   [](P& p, const V& v) {
                     p.problem.objective.robust_samples = static_cast<int>(v.integer);
                   }),
@@ -358,15 +324,15 @@ std::vector<KeySpec> MakeSchema() {
 
           // [optimize]: constraints (into Problem::optimization) and solver settings (into
           // ProblemFile::optimizer, the OptimizerOptions for Optimize).
-          Number("optimize", "min_range", "m", Closed(0, 1000), 10.0,
+          Number("optimize", "min_range", "m", ValueRange::Closed(0, 1000), 10.0,
                  [](P& p, const V& v) { p.problem.optimization.min_range = v.number; }),
-          OptionalNumber("optimize", "max_height", "m", AboveZero(1000),
+          OptionalNumber("optimize", "max_height", "m", ValueRange::AboveZero(1000),
                          [](P& p, const V& v) { p.problem.optimization.max_height = v.number; }),
           OptionalNumber(
-              "optimize", "min_flight_time", "s", Closed(0, 3600),
+              "optimize", "min_flight_time", "s", ValueRange::Closed(0, 3600),
               [](P& p, const V& v) { p.problem.optimization.min_flight_time = v.number; }),
           OptionalNumber(
-              "optimize", "max_catch_speed", "m/s", Closed(0, 200),
+              "optimize", "max_catch_speed", "m/s", ValueRange::Closed(0, 200),
               [](P& p, const V& v) { p.problem.optimization.max_catch_speed = v.number; }),
           Choice("optimize", "global_algorithm", GlobalAlgorithmNames(), "GN_DIRECT_L",
                  [](P& p, const V& v) {
@@ -377,103 +343,104 @@ std::vector<KeySpec> MakeSchema() {
                    StringToMlslLocalAlgorithm(v.text, &p.optimizer.mlsl_local_algorithm);
                  }),
           Integer(
-              "optimize", "max_evaluations", Closed(1, 100'000'000), 1500,
+              "optimize", "max_evaluations", ValueRange::Closed(1, 100'000'000), 1500,
               [](P& p, const V& v) { p.optimizer.max_evaluations = static_cast<long>(v.integer); }),
           OptionalNumber(
               "optimize", "global_stage_tolerance", "",
-              Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance),
+              ValueRange::Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance),
               [](P& p, const V& v) { p.optimizer.global_stage_integrator_tolerance = v.number; }),
           Number("optimize", "local_stage_tolerance", "",
-                 Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 3e-6,
+                 ValueRange::Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance), 3e-6,
                  [](P& p, const V& v) { p.optimizer.local_stage_integrator_tolerance = v.number; }),
-          Number("optimize", "max_time_s", "s", AboveZero(86400), 60.0,
+          Number("optimize", "max_time_s", "s", ValueRange::AboveZero(86400), 60.0,
                  [](P& p, const V& v) { p.optimizer.max_time_s = v.number; }),
           Integer(
-              "optimize", "seed", Closed(0, kLargestSeed), 1,
+              "optimize", "seed", ValueRange::Closed(0, kLargestSeed), 1,
               [](P& p, const V& v) { p.optimizer.seed = static_cast<std::uint64_t>(v.integer); }),
           Choice("optimize", "local", {"ceres", "none"}, "ceres",
                  [](P& p, const V& v) { StringToLocalStage(v.text, &p.optimizer.local); }),
-          Integer("optimize", "max_local_iterations", Closed(1, 10000), 50,
+          Integer("optimize", "max_local_iterations", ValueRange::Closed(1, 10000), 50,
                   [](P& p, const V& v) {
                     p.optimizer.max_local_iterations = static_cast<int>(v.integer);
                   }),
-          Number("optimize", "tolerance", "m", AboveZero(100), 0.01,
+          Number("optimize", "tolerance", "m", ValueRange::AboveZero(100), 0.01,
                  [](P& p, const V& v) { p.optimizer.return_tolerance_m = v.number; }),
           Boolean("optimize", "averaged_global_stage", false,
                   [](P& p, const V& v) { p.optimizer.averaged_global_stage = v.boolean; }),
-          Integer("optimize", "num_starts", Closed(1, 64), 2,
+          Integer("optimize", "num_starts", ValueRange::Closed(1, 64), 2,
                   [](P& p, const V& v) { p.optimizer.num_starts = static_cast<int>(v.integer); }),
-          Integer("optimize", "num_threads", Closed(1, 256), 2,
+          Integer("optimize", "num_threads", ValueRange::Closed(1, 256), 2,
                   [](P& p, const V& v) { p.optimizer.num_threads = static_cast<int>(v.integer); }),
 
       });
   // [optimize.bounds]: [lower, upper] in the units of the [throw] key of the same name.
-  AppendThrowParameterKeys("optimize.bounds", true, &schema,
-                           std::make_index_sequence<kThrowParameterCount>());
+  for (int i = 0; i < kThrowParameterCount; ++i) {
+    schema.push_back(RegisteredBounds(ProblemKeyOf(static_cast<ThrowParameter>(i))));
+  }
   schema.insert(
       schema.end(),
       {
 
           // [dispersion]: standard deviations of the throw-to-throw scatter (docs/dispersion.md),
           // in the unit their name ends with.
-          Number("dispersion", "release_height_sd_m", "m", Closed(0, 10), 0.0,
+          Number("dispersion", "release_height_sd_m", "m", ValueRange::Closed(0, 10), 0.0,
                  [](P& p, const V& v) { p.dispersion.release_height_sd = v.number; }),
-          Number("dispersion", "speed_sd_m_per_s", "m/s", Closed(0, 50), 0.0,
+          Number("dispersion", "speed_sd_m_per_s", "m/s", ValueRange::Closed(0, 50), 0.0,
                  [](P& p, const V& v) { p.dispersion.speed_sd = v.number; }),
-          Number("dispersion", "elevation_sd_deg", "deg", Closed(0, 45), 0.0,
+          Number("dispersion", "elevation_sd_deg", "deg", ValueRange::Closed(0, 45), 0.0,
                  [](P& p, const V& v) { p.dispersion.elevation_sd = DegreesToRadians(v.number); }),
-          Number("dispersion", "azimuth_sd_deg", "deg", Closed(0, 45), 0.0,
+          Number("dispersion", "azimuth_sd_deg", "deg", ValueRange::Closed(0, 45), 0.0,
                  [](P& p, const V& v) { p.dispersion.azimuth_sd = DegreesToRadians(v.number); }),
-          Number("dispersion", "layover_sd_deg", "deg", Closed(0, 45), 0.0,
+          Number("dispersion", "layover_sd_deg", "deg", ValueRange::Closed(0, 45), 0.0,
                  [](P& p, const V& v) { p.dispersion.layover_sd = DegreesToRadians(v.number); }),
-          Number("dispersion", "pitch_sd_deg", "deg", Closed(0, 45), 0.0,
+          Number("dispersion", "pitch_sd_deg", "deg", ValueRange::Closed(0, 45), 0.0,
                  [](P& p, const V& v) { p.dispersion.pitch_sd = DegreesToRadians(v.number); }),
-          Number("dispersion", "spin_sd_rev_per_s", "rev/s", Closed(0, 50), 0.0,
+          Number("dispersion", "spin_sd_rev_per_s", "rev/s", ValueRange::Closed(0, 50), 0.0,
                  [](P& p, const V& v) {
                    p.dispersion.spin_rate_sd = RevPerSecondToRadPerSecond(v.number);
                  }),
-          Number("dispersion", "wind_speed_sd_m_per_s", "m/s", Closed(0, 20), 0.0,
+          Number("dispersion", "wind_speed_sd_m_per_s", "m/s", ValueRange::Closed(0, 20), 0.0,
                  [](P& p, const V& v) { p.dispersion.wind_speed_sd = v.number; }),
-          Number("dispersion", "wind_direction_sd_deg", "deg", Closed(0, 180), 0.0,
+          Number("dispersion", "wind_direction_sd_deg", "deg", ValueRange::Closed(0, 180), 0.0,
                  [](P& p, const V& v) {
                    p.dispersion.wind_direction_sd = DegreesToRadians(v.number);
                  }),
-          Number("dispersion", "gust_horizontal_sd_m_per_s", "m/s", Closed(0, 20), 0.0,
+          Number("dispersion", "gust_horizontal_sd_m_per_s", "m/s", ValueRange::Closed(0, 20), 0.0,
                  [](P& p, const V& v) { p.dispersion.gust_horizontal_sd = v.number; }),
-          Number("dispersion", "gust_vertical_sd_m_per_s", "m/s", Closed(0, 20), 0.0,
+          Number("dispersion", "gust_vertical_sd_m_per_s", "m/s", ValueRange::Closed(0, 20), 0.0,
                  [](P& p, const V& v) { p.dispersion.gust_vertical_sd = v.number; }),
-          Integer("dispersion", "samples", Closed(1, kMaxDispersionSamples), 1000,
+          Integer("dispersion", "samples", ValueRange::Closed(1, kMaxDispersionSamples), 1000,
                   [](P& p, const V& v) { p.dispersion.samples = static_cast<int>(v.integer); }),
           Integer(
-              "dispersion", "seed", Closed(0, kLargestSeed), 1,
+              "dispersion", "seed", ValueRange::Closed(0, kLargestSeed), 1,
               [](P& p, const V& v) { p.dispersion.seed = static_cast<std::uint64_t>(v.integer); }),
-          Number("dispersion", "catch_radius_m", "m", AboveZero(100), 2.0,
+          Number("dispersion", "catch_radius_m", "m", ValueRange::AboveZero(100), 2.0,
                  [](P& p, const V& v) { p.dispersion.catch_radius = v.number; }),
           OptionalNumber("dispersion", "integrator_tolerance", "",
-                         Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance),
+                         ValueRange::Closed(kMinIntegratorTolerance, kMaxIntegratorTolerance),
                          [](P& p, const V& v) { p.dispersion.integrator_tolerance = v.number; }),
 
           // [family]: how `boomerang family` and objective.prefer trace the family of returns
           // (docs/optimizer.md). Steps in box units: each free parameter scaled to [0, 1] over its
           // bounds.
-          Number("family", "step", "", AboveZero(1), 0.02,
+          Number("family", "step", "", ValueRange::AboveZero(1), 0.02,
                  [](P& p, const V& v) { p.family.initial_step = v.number; }),
-          Number("family", "min_step", "", AboveZero(1), 1e-4,
+          Number("family", "min_step", "", ValueRange::AboveZero(1), 1e-4,
                  [](P& p, const V& v) { p.family.min_step = v.number; }),
-          Number("family", "max_step", "", AboveZero(1), 0.05,
+          Number("family", "max_step", "", ValueRange::AboveZero(1), 0.05,
                  [](P& p, const V& v) { p.family.max_step = v.number; }),
-          Number("family", "max_turn_deg", "deg", AboveZero(45), 15.0,
+          Number("family", "max_turn_deg", "deg", ValueRange::AboveZero(45), 15.0,
                  [](P& p, const V& v) { p.family.max_turn = DegreesToRadians(v.number); }),
-          Integer("family", "max_members", Closed(1, 100'000), 200,
+          Integer("family", "max_members", ValueRange::Closed(1, 100'000), 200,
                   [](P& p, const V& v) { p.family.max_members = static_cast<int>(v.integer); }),
-          Integer("family", "mesh_values", Closed(1, 20), 3,
+          Integer("family", "mesh_values", ValueRange::Closed(1, 20), 3,
                   [](P& p, const V& v) { p.family.mesh_values = static_cast<int>(v.integer); }),
-          Number("family", "mesh_spacing", "", AboveZero(1), 0.1,
+          Number("family", "mesh_spacing", "", ValueRange::AboveZero(1), 0.1,
                  [](P& p, const V& v) { p.family.mesh_spacing = v.number; }),
           Integer(
-              "family", "dispersion_samples", Closed(0, 100'000), 200,
+              "family", "dispersion_samples", ValueRange::Closed(0, 100'000), 200,
               [](P& p, const V& v) { p.family.dispersion_samples = static_cast<int>(v.integer); }),
-          Number("family", "max_time_s", "s", AboveZero(86400), 300.0,
+          Number("family", "max_time_s", "s", ValueRange::AboveZero(86400), 300.0,
                  [](P& p, const V& v) { p.family.max_time_s = v.number; }),
       });
   return schema;
@@ -482,19 +449,22 @@ std::vector<KeySpec> MakeSchema() {
 
 const std::vector<ArmKey>& ArmKeys() {
   static const std::vector<ArmKey> keys = {
-      {"root_x", "m", Closed(-10, 10), 0.0, [](ArmSpec& a, double v) { a.root.x() = v; }},
-      {"root_y", "m", Closed(-10, 10), 0.0, [](ArmSpec& a, double v) { a.root.y() = v; }},
-      {"direction_deg", "deg", Closed(-360, 360), 0.0,
+      {"root_x", "m", ValueRange::Closed(-10, 10), 0.0,
+       [](ArmSpec& a, double v) { a.root.x() = v; }},
+      {"root_y", "m", ValueRange::Closed(-10, 10), 0.0,
+       [](ArmSpec& a, double v) { a.root.y() = v; }},
+      {"direction_deg", "deg", ValueRange::Closed(-360, 360), 0.0,
        [](ArmSpec& a, double v) { a.direction = DegreesToRadians(v); }},
-      {"length", "m", Closed(0.001, 10), std::nullopt, [](ArmSpec& a, double v) { a.length = v; }},
-      {"root_chord", "m", Closed(0.0005, 2), std::nullopt,
+      {"length", "m", ValueRange::Closed(0.001, 10), std::nullopt,
+       [](ArmSpec& a, double v) { a.length = v; }},
+      {"root_chord", "m", ValueRange::Closed(0.0005, 2), std::nullopt,
        [](ArmSpec& a, double v) { a.root_chord = a.tip_chord = v; }},
       // After root_chord, which sets both chords of an untapered arm.
-      {"tip_chord", "m", Closed(0.0005, 2), std::nullopt,
+      {"tip_chord", "m", ValueRange::Closed(0.0005, 2), std::nullopt,
        [](ArmSpec& a, double v) { a.tip_chord = v; }},
-      {"coning_deg", "deg", Closed(-45, 45), 0.0,
+      {"coning_deg", "deg", ValueRange::Closed(-45, 45), 0.0,
        [](ArmSpec& a, double v) { a.coning = DegreesToRadians(v); }},
-      {"pitch_deg", "deg", Closed(-45, 45), 0.0,
+      {"pitch_deg", "deg", ValueRange::Closed(-45, 45), 0.0,
        [](ArmSpec& a, double v) { a.pitch = DegreesToRadians(v); }},
   };
   return keys;

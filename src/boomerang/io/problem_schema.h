@@ -1,5 +1,6 @@
 // The problem file's key schema (docs/problem-files.md): one entry per key a file may contain,
-// with its kind, unit, range, default and the setter that converts it into the ProblemFile.
+// with its kind, unit, range, default and the setter that converts it into the ProblemFile; the
+// numbers of a Problem are the key registry's rows (problem_key_registry.h), which give them.
 // Sections, "valid keys" lists, defaults and --set all follow from this one table.
 // Internal to the reader.
 #ifndef BOOMERANG_IO_PROBLEM_SCHEMA_H_
@@ -9,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,6 +18,8 @@
 
 #include "boomerang/io/problem_file.h"
 #include "boomerang/model/problem.h"
+#include "boomerang/model/problem_key_registry.h"
+#include "boomerang/model/value_range.h"
 
 namespace boomerang::internal {
 
@@ -30,30 +34,6 @@ enum class Kind {
   kBoolean,   // true or false (never 0 or 1).
 };
 
-// A closed or half-open interval; messages print an open end with ( and a closed one with [.
-struct Range {
-  double lo = 0.0;
-  double hi = 0.0;
-  bool lo_open = false;
-  bool hi_open = false;
-
-  bool Contains(double v) const {
-    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
-  }
-  // For an integer key: compared as integers, since converting 2^53 + 1 to a double would round
-  // it onto the bound 2^53. The bounds of integer ranges are whole and at most 2^53 in size, so
-  // they convert exactly.
-  bool ContainsInteger(std::int64_t v) const {
-    const auto lo_int = static_cast<std::int64_t>(lo);
-    const auto hi_int = static_cast<std::int64_t>(hi);
-    return (lo_open ? v > lo_int : v >= lo_int) && (hi_open ? v < hi_int : v <= hi_int);
-  }
-};
-
-constexpr Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
-// For sizes and steps where zero would divide by zero or never advance.
-constexpr Range AboveZero(double hi) { return {0.0, hi, true, false}; }
-
 // A key's value as written, in file units; the setter converts.
 struct Value {
   double number = 0.0;
@@ -64,18 +44,21 @@ struct Value {
   std::vector<ArmSpec> arms;
 };
 
-using Setter = void (*)(ProblemFile&, const Value&);
+using Setter = std::function<void(ProblemFile&, const Value&)>;
 
 struct KeySpec {
   std::string_view section;  // Dotted table path ("throw", "optimize.bounds"); "" = top level.
   std::string_view name;
   Kind kind = Kind::kNumber;
-  std::string_view unit;          // As written in the file; "" when dimensionless.
-  std::array<Range, 3> ranges{};  // [0] for a scalar; one per vector element.
+  std::string_view unit;               // As written in the file; "" when dimensionless.
+  std::array<ValueRange, 3> ranges{};  // [0] for a scalar; one per vector element.
   std::array<std::string_view, 3> element_names{};  // kVector3 only, for messages.
   std::vector<std::string_view> choices;            // kChoice only.
   std::optional<Value> default_value;  // nullopt: optional, the Problem field stays unset.
   Setter set = nullptr;                // nullptr: accepted and ignored.
+  // A number of a Problem (or its bounds, in [optimize.bounds]): the key registry's row, whose
+  // unit, range and default these are and which converts the value to SI and sets it.
+  const ProblemKey* problem_key = nullptr;
 };
 
 // [[boomerang.arms]]: the keys of one arm's table, with its own defaults; length and root_chord
@@ -83,7 +66,7 @@ struct KeySpec {
 struct ArmKey {
   std::string_view name;
   std::string_view unit;
-  Range range;
+  ValueRange range;
   std::optional<double> default_value;  // nullopt: required
   void (*set)(ArmSpec&, double);
 };

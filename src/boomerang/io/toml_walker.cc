@@ -221,7 +221,7 @@ void TomlWalker::Walk(const toml::table& table, const std::string& path) {
 }
 
 std::optional<double> TomlWalker::ReadNumber(const toml::node& node, const std::string& key,
-                                             const Range& range, std::string_view unit,
+                                             const ValueRange& range, std::string_view unit,
                                              const Location& where) {
   double number = 0.0;
   std::string written;

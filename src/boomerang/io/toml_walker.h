@@ -78,7 +78,7 @@ class TomlWalker {
   void Walk(const toml::table& table, const std::string& path);
 
   std::optional<double> ReadNumber(const toml::node& node, const std::string& key,
-                                   const Range& range, std::string_view unit,
+                                   const ValueRange& range, std::string_view unit,
                                    const Location& where);
 
   std::optional<Value> Check(const KeySpec& spec, const std::string& key, const toml::node& node,

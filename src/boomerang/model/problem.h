@@ -52,6 +52,11 @@ enum class PlanformKind {
 // thrown with the left hand (model.md §6, docs/physics.md).
 enum class Handedness { kRight, kLeft };
 
+// Below this a sheet is lighter than any a boomerang is made of (tissue paper is about
+// 0.012 kg/m^2, card 0.2, plywood 2.5) [kg/m^2]: the floor of boomerang.areal_density and of a
+// flying body's mass over its area (CanFly, flight/simulation.h).
+inline constexpr double kMinArealDensity = 0.005;
+
 // The boomerang's shape and mass. The two-wing fields are the paper's (model.md §3); the other
 // planforms reuse arm_length (elbow or centre to tip) and arm_width (the root chord).
 struct BoomerangShape {

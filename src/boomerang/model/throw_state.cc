@@ -1,6 +1,6 @@
 #include "boomerang/model/throw_state.h"
 
-#include "boomerang/model/throw_parameter_units.h"
+#include "boomerang/model/problem_key_registry.h"
 
 namespace boomerang {
 
@@ -21,7 +21,7 @@ void SetFromThrowVector(const ThrowVector<double>& v, ThrowParameters* t) {
 }
 
 std::string_view ThrowParameterKey(ThrowParameter parameter) {
-  return NameOfThrowParameter(parameter).key;
+  return ProblemKeyOf(parameter).Name();
 }
 
 }  // namespace boomerang
