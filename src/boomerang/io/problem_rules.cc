@@ -11,7 +11,6 @@
 #include "boomerang/model/ineffective_keys.h"
 #include "boomerang/model/problem_key_registry.h"
 #include "boomerang/model/search_box_rules.h"
-#include "boomerang/model/throw_state.h"
 
 namespace boomerang::internal {
 namespace {
@@ -75,10 +74,9 @@ std::optional<std::string> CheckModelRules(const TomlWalker& given, const Proble
   // The search box's rules are the library's (search_box_rules.h), worded there; the reader adds
   // where the bound, and the attitude that makes it pointless, were given.
   if (const std::optional<SearchBoxViolation> v = CheckSearchBox(*problem)) {
-    const std::string key = fmt::format("optimize.bounds.{}", ThrowParameterKey(v->parameter));
     const bool zxz =
         problem->throw_parameters.attitude_zxz && IsReplacedByZxzAttitude(v->parameter);
-    return fmt::format("{}: {}{}", given.LabelOf(key), v->message,
+    return fmt::format("{}: {}{}", given.LabelOf(v->key), v->message,
                        zxz ? fmt::format(" (throw.attitude_zxz_deg at {})",
                                          given.LabelOf("throw.attitude_zxz_deg"))
                            : std::string());

@@ -44,11 +44,11 @@ std::optional<SearchBoxViolation> CheckSearchBox(const Problem& problem) {
     const auto parameter = static_cast<ThrowParameter>(i);
     const std::string key = fmt::format("optimize.bounds.{}", ThrowParameterKey(parameter));
     if (std::string why; !AreValidBounds(b->lower, b->upper, &why)) {
-      return SearchBoxViolation{parameter, key + " " + why};
+      return SearchBoxViolation{parameter, key, key + " " + why};
     }
     if (zxz && IsReplacedByZxzAttitude(parameter)) {
       return SearchBoxViolation{
-          parameter,
+          parameter, key,
           key +
               " has no effect when the attitude is given by attitude_zxz, so it cannot be "
               "free; give the attitude by layover_deg, spin_phase_deg and pitch_deg to "

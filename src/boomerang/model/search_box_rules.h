@@ -33,6 +33,7 @@ bool IsReplacedByZxzAttitude(ThrowParameter parameter);
 // ...").
 struct SearchBoxViolation {
   ThrowParameter parameter = ThrowParameter::kSpeed;
+  std::string key;  // "optimize.bounds.layover_deg"
   std::string message;
 };
 std::optional<SearchBoxViolation> CheckSearchBox(const Problem& problem);
