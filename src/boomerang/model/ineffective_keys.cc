@@ -10,31 +10,31 @@ bool IsPaperModel(const Problem& p) { return p.aerodynamics.model == Aerodynamic
 
 std::vector<IneffectiveKey> MakeIneffectiveKeys() {
   using P = Problem;
-  static const auto not_paper = [](const P& p) { return !IsPaperModel(p); };
-  static const auto not_hess = [](const P& p) {
+  const auto not_paper = [](const P& p) { return !IsPaperModel(p); };
+  const auto not_hess = [](const P& p) {
     return !IsPaperModel(p) && p.aerodynamics.polar.kind != PolarKind::kHess;
   };
   // C_L0 belongs to the analytic polars that have one, C_D0 to those that have a minimum drag;
   // a table (built in or a file) has its own.
-  static const auto no_cl0 = [](const P& p) {
+  const auto no_cl0 = [](const P& p) {
     const PolarKind k = p.aerodynamics.polar.kind;
     return k != PolarKind::kHess && k != PolarKind::kConstant;
   };
-  static const auto no_cd0 = [](const P& p) {
+  const auto no_cd0 = [](const P& p) {
     const PolarKind k = p.aerodynamics.polar.kind;
     return k == PolarKind::kTable || k == PolarKind::kAzuma2004;
   };
-  static const auto built_in_tapered = [](const P& p) {
+  const auto built_in_tapered = [](const P& p) {
     return p.boomerang.planform == PlanformKind::kTwoWing ||
            p.boomerang.planform == PlanformKind::kArms;
   };
-  static const std::string_view kPaperOnly =
+  const std::string_view kPaperOnly =
       "with a blade-element model (the paper model's coefficient; the blade elements take the "
       "polar_ keys)";
-  static const std::string_view kBladeOnly =
+  const std::string_view kBladeOnly =
       "with the paper model (it applies to aerodynamics.model = \"blade_element\" or "
       "\"averaged\")";
-  static const std::string_view kHessOnly = "unless aerodynamics.polar = \"hess\"";
+  const std::string_view kHessOnly = "unless aerodynamics.polar = \"hess\"";
   std::vector<IneffectiveKey> keys = {
       {"aerodynamics.lift_coefficient", not_paper, kPaperOnly},
       {"aerodynamics.drag_coefficient", not_paper, kPaperOnly},

@@ -140,6 +140,21 @@ std::vector<ProblemKey> MakeProblemKeys() {
 
 }  // namespace
 
+ProblemKey::ProblemKey(std::string_view key, FileUnit unit, ValueRange range,
+                       std::optional<double> default_value,
+                       std::optional<ThrowParameter> throw_parameter, Getter get, Setter set)
+    : key_(key),
+      unit_(unit),
+      range_(range),
+      default_value_(default_value),
+      throw_parameter_(throw_parameter),
+      get_(get),
+      set_(set) {
+  if (get_ == nullptr || set_ == nullptr) {
+    throw std::invalid_argument(fmt::format("ProblemKey {}: get and set must be given", key_));
+  }
+}
+
 std::string_view ProblemKey::Section() const { return key_.substr(0, key_.rfind('.')); }
 
 std::string_view ProblemKey::Name() const { return key_.substr(key_.rfind('.') + 1); }

@@ -30,18 +30,13 @@ class ProblemKey {
   using Getter = std::optional<double> (*)(const Problem&);
   using Setter = void (*)(Problem&, double);
 
-  // default_value nullopt: the field is optional and unset by default (a measured mass, a tip
-  // chord), and Get gives nullopt until it is set.
+  // The registry's rows are built in problem_key_registry.cc; callers read them (ProblemKeys).
+  // key: "section.name", a literal (the row keeps the view). default_value nullopt: the field
+  // is optional and unset by default (a measured mass, a tip chord), and Get gives nullopt until
+  // it is set. Precondition: get and set non-null, else std::invalid_argument.
   ProblemKey(std::string_view key, FileUnit unit, ValueRange range,
              std::optional<double> default_value, std::optional<ThrowParameter> throw_parameter,
-             Getter get, Setter set)
-      : key_(key),
-        unit_(unit),
-        range_(range),
-        default_value_(default_value),
-        throw_parameter_(throw_parameter),
-        get_(get),
-        set_(set) {}
+             Getter get, Setter set);
 
   std::string_view key() const { return key_; }  // "throw.elevation_deg"
   std::string_view Section() const;              // "throw"
