@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "boomerang/io/problem_file.h"
-#include "boomerang/search/local_polish.h"
+#include "boomerang/objective/local_polish.h"
 #include "boomerang/search/optimizer.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/throw_objective.h"
 #include "source_paths.h"
 
 namespace boomerang {

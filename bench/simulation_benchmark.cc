@@ -16,7 +16,7 @@
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/state.h"
 #include "boomerang/model/throw_state.h"
-#include "boomerang/search/jet_scalar.h"
+#include "boomerang/objective/jet_scalar.h"
 #include "reference_loads.h"
 #include "test_problems.h"
 

@@ -1,8 +1,10 @@
 # The library's folders against their table (boomerang_folders in src/boomerang/sources.cmake):
 # every file of src/boomerang/ is in a folder of the table; every #include "boomerang/..." names
-# a folder, and one its own folder may include; every source of boomerang_simulation is in a
-# folder of that target (so none of them reaches dispersion/, search/ or family/); every .cc is
-# in exactly one of the two lists, and every public header exists.
+# a folder, and one its own folder may include; a folder lists only folders listed above it in
+# the table, so that no include goes upwards and the layers cannot form a cycle; every source of
+# boomerang_simulation is in a folder of that target (so none of them reaches dispersion/,
+# objective/, family/ or search/); every .cc is in exactly one of the two lists, and every public
+# header exists.
 # Usage: cmake -DBOOMERANG_SOURCE_DIR=<repository> -P cmake/CheckLibraryLayering.cmake
 cmake_minimum_required(VERSION 3.22)
 if(NOT BOOMERANG_SOURCE_DIR)
@@ -22,6 +24,13 @@ foreach(entry ${boomerang_folders})
   list(GET fields 1 target)
   list(SUBLIST fields 2 -1 uses)
   list(FILTER uses EXCLUDE REGEX "^$")
+  # Only the folders above: a folder that lists itself, one below it or one not yet in the table
+  # would allow an upward include.
+  foreach(used ${uses})
+    if(NOT used IN_LIST known_folders)
+      list(APPEND failures "boomerang_folders: ${folder}/ lists ${used}/, which is not above it")
+    endif()
+  endforeach()
   list(APPEND known_folders ${folder})
   set(target_of_${folder} ${target})
   set(uses_of_${folder} ${folder} ${uses})

@@ -67,8 +67,8 @@ add_test(NAME RepositoryHasNoMergeConflictMarkers
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/no_merge_conflict_markers.sh ${PROJECT_SOURCE_DIR})
 
 # The library's folders keep their layers (the table in src/boomerang/sources.cmake): no source
-# of boomerang_simulation includes a dispersion/, search/ or family/ header, and each folder
-# includes only the folders it lists.
+# of boomerang_simulation includes a dispersion/, objective/, family/ or search/ header, each
+# folder includes only the folders it lists, and it lists only folders above it (no cycle).
 add_test(NAME LibraryLayering
          COMMAND ${CMAKE_COMMAND} -DBOOMERANG_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${PROJECT_SOURCE_DIR}/cmake/CheckLibraryLayering.cmake)

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/throw_objective.h"
 #include "cli_runner.h"
 #include "plot_test_support.h"
 #include "test_problems.h"

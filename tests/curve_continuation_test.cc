@@ -2,7 +2,7 @@
 // plane, a circle in space (a sphere cut by a plane), the fold x = y^3 - y (it turns back in x
 // twice), a curve whose domain ends, and two lines crossing (a branch point). Every bound is the
 // method's: the corrector's tolerance, the step limits, and the largest turn between tangents.
-#include "boomerang/family/curve_continuation.h"
+#include "boomerang/core/curve_continuation.h"
 
 #include <gtest/gtest.h>
 

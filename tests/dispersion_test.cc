@@ -16,7 +16,7 @@
 #include "boomerang/flight/return_point_shift.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/search/optimizer.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/throw_objective.h"
 #include "cli/dispersion_report.h"
 #include "jacobian_check.h"
 #include "simulated_clock.h"

@@ -15,8 +15,8 @@
 #include <optional>
 #include <vector>
 
-#include "boomerang/search/local_polish.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/local_polish.h"
+#include "boomerang/objective/throw_objective.h"
 
 namespace boomerang::testing {
 

@@ -9,8 +9,8 @@
 
 #include "boomerang/core/units.h"
 #include "boomerang/flight/simulation.h"
-#include "boomerang/search/local_polish.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/local_polish.h"
+#include "boomerang/objective/throw_objective.h"
 #include "jacobian_check.h"
 #include "simulated_clock.h"
 #include "test_problems.h"

@@ -11,7 +11,7 @@
 #include "boomerang/core/units.h"
 #include "boomerang/flight/flight_events.h"
 #include "boomerang/flight/simulation.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/throw_objective.h"
 
 namespace boomerang {
 namespace {

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <vector>
 
-#include "boomerang/search/global_search.h"
-#include "boomerang/search/local_polish.h"
+#include "boomerang/objective/global_search.h"
+#include "boomerang/objective/local_polish.h"
 #include "boomerang/search/optimizer.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/throw_objective.h"
 #include "test_problems.h"
 
 namespace boomerang {

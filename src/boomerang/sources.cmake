@@ -2,7 +2,7 @@
 # exactly the reader and simulator the library has, without a second list that can fall behind.
 #   boomerang_simulation_sources: problem files, physics, integrators, simulation, its CSV (no
 #                                 Ceres, no NLopt): what the fuzz targets need.
-#   boomerang_search_sources:     dispersion, the optimizer and the return family.
+#   boomerang_search_sources:     dispersion, the objective, the return family and the optimizer.
 #   boomerang_public_headers:     the front door, the only headers installed (each under
 #                                 include/boomerang/<folder>/, as it is included): what a library
 #                                 user includes, closed under their own includes (the install
@@ -13,12 +13,15 @@
 # The folders, one role each, bottom layer first, and the target their sources are compiled
 # into. A folder may include the headers of its own folder and of the folders boomerang_folders
 # (below) lists for it, nothing else: the layers of docs/architecture.md, checked by the test
-# LibraryLayering (cmake/CheckLibraryLayering.cmake). No folder of boomerang_simulation may
-# include dispersion/, search/ or family/; search/ and family/ use each other.
+# LibraryLayering (cmake/CheckLibraryLayering.cmake). A folder may include only folders listed
+# above it, so the layers have no cycle and nothing includes upwards: no folder of
+# boomerang_simulation includes dispersion/, objective/, family/ or search/; the family stands on
+# the objective, and the optimizer (search/) on both.
 #   folder       target                  role
 #   core/        boomerang_simulation    units, scalar, clock and stop condition, enum names, the
-#                                        parallel loop, root finding, quadrature, did-you-mean,
-#                                        control characters shown in messages
+#                                        parallel loop, root finding, quadrature, pseudo-arclength
+#                                        continuation of a curve, did-you-mean, control
+#                                        characters shown in messages
 #   options/     boomerang_simulation*   how to answer: the optimizer's, the family's and the
 #                                        dispersion's settings (handed beside a Problem)
 #   model/       boomerang_simulation    the question: Problem, the throw and its units, the
@@ -30,9 +33,13 @@
 #   flight/      boomerang_simulation    the dynamics, the flight integrator, one flight
 #   io/          boomerang_simulation    the problem-file reader, the flight's CSV
 #   dispersion/  boomerang               scattered throws, their samples and CSV
-#   search/      boomerang               the objective, global search, polish, robust stage,
-#                                        the optimizer
+#   objective/   boomerang               the floor every search stands on: the throw's residuals
+#                                        and their table of constraints, the polish of any
+#                                        residual with bounds, the global search, the limits and
+#                                        the progress reporter
 #   family/      boomerang               the family of returns, its choice and CSV
+#   search/      boomerang               Optimize and its stages: the robust stage, the family
+#                                        stage (which traces the family), the summary
 # * options/dispersion_spec.cc (DispersionSpec's checks) is compiled into boomerang; its header
 #   is the simulation layer's too (the reader fills a DispersionSpec).
 # The same table for the check: "folder|target|folders it may include, comma-separated".
@@ -46,11 +53,13 @@ set(boomerang_folders
   "flight|boomerang_simulation|core,options,model,body,aero,ode"
   "io|boomerang_simulation|core,options,model,body,aero,ode,flight"
   "dispersion|boomerang|core,options,model,body,aero,ode,flight,io"
-  "search|boomerang|core,options,model,body,aero,ode,flight,io,dispersion,family"
-  "family|boomerang|core,options,model,body,aero,ode,flight,io,dispersion,search"
+  "objective|boomerang|core,options,model,body,aero,ode,flight,io,dispersion"
+  "family|boomerang|core,options,model,body,aero,ode,flight,io,dispersion,objective"
+  "search|boomerang|core,options,model,body,aero,ode,flight,io,dispersion,objective,family"
 )
 set(boomerang_simulation_sources
   core/clock.cc
+  core/curve_continuation.cc
   core/gauss_legendre.cc
   core/spelling_suggestion.cc
   core/visible_text.cc
@@ -84,20 +93,20 @@ set(boomerang_search_sources
   dispersion/dispersion.cc
   dispersion/dispersion_csv.cc
   dispersion/dispersion_sampler.cc
-  search/global_search.cc
-  search/local_polish.cc
-  search/optimization_summary.cc
-  search/optimizer.cc
-  search/robust_stage.cc
-  search/throw_objective.cc
-  family/curve_continuation.cc
+  objective/global_search.cc
+  objective/local_polish.cc
+  objective/objective_rules.cc
+  objective/throw_objective.cc
   family/family_choice.cc
   family/family_csv.cc
-  family/family_stage.cc
   family/family_summary.cc
   family/miss_sensitivities.cc
   family/return_conditions.cc
   family/return_family.cc
+  search/family_stage.cc
+  search/optimization_summary.cc
+  search/optimizer.cc
+  search/robust_stage.cc
 )
 set(boomerang_public_headers
   core/clock.h

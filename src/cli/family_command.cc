@@ -10,7 +10,7 @@
 #include "boomerang/io/problem_file.h"
 #include "boomerang/model/throw_state.h"
 #include "boomerang/search/optimizer.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/throw_objective.h"
 #include "cli/family_report.h"
 #include "cli/interrupt.h"
 #include "cli/optimize_command.h"

@@ -10,8 +10,8 @@
 #include "boomerang/flight/return_point_shift.h"
 #include "boomerang/model/throw_parameter_units.h"
 #include "boomerang/model/throw_state.h"
-#include "boomerang/search/local_polish.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/local_polish.h"
+#include "boomerang/objective/throw_objective.h"
 
 namespace boomerang::internal {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "boomerang/search/local_polish.h"
+#include "boomerang/objective/local_polish.h"
 
 namespace boomerang::internal {
 
@@ -21,11 +21,9 @@ ReturnConditions::ReturnConditions(const Problem& problem, double slack, const S
     margins_.push_back({MarginKind::kLowerBound, i, {}});
     margins_.push_back({MarginKind::kUpperBound, i, {}});
   }
-  const OptimizationSpec& spec = problem.optimization;
-  margins_.push_back({MarginKind::kConstraint, 0, "min_range"});
-  if (spec.max_height) margins_.push_back({MarginKind::kConstraint, 0, "max_height"});
-  if (spec.min_flight_time) margins_.push_back({MarginKind::kConstraint, 0, "min_flight_time"});
-  if (spec.max_catch_speed) margins_.push_back({MarginKind::kConstraint, 0, "max_catch_speed"});
+  for (const ThrowConstraint& c : kThrowConstraints) {
+    if (c.limit(problem.optimization)) margins_.push_back({MarginKind::kConstraint, 0, &c});
+  }
   margins_.push_back({MarginKind::kReturnKind, 0, {}});
 }
 
@@ -78,6 +76,7 @@ void ReturnConditions::Fill(const Eigen::VectorXd& u, const FlightResult& flight
   e->ok = true;
   e->f = MissPlaneBasis(flight.return_point.velocity).transpose() * miss;
   const OptimizationSpec& spec = objective_.problem().optimization;
+  const ThrowFigures<double> figures = ThrowFiguresOf(flight);
   e->margins.resize(num_margins());
   for (int j = 0; j < num_margins(); ++j) {
     const Margin& m = margins_[j];
@@ -90,17 +89,9 @@ void ReturnConditions::Fill(const Eigen::VectorXd& u, const FlightResult& flight
         value = 1.0 - u(m.free_index);
         break;
       case MarginKind::kConstraint:
-        if (m.constraint == "min_range") {
-          value = slack_ - (spec.min_range - flight.outbound_range);
-        } else if (m.constraint == "max_height") {
-          value = slack_ - (flight.max_height - *spec.max_height);
-        } else if (m.constraint == "min_flight_time") {
-          value = slack_ -
-                  (*spec.min_flight_time - flight.return_point.time) * kFlightTimeResidualScale;
-        } else {
-          value = slack_ - (flight.return_point.ground_speed - *spec.max_catch_speed) *
-                               kCatchSpeedResidualScale;
-        }
+        value = slack_ - m.constraint->Violation(figures[static_cast<int>(m.constraint->figure)],
+                                                 *m.constraint->limit(spec)) *
+                             m.constraint->residual_scale;
         break;
       case MarginKind::kReturnKind:
         value = flight.return_point.kind == ReturnKind::kClosestApproach ? 1.0 : -1.0;

@@ -14,13 +14,13 @@
 #define BOOMERANG_FAMILY_RETURN_CONDITIONS_H_
 
 #include <Eigen/Core>
-#include <string_view>
 #include <vector>
 
+#include "boomerang/core/curve_continuation.h"
 #include "boomerang/core/stop_condition.h"
-#include "boomerang/family/curve_continuation.h"
 #include "boomerang/model/problem.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/throw_constraints.h"
+#include "boomerang/objective/throw_objective.h"
 
 namespace boomerang::internal {
 
@@ -32,8 +32,8 @@ class ReturnConditions final : public CurveFunction {
   enum class MarginKind { kLowerBound, kUpperBound, kConstraint, kReturnKind };
   struct Margin {
     MarginKind kind = MarginKind::kReturnKind;
-    int free_index = 0;           // the bounds': which free parameter
-    std::string_view constraint;  // kConstraint: its [optimize] key
+    int free_index = 0;                           // the bounds': which free parameter
+    const ThrowConstraint* constraint = nullptr;  // kConstraint: its row
   };
 
   // `problem` frees the traced parameters only (the held ones in its [throw]); its flights use

@@ -10,17 +10,17 @@
 #include <stdexcept>
 #include <utility>
 
+#include "boomerang/core/curve_continuation.h"
 #include "boomerang/core/parallel_for.h"
 #include "boomerang/dispersion/dispersion.h"
-#include "boomerang/family/curve_continuation.h"
 #include "boomerang/family/miss_sensitivities.h"
 #include "boomerang/family/return_conditions.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/throw_parameter_units.h"
 #include "boomerang/model/throw_state.h"
-#include "boomerang/search/local_polish.h"
-#include "boomerang/search/optimizer.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/local_polish.h"
+#include "boomerang/objective/objective_rules.h"
+#include "boomerang/objective/throw_objective.h"
 
 namespace boomerang {
 
@@ -67,7 +67,7 @@ bool IsValidForFamily(const Problem& problem, const DispersionSpec& dispersion,
   Problem nominal = problem;
   nominal.objective.robust = false;
   nominal.objective.prefer = FamilyPreference::kFirstFound;
-  if (!IsValidForOptimization(nominal, dispersion, {}, error)) return false;
+  if (!internal::IsValidNominalObjective(nominal, error)) return false;
   return IsValidForDispersion(problem, dispersion, error);
 }
 
@@ -234,9 +234,9 @@ FamilyCurveEnd EndOf(const CurveTrace& trace, const ReturnConditions& conditions
           break;
         case ReturnConditions::MarginKind::kConstraint:
           end.kind = FamilyEndKind::kConstraint;
-          end.constraint = std::string(m.constraint);
+          end.constraint = std::string(m.constraint->key);
           end.description =
-              fmt::format("the constraint optimize.{} would break beyond it", m.constraint);
+              fmt::format("the constraint optimize.{} would break beyond it", m.constraint->key);
           break;
         case ReturnConditions::MarginKind::kReturnKind:
           end.kind = FamilyEndKind::kReturnKind;

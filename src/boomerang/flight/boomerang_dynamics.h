@@ -32,7 +32,7 @@
 // left to itself, GCC calls an out-of-line Eigen loop for the derivative part of every Jet
 // product, a fifth of the derivative flight's time (docs/performance.md, issue 13). Not under
 // AddressSanitizer: instrumenting the whole flattened Jet right-hand side took GCC 12 over a
-// quarter of an hour and 4 GB for search/local_polish.cc at -O1, and a sanitized build checks
+// quarter of an hour and 4 GB for objective/local_polish.cc at -O1, and a sanitized build checks
 // memory, not speed.
 //
 // On Jets it is moreover compiled once per instruction set and the processor's best taken when

@@ -12,15 +12,15 @@
 
 #include "boomerang/core/parallel_for.h"
 #include "boomerang/dispersion/dispersion.h"
-#include "boomerang/family/family_stage.h"
 #include "boomerang/flight/simulation.h"
-#include "boomerang/model/search_box_rules.h"
-#include "boomerang/search/global_search.h"
-#include "boomerang/search/local_polish.h"
-#include "boomerang/search/optimization_limits.h"
-#include "boomerang/search/progress_reporter.h"
+#include "boomerang/objective/global_search.h"
+#include "boomerang/objective/local_polish.h"
+#include "boomerang/objective/objective_rules.h"
+#include "boomerang/objective/optimization_limits.h"
+#include "boomerang/objective/progress_reporter.h"
+#include "boomerang/objective/throw_objective.h"
+#include "boomerang/search/family_stage.h"
 #include "boomerang/search/robust_stage.h"
-#include "boomerang/search/throw_objective.h"
 
 namespace boomerang {
 namespace {
@@ -71,43 +71,13 @@ bool IsValidForOptimization(const Problem& problem, const DispersionSpec& disper
     if (error != nullptr) *error = why;
     return false;
   };
-  if (!IsValid(problem, error)) return false;
-  const OptimizationSpec& spec = problem.optimization;
-  if (spec.FreeParameterCount() == 0) {
-    return fail("no throw parameter is free: give at least one range in [optimize.bounds]");
-  }
-  if (const std::optional<internal::SearchBoxViolation> v = internal::CheckSearchBox(problem)) {
-    return fail(v->message);
-  }
-  const auto finite_or_unset = [](const std::optional<double>& v) {
-    return !v || std::isfinite(*v);
-  };
-  if (!std::isfinite(spec.min_range) || !finite_or_unset(spec.max_height) ||
-      !finite_or_unset(spec.min_flight_time) || !finite_or_unset(spec.max_catch_speed)) {
-    return fail("optimize constraints must be finite");
-  }
-  if (!std::isfinite(problem.objective.catch_speed_weight) ||
-      problem.objective.catch_speed_weight < 0.0) {
-    return fail("objective.catch_speed_weight must be finite and >= 0");
-  }
+  if (!internal::IsValidNominalObjective(problem, error)) return false;
   if (problem.objective.prefer != FamilyPreference::kFirstFound) {
     std::string why;
     if (!family.IsValid(&why)) return fail("objective.prefer: " + why);
     if (!IsValidForDispersion(problem, dispersion, &why)) return fail(why);
   }
-  if (problem.objective.robust) {
-    std::string why;
-    if (!IsValidForDispersion(problem, dispersion, &why)) return fail(why);
-    if (!dispersion.HasScatter()) {
-      return fail(
-          "objective.robust needs scatter: give at least one standard deviation > 0 in "
-          "[dispersion]");
-    }
-    if (!internal::IsValidRobustSampleCount(problem.objective.robust_samples, &why)) {
-      return fail(why);
-    }
-  }
-  return true;
+  return internal::IsValidRobustObjective(problem, dispersion, error);
 }
 
 namespace {

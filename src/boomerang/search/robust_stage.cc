@@ -7,8 +7,8 @@
 
 #include "boomerang/dispersion/dispersion.h"
 #include "boomerang/flight/simulation.h"
-#include "boomerang/search/local_polish.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/local_polish.h"
+#include "boomerang/objective/throw_objective.h"
 
 namespace boomerang::internal {
 namespace {

@@ -7,9 +7,9 @@
 #include "boomerang/model/problem.h"
 #include "boomerang/options/dispersion_spec.h"
 #include "boomerang/options/optimizer_options.h"
-#include "boomerang/search/optimization_limits.h"
+#include "boomerang/objective/optimization_limits.h"
 #include "boomerang/search/optimization_summary.h"
-#include "boomerang/search/progress_reporter.h"
+#include "boomerang/objective/progress_reporter.h"
 
 namespace boomerang::internal {
 

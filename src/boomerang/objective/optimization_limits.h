@@ -5,8 +5,8 @@
 // searches (global stage, polish, robust polish) stop at kSearchShareOfTimeLimit of max_time_s,
 // or at once on an interrupt; the flights that judge the candidates and fly the answer run on
 // after an interrupt (the user asked for the best throw so far) but are cut at max_time_s itself.
-#ifndef BOOMERANG_SEARCH_OPTIMIZATION_LIMITS_H_
-#define BOOMERANG_SEARCH_OPTIMIZATION_LIMITS_H_
+#ifndef BOOMERANG_OBJECTIVE_OPTIMIZATION_LIMITS_H_
+#define BOOMERANG_OBJECTIVE_OPTIMIZATION_LIMITS_H_
 
 #include <algorithm>
 
@@ -39,4 +39,4 @@ struct OptimizationLimits {
 
 }  // namespace boomerang::internal
 
-#endif  // BOOMERANG_SEARCH_OPTIMIZATION_LIMITS_H_
+#endif  // BOOMERANG_OBJECTIVE_OPTIMIZATION_LIMITS_H_

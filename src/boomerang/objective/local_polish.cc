@@ -1,4 +1,4 @@
-#include "boomerang/search/local_polish.h"
+#include "boomerang/objective/local_polish.h"
 
 #include <ceres/ceres.h>
 #include <ceres/dynamic_autodiff_cost_function.h>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <memory>
 
-#include "boomerang/search/jet_scalar.h"
+#include "boomerang/objective/jet_scalar.h"
 
 namespace boomerang {
 namespace internal {

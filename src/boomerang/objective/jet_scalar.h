@@ -1,7 +1,7 @@
 // ScalarTraits for ceres::Jet: include wherever the simulator is instantiated on Jets, before
 // the instantiation, so that every such translation unit sees the same specialisation.
-#ifndef BOOMERANG_SEARCH_JET_SCALAR_H_
-#define BOOMERANG_SEARCH_JET_SCALAR_H_
+#ifndef BOOMERANG_OBJECTIVE_JET_SCALAR_H_
+#define BOOMERANG_OBJECTIVE_JET_SCALAR_H_
 
 #include <ceres/jet.h>
 
@@ -16,4 +16,4 @@ struct ScalarTraits<ceres::Jet<T, N>> {
 
 }  // namespace boomerang
 
-#endif  // BOOMERANG_SEARCH_JET_SCALAR_H_
+#endif  // BOOMERANG_OBJECTIVE_JET_SCALAR_H_

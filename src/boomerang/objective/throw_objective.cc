@@ -1,4 +1,4 @@
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/throw_objective.h"
 
 #include <fmt/format.h>
 
@@ -50,12 +50,8 @@ ThrowObjective::ThrowObjective(const Problem& problem, const SimulationOptions& 
     upper_.push_back(b->upper);
   }
   const OptimizationSpec& spec = problem.optimization;
-  nominal_residuals_per_sample_ = 3 + (problem.objective.catch_speed_weight > 0.0 ? 1 : 0) + 1 +
-                                  (spec.max_height ? 1 : 0) + (spec.min_flight_time ? 1 : 0) +
-                                  (spec.max_catch_speed ? 1 : 0);
-  if (nominal_residuals_per_sample_ > kMaxResidualsPerSample) {
-    throw std::logic_error("ThrowObjective: more residuals per flight than kMaxResidualsPerSample");
-  }
+  nominal_residuals_per_sample_ =
+      3 + (problem.objective.catch_speed_weight > 0.0 ? 1 : 0) + ActiveConstraintCount(spec);
   residuals_per_sample_ = nominal_residuals_per_sample_;
   num_residuals_ = residuals_per_sample_;
   if (problem.objective.robust) {
@@ -107,10 +103,7 @@ ObjectiveEvaluation ThrowObjective::Evaluate(const double* free_values) const {
   e.miss_distance = std::sqrt(e.mean_squared_miss);
   e.end_reason = r.end_reason;
   e.return_kind = r.return_point.kind;
-  e.outbound_range = r.outbound_range;
-  e.max_height = r.max_height;
-  e.return_time = r.return_point.time;
-  e.catch_speed = r.return_point.ground_speed;
+  e.figures = ThrowFiguresOf(r);
   return e;
 }
 
@@ -118,22 +111,14 @@ std::string DescribeConstraintViolations(const OptimizationSpec& spec, const Obj
                                          double slack) {
   std::string text;
   auto add = [&](const std::string& s) { text += (text.empty() ? "" : "; ") + s; };
-  if (spec.min_range - e.outbound_range > slack) {
-    add(fmt::format("it goes out only {:.2f} m (min_range {:.2f} m)", e.outbound_range,
-                    spec.min_range));
-  }
-  if (spec.max_height && e.max_height - *spec.max_height > slack) {
-    add(fmt::format("it climbs to {:.2f} m (max_height {:.2f} m)", e.max_height, *spec.max_height));
-  }
-  if (spec.min_flight_time &&
-      (*spec.min_flight_time - e.return_time) * kFlightTimeResidualScale > slack) {
-    add(fmt::format("it returns after {:.2f} s (min_flight_time {:.2f} s)", e.return_time,
-                    *spec.min_flight_time));
-  }
-  if (spec.max_catch_speed &&
-      (e.catch_speed - *spec.max_catch_speed) * kCatchSpeedResidualScale > slack) {
-    add(fmt::format("it arrives at {:.2f} m/s (max_catch_speed {:.2f} m/s)", e.catch_speed,
-                    *spec.max_catch_speed));
+  for (const ThrowConstraint& c : kThrowConstraints) {
+    const std::optional<double> limit = c.limit(spec);
+    if (!limit) continue;
+    const double figure = e.figures[static_cast<int>(c.figure)];
+    if (c.Violation(figure, *limit) * c.residual_scale > slack) {
+      add(fmt::format("{} {:.2f} {} ({} {:.2f} {})", c.wording, figure, c.unit, c.key, *limit,
+                      c.unit));
+    }
   }
   return text;
 }

@@ -1,7 +1,7 @@
 // Serialises the optimizer's progress reports from its worker threads and remembers a stop
 // request. Internal to the optimizer.
-#ifndef BOOMERANG_SEARCH_PROGRESS_REPORTER_H_
-#define BOOMERANG_SEARCH_PROGRESS_REPORTER_H_
+#ifndef BOOMERANG_OBJECTIVE_PROGRESS_REPORTER_H_
+#define BOOMERANG_OBJECTIVE_PROGRESS_REPORTER_H_
 
 #include <algorithm>
 #include <functional>
@@ -10,8 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "boomerang/objective/optimization_limits.h"
 #include "boomerang/options/optimizer_options.h"
-#include "boomerang/search/optimization_limits.h"
 
 namespace boomerang::internal {
 
@@ -50,4 +50,4 @@ class ProgressReporter {
 
 }  // namespace boomerang::internal
 
-#endif  // BOOMERANG_SEARCH_PROGRESS_REPORTER_H_
+#endif  // BOOMERANG_OBJECTIVE_PROGRESS_REPORTER_H_

@@ -1,4 +1,4 @@
-#include "boomerang/family/curve_continuation.h"
+#include "boomerang/core/curve_continuation.h"
 
 #include <fmt/format.h>
 

@@ -3,16 +3,16 @@
 // Optimize in the time left to the searches, and the answer replaced by the member the
 // preference picks.
 // Internal to the optimizer.
-#ifndef BOOMERANG_FAMILY_FAMILY_STAGE_H_
-#define BOOMERANG_FAMILY_FAMILY_STAGE_H_
+#ifndef BOOMERANG_SEARCH_FAMILY_STAGE_H_
+#define BOOMERANG_SEARCH_FAMILY_STAGE_H_
 
 #include "boomerang/model/problem.h"
 #include "boomerang/options/dispersion_spec.h"
 #include "boomerang/options/family_options.h"
 #include "boomerang/options/optimizer_options.h"
-#include "boomerang/search/optimization_limits.h"
+#include "boomerang/objective/optimization_limits.h"
 #include "boomerang/search/optimization_summary.h"
-#include "boomerang/search/progress_reporter.h"
+#include "boomerang/objective/progress_reporter.h"
 
 namespace boomerang::internal {
 
@@ -29,4 +29,4 @@ void RunFamilyStage(const Problem& problem, const OptimizerOptions& options,
 
 }  // namespace boomerang::internal
 
-#endif  // BOOMERANG_FAMILY_FAMILY_STAGE_H_
+#endif  // BOOMERANG_SEARCH_FAMILY_STAGE_H_

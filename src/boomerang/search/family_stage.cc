@@ -1,4 +1,4 @@
-#include "boomerang/family/family_stage.h"
+#include "boomerang/search/family_stage.h"
 
 #include <algorithm>
 
@@ -6,7 +6,7 @@
 #include "boomerang/family/return_family.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/throw_state.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/throw_objective.h"
 
 namespace boomerang::internal {
 

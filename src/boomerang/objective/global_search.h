@@ -1,6 +1,6 @@
 // The optimizer's first stage: one NLopt global search over the free throw parameters.
-#ifndef BOOMERANG_SEARCH_GLOBAL_SEARCH_H_
-#define BOOMERANG_SEARCH_GLOBAL_SEARCH_H_
+#ifndef BOOMERANG_OBJECTIVE_GLOBAL_SEARCH_H_
+#define BOOMERANG_OBJECTIVE_GLOBAL_SEARCH_H_
 
 #include <atomic>
 #include <functional>
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "boomerang/core/stop_condition.h"
+#include "boomerang/objective/throw_objective.h"
 #include "boomerang/options/optimizer_options.h"
-#include "boomerang/search/throw_objective.h"
 
 namespace boomerang::internal {
 
@@ -68,4 +68,4 @@ void TruncateGlobalSearch(long evaluations, GlobalSearchResult* search);
 
 }  // namespace boomerang::internal
 
-#endif  // BOOMERANG_SEARCH_GLOBAL_SEARCH_H_
+#endif  // BOOMERANG_OBJECTIVE_GLOBAL_SEARCH_H_

@@ -1,8 +1,8 @@
 // The optimizer's second stage: Levenberg-Marquardt (Ceres) on the residuals of ThrowObjective,
 // with Jacobians by automatic differentiation through the templated simulator. This is the only
 // translation unit that instantiates the simulator on ceres::Jet.
-#ifndef BOOMERANG_SEARCH_LOCAL_POLISH_H_
-#define BOOMERANG_SEARCH_LOCAL_POLISH_H_
+#ifndef BOOMERANG_OBJECTIVE_LOCAL_POLISH_H_
+#define BOOMERANG_OBJECTIVE_LOCAL_POLISH_H_
 
 #include <functional>
 #include <optional>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "boomerang/core/stop_condition.h"
-#include "boomerang/search/throw_objective.h"
+#include "boomerang/objective/throw_objective.h"
 
 namespace boomerang::internal {
 
@@ -64,4 +64,4 @@ void EvaluateResidualJacobian(const ThrowObjective& objective,
 
 }  // namespace boomerang::internal
 
-#endif  // BOOMERANG_SEARCH_LOCAL_POLISH_H_
+#endif  // BOOMERANG_OBJECTIVE_LOCAL_POLISH_H_

@@ -1,4 +1,4 @@
-#include "boomerang/search/global_search.h"
+#include "boomerang/objective/global_search.h"
 
 #include <algorithm>
 #include <cmath>

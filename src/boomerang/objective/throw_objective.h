@@ -6,9 +6,10 @@
 //   [0, 3)  the miss vector P(t*) - C (its three components, not its norm, which is not
 //           differentiable at zero);
 //   then    catch_speed_weight * |V(t*)|, when the weight is positive;
-//   then    one squared-hinge term per constraint, max(0, violation) * scale: the outbound range
-//           below min_range, the peak above max_height, the return time below min_flight_time
-//           (scaled by 10 m/s), the catch speed above max_catch_speed (scaled by 1 s).
+//   then    one squared-hinge term per constraint the problem asks for, max(0, violation) *
+//           scale, in the order of their table (throw_constraints.h): the outbound range below
+//           min_range, the peak above max_height, the return time below min_flight_time (scaled
+//           by 10 m/s), the catch speed above max_catch_speed (scaled by 1 s).
 // Robust mode (objective.robust, docs/dispersion.md): this block once for each of K common random
 // samples of the DispersionSpec's scatter (a fixed set, seeded), scaled by 1/sqrt(K), so that the
 // cost is the sample mean of the nominal cost and stays smooth and deterministic. With
@@ -18,8 +19,8 @@
 // is then R^2 (1 - the smoothed fraction caught), smooth in the miss everywhere (no norm).
 // A flight that cannot be integrated (non-finite state, collapsed step, step budget) gets the
 // finite penalty kFailurePenalty in each miss component, so every evaluation is finite.
-#ifndef BOOMERANG_SEARCH_THROW_OBJECTIVE_H_
-#define BOOMERANG_SEARCH_THROW_OBJECTIVE_H_
+#ifndef BOOMERANG_OBJECTIVE_THROW_OBJECTIVE_H_
+#define BOOMERANG_OBJECTIVE_THROW_OBJECTIVE_H_
 
 #include <cmath>
 #include <string>
@@ -30,13 +31,12 @@
 #include "boomerang/flight/flight_integrator.h"
 #include "boomerang/model/problem.h"
 #include "boomerang/model/throw_state.h"
+#include "boomerang/objective/throw_constraints.h"
 #include "boomerang/options/dispersion_spec.h"
 
 namespace boomerang {
 
-inline constexpr double kFailurePenalty = 1e3;            // [m] per miss component
-inline constexpr double kFlightTimeResidualScale = 10.0;  // [m/s]
-inline constexpr double kCatchSpeedResidualScale = 1.0;   // [s]
+inline constexpr double kFailurePenalty = 1e3;  // [m] per miss component
 // The width of the smoothed catch indicator as a fraction of the catch radius: a fifth makes
 // the indicator go from 0.9 to 0.1 as the miss goes from 0.35 R to 1.37 R (0.5 at R), and gives a
 // perfect catch 0.92. Narrower is closer to the step but leaves a sample far from the circle
@@ -55,8 +55,8 @@ struct ObjectiveEvaluation {
   // The flight's figures (robust: those of sample 0).
   FlightEndReason end_reason = FlightEndReason::kReachedMaxTime;
   ReturnKind return_kind = ReturnKind::kEndedFirst;
-  bool failed = false;  // The flight could not be integrated: penalty applied.
-  double outbound_range = 0.0, max_height = 0.0, return_time = 0.0, catch_speed = 0.0;
+  bool failed = false;             // The flight could not be integrated: penalty applied.
+  ThrowFigures<double> figures{};  // what the constraints bound (throw_constraints.h)
 };
 
 // 1 - s for the smoothed catch indicator s = logistic((R^2 - |miss|^2) / (2 R w)),
@@ -176,9 +176,9 @@ class ThrowObjective {
   void set_stop_condition(const StopCondition& stop) { stop_ = stop; }
 
  private:
-  // The most residuals of one flight: three miss components, the catch speed, four constraints
-  // (the constructor checks that the layout fits).
-  static constexpr int kMaxResidualsPerSample = 8;
+  // The most residuals of one flight: three miss components, the catch speed and every
+  // constraint of the table.
+  static constexpr int kMaxResidualsPerSample = 4 + static_cast<int>(kThrowConstraints.size());
 
   // One flight's residuals (the layout at the top of this file) for a given air.
   template <typename T>
@@ -211,13 +211,12 @@ class ThrowObjective {
     const auto hinge = [](const T& violation, double scale) {
       return ScalarPart(violation) > 0.0 ? violation * T(scale) : T(0);
     };
-    residuals[k++] = hinge(T(spec.min_range) - run.outbound_range, 1.0);
-    if (spec.max_height) residuals[k++] = hinge(run.max_height - T(*spec.max_height), 1.0);
-    if (spec.min_flight_time) {
-      residuals[k++] = hinge(T(*spec.min_flight_time) - run.return_time, kFlightTimeResidualScale);
-    }
-    if (spec.max_catch_speed) {
-      residuals[k++] = hinge(catch_speed - T(*spec.max_catch_speed), kCatchSpeedResidualScale);
+    const ThrowFigures<T> figures = ThrowFiguresOf(run, catch_speed);
+    for (const ThrowConstraint& c : kThrowConstraints) {
+      if (const std::optional<double> limit = c.limit(spec)) {
+        residuals[k++] =
+            hinge(c.Violation(figures[static_cast<int>(c.figure)], *limit), c.residual_scale);
+      }
     }
     return true;
   }
@@ -251,4 +250,4 @@ std::string DescribeConstraintViolations(const OptimizationSpec& spec,
 
 }  // namespace boomerang
 
-#endif  // BOOMERANG_SEARCH_THROW_OBJECTIVE_H_
+#endif  // BOOMERANG_OBJECTIVE_THROW_OBJECTIVE_H_

@@ -27,8 +27,8 @@
 // Turning points (a coordinate's extreme along the curve: the tangent's component changes sign)
 // and branch points (the sign of det [F'; t^T] changes: F' lost rank between two points, where
 // another branch of solutions crosses) are reported, not stops.
-#ifndef BOOMERANG_FAMILY_CURVE_CONTINUATION_H_
-#define BOOMERANG_FAMILY_CURVE_CONTINUATION_H_
+#ifndef BOOMERANG_CORE_CURVE_CONTINUATION_H_
+#define BOOMERANG_CORE_CURVE_CONTINUATION_H_
 
 #include <Eigen/Core>
 #include <functional>
@@ -156,4 +156,4 @@ CurveTrace TraceCurve(const CurveFunction& function, const CurvePoint& start, in
 
 }  // namespace boomerang::internal
 
-#endif  // BOOMERANG_FAMILY_CURVE_CONTINUATION_H_
+#endif  // BOOMERANG_CORE_CURVE_CONTINUATION_H_
