@@ -99,6 +99,10 @@ set(boomerang_search_sources
   objective/throw_objective.cc
   family/family_choice.cc
   family/family_csv.cc
+  family/family_curve.cc
+  family/family_homotopy.cc
+  family/family_members.cc
+  family/family_plan.cc
   family/family_summary.cc
   family/miss_sensitivities.cc
   family/return_conditions.cc

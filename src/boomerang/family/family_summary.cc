@@ -2,11 +2,31 @@
 
 #include <fmt/format.h>
 
+#include "boomerang/core/enum_names.h"
 #include "boomerang/model/throw_parameter_units.h"
 #include "boomerang/model/throw_state.h"
 
 namespace boomerang {
 namespace {
+
+constexpr internal::EnumNameTable<FamilyTermination, 6> kFamilyTerminationNames = {{
+    {FamilyTermination::kTraced, "traced"},
+    {FamilyTermination::kMaxMembers, "max_members"},
+    {FamilyTermination::kNoStart, "no_start"},
+    {FamilyTermination::kTimeLimit, "time_limit"},
+    {FamilyTermination::kInterrupted, "interrupted"},
+    {FamilyTermination::kForcedStop, "forced_stop"},
+}};
+
+constexpr internal::EnumNameTable<FamilyEndKind, 7> kFamilyEndKindNames = {{
+    {FamilyEndKind::kBound, "bound"},
+    {FamilyEndKind::kConstraint, "constraint"},
+    {FamilyEndKind::kReturnKind, "return_kind"},
+    {FamilyEndKind::kStepControl, "step_control"},
+    {FamilyEndKind::kClosedLoop, "closed_loop"},
+    {FamilyEndKind::kMaxMembers, "max_members"},
+    {FamilyEndKind::kStopped, "stopped"},
+}};
 
 // "azimuth_deg 41.2, layover_deg 75.3, elevation_deg 20.1": the given parameters of t.
 std::string Values(const std::vector<ThrowParameter>& parameters, const ThrowParameters& t) {
@@ -20,6 +40,14 @@ std::string Values(const std::vector<ThrowParameter>& parameters, const ThrowPar
 }
 
 }  // namespace
+
+std::string_view ToString(FamilyTermination type) {
+  return internal::NameOf(kFamilyTerminationNames, type);
+}
+
+std::string_view ToString(FamilyEndKind kind) {
+  return internal::NameOf(kFamilyEndKindNames, kind);
+}
 
 std::string ReturnFamilySummary::BriefReport() const {
   return fmt::format(

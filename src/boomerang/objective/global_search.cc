@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <nlopt.hpp>
+#include <utility>
+
+#include "boomerang/objective/bounded_residual.h"
 
 namespace boomerang::internal {
 namespace {
@@ -138,7 +141,7 @@ GlobalSearchResult RunGlobalSearch(const ThrowObjective& objective, const Optimi
                                    SharedStopEvaluation* shared) {
   GlobalSearchResult result;
   const unsigned n = static_cast<unsigned>(lower.size());
-  for (unsigned i = 0; i < n; ++i) start[i] = std::clamp(start[i], lower[i], upper[i]);
+  start = ClampIntoBox(std::move(start), lower, upper);
   // No budget or no time left: NLopt would read maxeval 0 as "no limit". The start itself is the
   // start's answer.
   const StopReason stopped_before = stop.Check();

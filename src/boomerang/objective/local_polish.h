@@ -1,6 +1,8 @@
 // The optimizer's second stage: Levenberg-Marquardt (Ceres) on the residuals of ThrowObjective,
-// with Jacobians by automatic differentiation through the templated simulator. This is the only
-// translation unit that instantiates the simulator on ceres::Jet.
+// with Jacobians by automatic differentiation through the templated simulator: the throw's
+// objective as a BoundedResidual (bounded_residual.h) handed to the polish of any residual with
+// bounds (bounded_residual_polish.h). local_polish.cc is the only translation unit that
+// instantiates the simulator on ceres::Jet.
 #ifndef BOOMERANG_OBJECTIVE_LOCAL_POLISH_H_
 #define BOOMERANG_OBJECTIVE_LOCAL_POLISH_H_
 
@@ -10,21 +12,10 @@
 #include <vector>
 
 #include "boomerang/core/stop_condition.h"
+#include "boomerang/objective/bounded_residual.h"
 #include "boomerang/objective/throw_objective.h"
 
 namespace boomerang::internal {
-
-struct LocalPolishResult {
-  std::vector<double> best;  // Free parameter values after the polish.
-  double cost = 0.0;
-  long evaluations = 0;            // Residual plus Jacobian evaluations.
-  std::string termination;         // Ceres' summary message.
-  bool usable = false;             // Ceres' IsSolutionUsable().
-  bool forced_stop = false;        // on_iteration asked to stop
-  bool reached_stop_cost = false;  // ended at the cost asked for (stop_cost)
-  // What `stop` ended it with (kNone: Ceres' own stopping rules did).
-  StopReason stopped_by = StopReason::kNone;
-};
 
 // Polishes `start` within the objective's bounds, until `stop` says so (checked after every
 // Levenberg-Marquardt iteration; a Jacobian flight in progress is cut by the objective's own stop

@@ -8,33 +8,20 @@
 #ifndef BOOMERANG_OBJECTIVE_OPTIMIZATION_LIMITS_H_
 #define BOOMERANG_OBJECTIVE_OPTIMIZATION_LIMITS_H_
 
-#include <algorithm>
-
-#include "boomerang/core/clock.h"
 #include "boomerang/core/stop_condition.h"
+#include "boomerang/objective/time_budget.h"
 #include "boomerang/options/optimizer_options.h"
 
 namespace boomerang::internal {
 
-struct OptimizationLimits {
-  const Clock* clock = nullptr;
-  double start_s = 0.0;  // clock->Seconds() when Optimize began
+struct OptimizationLimits : TimeBudget {
   StopCondition search;  // the searches: deadline at the search share, and the interrupt
   StopCondition answer;  // the answer's flights: deadline at max_time_s, no interrupt
 
   explicit OptimizationLimits(const OptimizerOptions& options)
-      : clock(options.clock != nullptr ? options.clock : &SteadyClock()),
-        start_s(clock->Seconds()) {
-    // An infinite limit stays infinite (no deadline); a finite one is capped so that a huge
-    // value cannot lose the start time's digits.
-    const double limit = std::min(options.max_time_s, 1e9);
-    search.clock = answer.clock = clock;
-    search.deadline_s = start_s + OptimizerOptions::kSearchShareOfTimeLimit * limit;
-    answer.deadline_s = start_s + limit;
-    search.interrupt = options.interrupt;
-  }
-
-  double ElapsedSeconds() const { return clock->Seconds() - start_s; }
+      : TimeBudget(options.clock, options.max_time_s),
+        search(StopAt(OptimizerOptions::kSearchShareOfTimeLimit, options.interrupt)),
+        answer(StopAt(1.0, nullptr)) {}
 };
 
 }  // namespace boomerang::internal

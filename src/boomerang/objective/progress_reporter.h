@@ -1,5 +1,5 @@
-// Serialises the optimizer's progress reports from its worker threads and remembers a stop
-// request. Internal to the optimizer.
+// Serialises a run's progress reports from its worker threads and remembers a stop request: the
+// optimizer's (OptimizationProgress) and the family's (FamilyProgress) share it. Internal.
 #ifndef BOOMERANG_OBJECTIVE_PROGRESS_REPORTER_H_
 #define BOOMERANG_OBJECTIVE_PROGRESS_REPORTER_H_
 
@@ -7,32 +7,27 @@
 #include <functional>
 #include <map>
 #include <mutex>
-#include <string>
-#include <string_view>
+#include <utility>
 
 #include "boomerang/objective/optimization_limits.h"
 #include "boomerang/options/optimizer_options.h"
 
 namespace boomerang::internal {
 
-class ProgressReporter {
+template <typename Progress>
+class SerialProgress {
  public:
-  ProgressReporter(const OptimizerOptions& options, const OptimizationLimits& limits)
-      : callback_(options.progress), limits_(limits) {}
+  explicit SerialProgress(std::function<bool(const Progress&)> callback)
+      : callback_(std::move(callback)) {}
 
-  // Returns false once a stop was requested (by the callback, now or before).
-  bool Report(OptimizerStage stage, long evaluations, double best_miss) {
+  // Hands make_progress() to the callback (both under the lock, never concurrently; neither when
+  // there is no callback). Returns false once a stop was requested (by the callback, now or
+  // before).
+  template <typename MakeProgress>
+  bool Report(const MakeProgress& make_progress) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stopped_) return false;
-    if (callback_) {
-      // The local stage polishes several candidates at once and each reports its own miss: the
-      // observer is promised the best so far over all of them.
-      auto it = best_by_stage_.find(stage);
-      if (it == best_by_stage_.end()) it = best_by_stage_.emplace(stage, best_miss).first;
-      it->second = std::min(it->second, best_miss);
-      const OptimizationProgress p{stage, evaluations, it->second, limits_.ElapsedSeconds()};
-      if (!callback_(p)) stopped_ = true;
-    }
+    if (callback_ && !callback_(make_progress())) stopped_ = true;
     return !stopped_;
   }
   bool stopped() {
@@ -41,11 +36,34 @@ class ProgressReporter {
   }
 
  private:
-  std::function<bool(const OptimizationProgress&)> callback_;
-  const OptimizationLimits& limits_;
+  std::function<bool(const Progress&)> callback_;
   std::mutex mutex_;
   bool stopped_ = false;
-  std::map<OptimizerStage, double> best_by_stage_;
+};
+
+// The optimizer's.
+class ProgressReporter {
+ public:
+  ProgressReporter(const OptimizerOptions& options, const OptimizationLimits& limits)
+      : serial_(options.progress), limits_(limits) {}
+
+  // Returns false once a stop was requested (by the callback, now or before).
+  bool Report(OptimizerStage stage, long evaluations, double best_miss) {
+    return serial_.Report([&] {
+      // The local stage polishes several candidates at once and each reports its own miss: the
+      // observer is promised the best so far over all of them.
+      auto it = best_by_stage_.find(stage);
+      if (it == best_by_stage_.end()) it = best_by_stage_.emplace(stage, best_miss).first;
+      it->second = std::min(it->second, best_miss);
+      return OptimizationProgress{stage, evaluations, it->second, limits_.ElapsedSeconds()};
+    });
+  }
+  bool stopped() { return serial_.stopped(); }
+
+ private:
+  SerialProgress<OptimizationProgress> serial_;
+  const OptimizationLimits& limits_;
+  std::map<OptimizerStage, double> best_by_stage_;  // guarded by serial_'s lock
 };
 
 }  // namespace boomerang::internal

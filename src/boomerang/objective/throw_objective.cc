@@ -9,6 +9,7 @@
 #include "boomerang/dispersion/dispersion_sampler.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/search_box_rules.h"
+#include "boomerang/objective/bounded_residual.h"
 
 namespace boomerang {
 namespace {
@@ -82,6 +83,10 @@ std::vector<double> ThrowObjective::FreeValues(const ThrowVector<double>& full) 
   return values;
 }
 
+std::vector<double> ThrowObjective::FreeValuesInBox(const ThrowVector<double>& full) const {
+  return internal::ClampIntoBox(FreeValues(full), lower_, upper_);
+}
+
 ObjectiveEvaluation ThrowObjective::Evaluate(const double* free_values) const {
   ObjectiveEvaluation e;
   e.residuals.assign(num_residuals_, 0.0);
@@ -121,6 +126,12 @@ std::string DescribeConstraintViolations(const OptimizationSpec& spec, const Obj
     }
   }
   return text;
+}
+
+bool ReturnsAndMeetsConstraints(const OptimizationSpec& spec, const ObjectiveEvaluation& e,
+                                double miss_tolerance, double return_tolerance) {
+  return !e.failed && e.miss_distance <= miss_tolerance &&
+         DescribeConstraintViolations(spec, e, kConstraintSlack * return_tolerance).empty();
 }
 
 }  // namespace boomerang

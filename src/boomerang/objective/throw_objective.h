@@ -92,6 +92,8 @@ class ThrowObjective {
   // The whole throw for given free values (fixed ones from the problem's [throw]).
   ThrowVector<double> FullThrow(const double* free_values) const;
   std::vector<double> FreeValues(const ThrowVector<double>& full) const;
+  // The same, each clamped into its bounds: where a search starts from a [throw] outside the box.
+  std::vector<double> FreeValuesInBox(const ThrowVector<double>& full) const;
 
   ObjectiveEvaluation Evaluate(const double* free_values) const;
 
@@ -247,6 +249,13 @@ inline constexpr double kConstraintSlack = 1e-3;
 // local stage drives binding constraints onto their limit, where rounding alone decides the side.
 std::string DescribeConstraintViolations(const OptimizationSpec& spec,
                                          const ObjectiveEvaluation& evaluation, double slack = 0.0);
+
+// A throw a search may answer with: its flight was integrated, it misses by at most
+// `miss_tolerance` [m], and it breaks no constraint by more than kConstraintSlack of
+// `return_tolerance` (the miss tolerance the user asked for, which a stricter miss_tolerance may
+// be a share of).
+bool ReturnsAndMeetsConstraints(const OptimizationSpec& spec, const ObjectiveEvaluation& evaluation,
+                                double miss_tolerance, double return_tolerance);
 
 }  // namespace boomerang
 

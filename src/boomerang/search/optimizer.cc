@@ -220,11 +220,8 @@ std::vector<Candidate> PolishAndJudge(const Problem& problem, const NominalObjec
       c.stopped_by = c.polish.stopped_by;
     }
     c.evaluation = objectives.judge.Evaluate(c.free_values.data());
-    c.meets_everything = !c.evaluation.failed &&
-                         c.evaluation.miss_distance <= options.return_tolerance_m &&
-                         DescribeConstraintViolations(problem.optimization, c.evaluation,
-                                                      kConstraintSlack * options.return_tolerance_m)
-                             .empty();
+    c.meets_everything = ReturnsAndMeetsConstraints(
+        problem.optimization, c.evaluation, options.return_tolerance_m, options.return_tolerance_m);
   };
   // The promising starts first: those that reached the stop value if any did, else those whose
   // best cost is within kPromisingCostRatio of the best start's (a miss within a factor of 10),
@@ -320,11 +317,8 @@ void SetTermination(const OptimizerOptions& options, const Candidate& best, bool
 OptimizationSummary OptimizeNominal(const Problem& problem, const OptimizerOptions& options,
                                     const OptimizationLimits& limits, ProgressReporter& reporter) {
   const NominalObjectives objectives = MakeNominalObjectives(problem, options, limits);
-  std::vector<double> start = objectives.global.FreeValues(ToThrowVector(problem.throw_parameters));
-  for (size_t i = 0; i < start.size(); ++i) {
-    start[i] = std::clamp(start[i], objectives.global.lower_bounds()[i],
-                          objectives.global.upper_bounds()[i]);
-  }
+  const std::vector<double> start =
+      objectives.global.FreeValuesInBox(ToThrowVector(problem.throw_parameters));
 
   OptimizationSummary summary;
   summary.threads_asked = options.num_threads;

@@ -5,11 +5,11 @@
 #define BOOMERANG_SEARCH_ROBUST_STAGE_H_
 
 #include "boomerang/model/problem.h"
+#include "boomerang/objective/optimization_limits.h"
+#include "boomerang/objective/progress_reporter.h"
 #include "boomerang/options/dispersion_spec.h"
 #include "boomerang/options/optimizer_options.h"
-#include "boomerang/objective/optimization_limits.h"
 #include "boomerang/search/optimization_summary.h"
-#include "boomerang/objective/progress_reporter.h"
 
 namespace boomerang::internal {
 
