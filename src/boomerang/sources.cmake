@@ -107,6 +107,7 @@ set(boomerang_search_sources
   family/miss_sensitivities.cc
   family/return_conditions.cc
   family/return_family.cc
+  search/exact_answer.cc
   search/family_stage.cc
   search/optimization_summary.cc
   search/optimizer.cc

@@ -4,9 +4,7 @@
 
 #include "boomerang/family/family_choice.h"
 #include "boomerang/family/return_family.h"
-#include "boomerang/flight/simulation.h"
-#include "boomerang/model/throw_state.h"
-#include "boomerang/objective/throw_objective.h"
+#include "boomerang/search/exact_answer.h"
 
 namespace boomerang::internal {
 
@@ -70,25 +68,16 @@ void RunFamilyStage(const Problem& problem, const OptimizerOptions& options,
     // construction, and should its flight disagree (a cut flight) the search's answer stays.
     Problem chosen_problem = summary->problem;
     chosen_problem.throw_parameters = member.throw_parameters;
-    FlightRunOptions run;
-    run.record_samples = options.record_trajectory;
-    run.stop = limits.answer;
-    FlightResult flight = Simulate(chosen_problem, run);
-    Problem nominal = problem;
-    nominal.objective.robust = false;
-    ThrowObjective judge(nominal, nominal.simulation);
-    judge.set_stop_condition(limits.answer);
-    const ObjectiveEvaluation e =
-        judge.Evaluate(judge.FreeValues(ToThrowVector(member.throw_parameters)).data());
-    const std::string violations = DescribeConstraintViolations(
-        problem.optimization, e, kConstraintSlack * options.return_tolerance_m);
-    if (flight.return_point.miss_distance <= options.return_tolerance_m && violations.empty() &&
+    ExactAnswer answer = FlyExactAnswer(chosen_problem, options, limits);
+    const FlightResult& flight = answer.flight;
+    if (flight.return_point.miss_distance <= options.return_tolerance_m &&
+        answer.constraint_violations.empty() &&
         flight.return_point.kind == ReturnKind::kClosestApproach) {
       summary->problem = chosen_problem;
       summary->best_throw = member.throw_parameters;
-      summary->flight = std::move(flight);
+      summary->flight = std::move(answer.flight);
       summary->miss_distance = summary->flight.return_point.miss_distance;
-      summary->constraint_violations = violations;
+      summary->constraint_violations = answer.constraint_violations;
       choice.changed = true;
     }
   }

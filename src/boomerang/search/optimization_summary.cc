@@ -2,11 +2,27 @@
 
 #include <fmt/format.h>
 
+#include "boomerang/core/enum_names.h"
 #include "boomerang/core/units.h"
 #include "boomerang/model/throw_parameter_units.h"
 #include "boomerang/model/throw_state.h"
 
 namespace boomerang {
+namespace {
+
+constexpr internal::EnumNameTable<TerminationType, 5> kTerminationNames = {{
+    {TerminationType::kConverged, "converged"},
+    {TerminationType::kNoConvergence, "no_convergence"},
+    {TerminationType::kForcedStop, "forced_stop"},
+    {TerminationType::kInterrupted, "interrupted"},
+    {TerminationType::kFailure, "failure"},
+}};
+
+}  // namespace
+
+std::string_view ToString(TerminationType type) {
+  return internal::NameOf(kTerminationNames, type);
+}
 
 std::vector<BoundContact> BoundContacts(const OptimizationSpec& spec, const ThrowParameters& t) {
   std::vector<BoundContact> contacts;

@@ -49,22 +49,6 @@ bool Better(const Candidate& a, const Candidate& b) {
 
 }  // namespace
 
-std::string_view ToString(TerminationType type) {
-  switch (type) {
-    case TerminationType::kConverged:
-      return "converged";
-    case TerminationType::kNoConvergence:
-      return "no_convergence";
-    case TerminationType::kForcedStop:
-      return "forced_stop";
-    case TerminationType::kInterrupted:
-      return "interrupted";
-    case TerminationType::kFailure:
-      return "failure";
-  }
-  return "unknown";
-}
-
 bool IsValidForOptimization(const Problem& problem, const DispersionSpec& dispersion,
                             const FamilyOptions& family, std::string* error) {
   auto fail = [&](const std::string& why) {

@@ -9,6 +9,7 @@
 #include "boomerang/flight/simulation.h"
 #include "boomerang/objective/local_polish.h"
 #include "boomerang/objective/throw_objective.h"
+#include "boomerang/search/exact_answer.h"
 
 namespace boomerang::internal {
 namespace {
@@ -111,20 +112,10 @@ RobustOptimum RunRobustStage(const Problem& problem, const OptimizerOptions& opt
   Problem robust_problem = nominal.problem;
   SetFromThrowVector(squared_miss_judge.FullThrow(best.data()), &robust_problem.throw_parameters);
   r.robust_throw = robust_problem.throw_parameters;
-  FlightRunOptions run;
-  run.record_samples = options.record_trajectory;
-  run.stop = limits.answer;
-  r.flight = Simulate(robust_problem, run);
+  ExactAnswer answer = FlyExactAnswer(robust_problem, options, limits);
+  r.flight = std::move(answer.flight);
   r.miss_distance = r.flight.return_point.miss_distance;
-  // The robust throw thrown exactly, against the constraints, as the nominal answer is judged.
-  Problem exact_problem = robust_problem;
-  exact_problem.objective.robust = false;
-  ThrowObjective exact_judge(exact_problem, problem.simulation);
-  exact_judge.set_stop_condition(limits.answer);
-  const ObjectiveEvaluation exact =
-      exact_judge.Evaluate(exact_judge.FreeValues(ToThrowVector(r.robust_throw)).data());
-  r.constraint_violations = DescribeConstraintViolations(
-      problem.optimization, exact, kConstraintSlack * options.return_tolerance_m);
+  r.constraint_violations = std::move(answer.constraint_violations);
   r.common_samples = squared_miss_judge.num_robust_samples();
   r.nominal_mean_squared_miss = nominal_squared_miss.mean_squared_miss;
   r.robust_mean_squared_miss = polish.at_best.mean_squared_miss;

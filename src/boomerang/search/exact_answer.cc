@@ -1,0 +1,27 @@
+#include "boomerang/search/exact_answer.h"
+
+#include "boomerang/flight/simulation.h"
+#include "boomerang/model/throw_state.h"
+#include "boomerang/objective/throw_objective.h"
+
+namespace boomerang::internal {
+
+ExactAnswer FlyExactAnswer(const Problem& problem, const OptimizerOptions& options,
+                           const OptimizationLimits& limits) {
+  ExactAnswer answer;
+  FlightRunOptions run;
+  run.record_samples = options.record_trajectory;
+  run.stop = limits.answer;
+  answer.flight = Simulate(problem, run);
+  Problem exact = problem;
+  exact.objective.robust = false;
+  ThrowObjective judge(exact, exact.simulation);
+  judge.set_stop_condition(limits.answer);
+  const ObjectiveEvaluation e =
+      judge.Evaluate(judge.FreeValues(ToThrowVector(exact.throw_parameters)).data());
+  answer.constraint_violations = DescribeConstraintViolations(
+      problem.optimization, e, kConstraintSlack * options.return_tolerance_m);
+  return answer;
+}
+
+}  // namespace boomerang::internal
