@@ -9,8 +9,8 @@
 
 #include "boomerang/io/problem_file.h"
 #include "boomerang/objective/local_polish.h"
-#include "boomerang/search/optimizer.h"
 #include "boomerang/objective/throw_objective.h"
+#include "boomerang/search/optimizer.h"
 #include "source_paths.h"
 
 namespace boomerang {

@@ -1,15 +1,17 @@
 // The optimizer's two stages on their own: the global search cut back to an evaluation count,
 // the starts that stop together once one reaches the stop value, the polish that ends at the
-// stop cost, and the robust polish that ends at its objective's sampling error.
+// stop cost, the robust polish that ends at its objective's sampling error, and the polish of a
+// residual that is not a throw's.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "boomerang/objective/bounded_residual_polish.h"
 #include "boomerang/objective/global_search.h"
 #include "boomerang/objective/local_polish.h"
-#include "boomerang/search/optimizer.h"
 #include "boomerang/objective/throw_objective.h"
+#include "boomerang/search/optimizer.h"
 #include "test_problems.h"
 
 namespace boomerang {
@@ -120,6 +122,52 @@ TEST(LocalPolish, ARobustPolishStopsWithLessThanATenthOfItsSamplingErrorLeft) {
       << stopped.termination << " / " << converged.termination;
   EXPECT_LT(stopped.evaluations, converged.evaluations)
       << stopped.termination << " / " << converged.termination;
+}
+
+// A residual that knows nothing of boomerangs, r = (x0 - 1.5, x1^2 - 1) on the box
+// [0, 2] x [0.5, 5], zero at (1.5, 1): what a fit of model parameters would hand the polish in
+// place of the throw's objective.
+struct BoxedResidual {
+  std::vector<double> lower{0.0, 0.5};
+  std::vector<double> upper{2.0, 5.0};
+  int num_free() const { return 2; }
+  const std::vector<double>& lower_bounds() const { return lower; }
+  const std::vector<double>& upper_bounds() const { return upper; }
+  int num_blocks() const { return 1; }
+  int block_size(int) const { return 2; }
+  template <typename T>
+  bool Residuals(int, const T* x, T* r) const {
+    r[0] = x[0] - T(1.5);
+    r[1] = x[1] * x[1] - T(1.0);
+    return true;
+  }
+};
+static_assert(internal::BoundedResidual<BoxedResidual>);
+
+TEST(BoundedResidualPolish, PolishesAResidualThatIsNotAThrowsFromOutsideItsBox) {
+  const BoxedResidual residual;
+  internal::PolishSettings settings;
+  // (-1, 7) is outside the box: the polish starts from its nearest point, (0, 5).
+  const internal::LocalPolishResult r =
+      internal::PolishBoundedResidual(residual, {-1.0, 7.0}, settings);
+  ASSERT_TRUE(r.usable) << r.termination;
+  // The coordinates do not interact: x0 is linear and x1 Newton's iteration for x1^2 = 1, both
+  // quadratic near the zero, which the polish follows until the cost reaches the stop cost (0,
+  // where it ends today) or a step is below 1e-12 of |x| (parameter_tolerance): the step before
+  // the last then left an error of about its own square, far below 1e-9.
+  EXPECT_NEAR(r.best[0], 1.5, 1e-9);
+  EXPECT_NEAR(r.best[1], 1.0, 1e-9);
+  // The cost is 1/2 |r|^2 with |r| = |x0 - 1.5| + 2 |x1 - 1| < 3e-9 by the bounds above.
+  EXPECT_LT(r.cost, 5e-18);
+}
+
+TEST(BoundedResidualPolish, TheJacobianIsTheResidualsExactDerivative) {
+  const BoxedResidual residual;
+  std::vector<double> residuals, jacobian;
+  internal::EvaluateBoundedResidualJacobian(residual, {1.0, 2.0}, &residuals, &jacobian);
+  // Automatic differentiation of polynomials is exact: d r0 = (1, 0), d r1 = (0, 2 x1).
+  EXPECT_EQ(residuals, (std::vector<double>{-0.5, 3.0}));
+  EXPECT_EQ(jacobian, (std::vector<double>{1.0, 0.0, 0.0, 4.0}));
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ namespace boomerang::internal {
 struct PolishSettings {
   int max_iterations = 50;
   StopCondition stop;
-  std::function<bool(double)> on_iteration;  // after each iteration, with the miss bound
+  // After each iteration, with sqrt(2 cost) (the throw's miss bound); false stops. May be empty.
+  std::function<bool(double)> on_iteration;
   int num_threads = 1;
   double stop_cost = 0.0;
   double function_tolerance = 1e-4;
@@ -71,7 +72,7 @@ class ProgressCallback : public ceres::IterationCallback {
   explicit ProgressCallback(const PolishSettings* settings) : settings_(settings) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
     // cost = 1/2 |r|^2; the miss is bounded by sqrt(2 cost).
-    if (!settings_->on_iteration(std::sqrt(2.0 * summary.cost))) {
+    if (settings_->on_iteration && !settings_->on_iteration(std::sqrt(2.0 * summary.cost))) {
       forced_stop = true;
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
