@@ -1,8 +1,9 @@
 // Pseudo-arclength continuation of the solution curve of F(x) = 0, F: R^n -> R^(n-1): the set of
-// exact returns of a throw with three free parameters is such a curve (return_family.h), and so
-// is a circle in the plane. Generic over F, so that its step control and stopping rules are
+// exact returns of a throw with three free parameters is such a curve (family/return_family.h),
+// and so is a circle in the plane. Generic over F, so that its step control and stopping rules are
 // tested on curves whose answers are known (tests/curve_continuation_test.cc) before it runs on
-// flights. Internal to the family tracer.
+// flights; a kernel that knows nothing of boomerangs, hence in core/. Internal (its user is the
+// family tracer).
 //
 // From a point x_k on the curve with unit tangent t_k (the null vector of F'(x_k)), a step of
 // length h is predicted along the tangent, x_p = x_k + h t_k, and corrected by Newton's method on

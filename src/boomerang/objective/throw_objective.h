@@ -7,9 +7,8 @@
 //           differentiable at zero);
 //   then    catch_speed_weight * |V(t*)|, when the weight is positive;
 //   then    one squared-hinge term per constraint the problem asks for, max(0, violation) *
-//           scale, in the order of their table (throw_constraints.h): the outbound range below
-//           min_range, the peak above max_height, the return time below min_flight_time (scaled
-//           by 10 m/s), the catch speed above max_catch_speed (scaled by 1 s).
+//           scale, in the order of their table (throw_constraints.h says what each bounds and
+//           how its violation is scaled).
 // Robust mode (objective.robust, docs/dispersion.md): this block once for each of K common random
 // samples of the DispersionSpec's scatter (a fixed set, seeded), scaled by 1/sqrt(K), so that the
 // cost is the sample mean of the nominal cost and stays smooth and deterministic. With
