@@ -37,7 +37,10 @@
 #                                        and their table of constraints, the polish of any
 #                                        residual with bounds, the global search, the limits and
 #                                        the progress reporter
-#   family/      boomerang               the family of returns, its choice and CSV
+#   family/      boomerang               the family of returns: its return conditions, plan of
+#                                        curves, a curve traced both ways, the homotopy to a mesh
+#                                        curve's start, the members' forgiveness, the driver, its
+#                                        choice, summary and CSV
 #   search/      boomerang               Optimize and its stages: the robust stage, the family
 #                                        stage (which traces the family), the summary
 # * options/dispersion_spec.cc (DispersionSpec's checks) is compiled into boomerang; its header
