@@ -1,8 +1,9 @@
 // Pseudo-arclength continuation of the solution curve of F(x) = 0, F: R^n -> R^(n-1): the set of
-// exact returns of a throw with three free parameters is such a curve (return_family.h), and so
-// is a circle in the plane. Generic over F, so that its step control and stopping rules are
+// exact returns of a throw with three free parameters is such a curve (family/return_family.h),
+// and so is a circle in the plane. Generic over F, so that its step control and stopping rules are
 // tested on curves whose answers are known (tests/curve_continuation_test.cc) before it runs on
-// flights. Internal to the family tracer.
+// flights; a kernel that knows nothing of boomerangs, hence in core/. Internal (its user is the
+// family tracer).
 //
 // From a point x_k on the curve with unit tangent t_k (the null vector of F'(x_k)), a step of
 // length h is predicted along the tangent, x_p = x_k + h t_k, and corrected by Newton's method on
@@ -27,8 +28,8 @@
 // Turning points (a coordinate's extreme along the curve: the tangent's component changes sign)
 // and branch points (the sign of det [F'; t^T] changes: F' lost rank between two points, where
 // another branch of solutions crosses) are reported, not stops.
-#ifndef BOOMERANG_FAMILY_CURVE_CONTINUATION_H_
-#define BOOMERANG_FAMILY_CURVE_CONTINUATION_H_
+#ifndef BOOMERANG_CORE_CURVE_CONTINUATION_H_
+#define BOOMERANG_CORE_CURVE_CONTINUATION_H_
 
 #include <Eigen/Core>
 #include <functional>
@@ -156,4 +157,4 @@ CurveTrace TraceCurve(const CurveFunction& function, const CurvePoint& start, in
 
 }  // namespace boomerang::internal
 
-#endif  // BOOMERANG_FAMILY_CURVE_CONTINUATION_H_
+#endif  // BOOMERANG_CORE_CURVE_CONTINUATION_H_
