@@ -14,7 +14,7 @@
 #include "boomerang/flight/flight_integrator.h"
 #include "boomerang/flight/model_parameters.h"
 #include "boomerang/model/throw_state.h"
-#include "boomerang/search/jet_scalar.h"  // first: the Jets' ScalarTraits (its header says why)
+#include "boomerang/objective/jet_scalar.h"  // first: the Jets' ScalarTraits (its header says why)
 #include "test_problems.h"
 
 namespace boomerang {

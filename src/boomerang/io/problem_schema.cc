@@ -238,6 +238,8 @@ std::vector<KeySpec> MakeSchema() {
       Choice("aerodynamics", "inflow", InflowModelNames(), ToString(InflowModel::kDynamic),
              [](P& p, const V& v) { StringToInflowModel(v.text, &p.problem.aerodynamics.inflow); }),
       Registered("aerodynamics.load_line_chord_fraction"),
+      Registered("aerodynamics.lift_scale"),
+      Registered("aerodynamics.drag_scale"),
       Integer("aerodynamics", "averaged_phases", ValueRange::Closed(3, 64), 8,
               [](P& p, const V& v) {
                 p.problem.aerodynamics.averaged_phases = static_cast<int>(v.integer);

@@ -121,6 +121,11 @@ std::vector<ProblemKey> MakeProblemKeys() {
                                           ValueRange::Closed(1, 45), 1.0),
       Row<kAero, &A::load_line_chord_fraction>("aerodynamics.load_line_chord_fraction",
                                                kDimensionless, ValueRange::Closed(0, 1), 0.25),
+      // Calibration knobs of every model; their valid range is wider than any fit should need.
+      Row<kAero, &A::lift_scale>("aerodynamics.lift_scale", kDimensionless,
+                                 ValueRange::Closed(0, 10), 1.0),
+      Row<kAero, &A::drag_scale>("aerodynamics.drag_scale", kDimensionless,
+                                 ValueRange::Closed(0, 10), 1.0),
 
       // [environment]
       Row<kAir, &E::air_density>("environment.air_density", {1.0, "kg/m^3"},
