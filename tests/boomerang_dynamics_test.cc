@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "boomerang/core/units.h"
 #include "boomerang/flight/flight_integrator.h"
 #include "boomerang/flight/simulation.h"
 #include "boomerang/model/state.h"
@@ -17,6 +18,35 @@ namespace {
 
 using testing::PaperStandardProblem;
 using testing::TorqueFreeProblem;
+
+// The averaged model's table is shared between dynamics built from equal settings (a
+// dispersion's samples build it once) and built anew when any setting it is built from differs:
+// its cache compares the shape, the aerodynamics and the density field by field.
+TEST(BoomerangDynamics, TheAveragedTableIsSharedExactlyWhenItsSettingsAreEqual) {
+  Problem p = testing::AzumaVShapeProblem();
+  p.aerodynamics.model = AerodynamicModel::kAveraged;
+  const auto table = [](const Problem& q) {
+    const Planform planform(q.boomerang);
+    const BladeElementAerodynamics blades(
+        planform.strips(), AirfoilPolar(q.aerodynamics.polar), q.environment.air_density,
+        q.aerodynamics.stations_per_arm, q.aerodynamics.load_line_chord_fraction,
+        q.aerodynamics.averaged_phases, q.aerodynamics.tip_loss,
+        {q.aerodynamics.lift_scale, q.aerodynamics.drag_scale});
+    return SharedAveragedLoadTable(blades, planform, q.boomerang, q.aerodynamics,
+                                   q.environment.air_density);
+  };
+  const auto first = table(p);
+  EXPECT_EQ(table(p), first) << "equal settings share one table";
+  Problem scaled = p;
+  scaled.aerodynamics.lift_scale = 1.1;
+  EXPECT_NE(table(scaled), first);
+  Problem coned = p;
+  coned.boomerang.coning = DegreesToRadians(2.0);
+  EXPECT_NE(table(coned), first);
+  Problem thinner_air = p;
+  thinner_air.environment.air_density = 1.0;
+  EXPECT_NE(table(thinner_air), first);
+}
 
 // With no aerodynamics and no gravity, kinetic energy and the inertial angular momentum about G
 // are invariants. dopri5's error per step is about tolerance * |x|, so after N steps of 10 s the

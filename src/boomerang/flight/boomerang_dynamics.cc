@@ -13,44 +13,29 @@
 namespace boomerang {
 namespace {
 
-// Everything the averaged load table depends on, as numbers: the stations (the planform, the
-// station count, the load line and the phases), the polar, the air density.
-std::vector<double> TableKey(const BladeElementAerodynamics& blades, const Planform& planform,
-                             const AerodynamicsConfig& a, double air_density) {
-  std::vector<double> key = {air_density,          planform.tip_radius(),
-                             planform.spin_sign(), static_cast<double>(a.polar.kind),
-                             a.polar.lift_at_zero, a.polar.lift_slope,
-                             a.polar.drag_minimum, a.polar.drag_factor,
-                             a.polar.stall_angle,  a.polar.stall_blend,
-                             a.lift_scale,         a.drag_scale};
-  for (const std::vector<double>* column :
-       {&a.polar.table.alpha, &a.polar.table.lift, &a.polar.table.drag, &a.polar.table.moment}) {
-    key.push_back(static_cast<double>(column->size()));
-    key.insert(key.end(), column->begin(), column->end());
-  }
-  for (const BladeStation& s : blades.stations()) {
-    key.insert(key.end(), s.position_body.data(), s.position_body.data() + 3);
-    key.insert(key.end(), s.chord_body.data(), s.chord_body.data() + 3);
-    key.insert(key.end(), s.normal_body.data(), s.normal_body.data() + 3);
-    key.push_back(s.force_factor);
-    key.push_back(s.moment_factor);
-    key.push_back(s.lift_factor);
-  }
-  return key;
-}
+// Everything the averaged load table is built from: the boomerang's shape, the aerodynamics (the
+// polar, the stations, the load line, the phases, the tip loss, the scales) and the air's
+// density, compared field by field by their defaulted operator==, so that a setting added to any
+// of them joins the key by itself. The key is wider than the table's inputs (the shape's mass,
+// the inflow model), which costs at worst a table built again, never a wrong one.
+struct TableKey {
+  BoomerangShape shape;
+  AerodynamicsConfig aerodynamics;
+  double air_density = 0.0;
+  bool operator==(const TableKey&) const = default;
+};
 
 }  // namespace
 
 std::shared_ptr<const AveragedLoadTable> SharedAveragedLoadTable(
     const BladeElementAerodynamics& averaged_blades, const Planform& planform,
-    const AerodynamicsConfig& aerodynamics, double air_density) {
+    const BoomerangShape& shape, const AerodynamicsConfig& aerodynamics, double air_density) {
   // A few recent tables, so that a dispersion or a robust objective builds one table, not one per
   // sample; keys compare exactly, so a table is only ever reused for identical inputs.
   static std::mutex mutex;
-  static std::vector<std::pair<std::vector<double>, std::shared_ptr<const AveragedLoadTable>>>
-      cache;
+  static std::vector<std::pair<TableKey, std::shared_ptr<const AveragedLoadTable>>> cache;
   constexpr std::size_t kCachedTables = 4;
-  std::vector<double> key = TableKey(averaged_blades, planform, aerodynamics, air_density);
+  TableKey key{shape, aerodynamics, air_density};
   {
     const std::lock_guard<std::mutex> lock(mutex);
     for (const auto& [cached_key, table] : cache) {
@@ -143,7 +128,7 @@ BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
                    SectionScales<double>{aerodynamics.lift_scale, aerodynamics.drag_scale});
     if (model_ == AerodynamicModel::kAveraged) {
       averaged_table_ =
-          SharedAveragedLoadTable(*blade_, planform_, aerodynamics, environment.air_density);
+          SharedAveragedLoadTable(*blade_, planform_, shape, aerodynamics, environment.air_density);
     }
   }
 }

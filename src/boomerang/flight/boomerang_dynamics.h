@@ -69,11 +69,12 @@
 
 namespace boomerang {
 
-// The averaged model's table for these phase-replicated blade elements: built once and shared by
-// every BoomerangDynamics of the same boomerang, polar and air density (thread-safe).
+// The averaged model's table for these phase-replicated blade elements (built from shape and
+// aerodynamics in air of this density): built once and shared by every BoomerangDynamics of the
+// same shape, aerodynamics and air density (thread-safe).
 std::shared_ptr<const AveragedLoadTable> SharedAveragedLoadTable(
     const BladeElementAerodynamics& averaged_blades, const Planform& planform,
-    const AerodynamicsConfig& aerodynamics, double air_density);
+    const BoomerangShape& shape, const AerodynamicsConfig& aerodynamics, double air_density);
 
 class BoomerangDynamics {
  public:

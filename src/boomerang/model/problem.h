@@ -37,6 +37,8 @@ struct ArmSpec {
   double tip_chord = 0.05;                         // [m]
   double coning = 0.0;                             // [rad]
   double pitch = 0.0;                              // [rad]
+
+  bool operator==(const ArmSpec&) const = default;
 };
 
 enum class PlanformKind {
@@ -75,6 +77,9 @@ struct BoomerangShape {
   // inertia about G in the body frame replaces the integrated one.
   std::optional<double> mass;
   std::optional<Eigen::Matrix3d> inertia;
+
+  // Every field, exactly (NaN unequal to itself): what a cache of derived data keys by.
+  bool operator==(const BoomerangShape&) const = default;
 };
 
 enum class AerodynamicModel {
@@ -130,6 +135,8 @@ struct PolarTable {
   std::vector<double> drag;    // C_D, referred to the chord
   std::vector<double> moment;  // C_M about the load line, nose-up positive (zeros if absent)
   std::string source;          // The file it came from, for reports.
+
+  bool operator==(const PolarTable&) const = default;
 };
 
 // The airfoil of every arm (blade_element and averaged models). Coefficients refer to the chord.
@@ -147,6 +154,8 @@ struct AirfoilPolarSpec {
   double stall_angle = DegreesToRadians(5.0);  // [rad] (hess)
   double stall_blend = DegreesToRadians(1.0);  // [rad] to reach the flat plate (hess)
   PolarTable table;                            // kind = kTable only.
+
+  bool operator==(const AirfoilPolarSpec&) const = default;
 };
 
 struct AerodynamicsConfig {
@@ -172,6 +181,8 @@ struct AerodynamicsConfig {
   // calibration to measured flights reaches for first. Finite and at least 0.
   double lift_scale = 1.0;
   double drag_scale = 1.0;
+
+  bool operator==(const AerodynamicsConfig&) const = default;
 };
 
 enum class WindProfile {
