@@ -26,14 +26,7 @@ TEST(BoomerangDynamics, TheAveragedTableIsSharedExactlyWhenItsSettingsAreEqual) 
   Problem p = testing::AzumaVShapeProblem();
   p.aerodynamics.model = AerodynamicModel::kAveraged;
   const auto table = [](const Problem& q) {
-    const Planform planform(q.boomerang);
-    const BladeElementAerodynamics blades(
-        planform.strips(), AirfoilPolar(q.aerodynamics.polar), q.environment.air_density,
-        q.aerodynamics.stations_per_arm, q.aerodynamics.load_line_chord_fraction,
-        q.aerodynamics.averaged_phases, q.aerodynamics.tip_loss,
-        {q.aerodynamics.lift_scale, q.aerodynamics.drag_scale});
-    return SharedAveragedLoadTable(blades, planform, q.boomerang, q.aerodynamics,
-                                   q.environment.air_density);
+    return SharedAveragedLoadTable(q.boomerang, q.aerodynamics, q.environment.air_density);
   };
   const auto first = table(p);
   EXPECT_EQ(table(p), first) << "equal settings share one table";

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@
 #include "boomerang/flight/flight_integrator.h"
 #include "boomerang/flight/model_parameters.h"
 #include "boomerang/model/throw_state.h"
-#include "boomerang/objective/jet_scalar.h"  // first: the Jets' ScalarTraits (its header says why)
+#include "boomerang/objective/jet_scalar.h"  // the Jets' ScalarTraits, before any Jet flight
 #include "test_problems.h"
 
 namespace boomerang {
@@ -78,7 +79,8 @@ TEST(ModelParameters, TheNominalParametersFlyTheModelsOwnFlight) {
 // itself's error, estimated from the method: its truncation error is (CD(2 delta) - CD(delta)) / 3
 // by Richardson's argument (the error is c delta^2 + O(delta^4)), taken in full, a factor 3 of
 // margin; its rounding noise is that of two flights' states, each a sum of `steps` roundings of
-// 2.2e-16 (1 + |x|) that add as a random walk, over 2 delta, taken ten times.
+// 2.2e-16 (1 + |x|) that add as a random walk of standard deviation sqrt(steps) times that, over
+// 2 delta, taken at ten standard deviations (a Gaussian sum beyond which is never seen).
 void CheckJetDerivatives(const Problem& p);
 
 // Each model the Jet passes through: the blade elements with Pitt-Peters' inflow states (the
@@ -86,8 +88,15 @@ void CheckJetDerivatives(const Problem& p);
 // root found in double whose derivative takes the secant's last slope for dG/dv
 // (BoomerangDynamics::UniformInducedVelocity), exact only to that slope's error (about 1e-9 of
 // the derivative here), which no bound of this test's kind accounts for.
+// With a power-law wind too, at 3 m/s and at a nominal 0 m/s, where the double flight's wind
+// does not vary with height but its derivative does (DynamicsTermsOf).
 std::vector<Problem> ModelsToDifferentiate() {
-  return {WindyFixedStepFlight(), WindyFixedStepFlight(testing::PaperStandardProblem())};
+  Problem power_law = WindyFixedStepFlight();
+  power_law.environment.wind_profile = WindProfile::kPowerLaw;
+  Problem calm_power_law = power_law;
+  calm_power_law.environment.wind_speed = 0.0;
+  return {WindyFixedStepFlight(), WindyFixedStepFlight(testing::PaperStandardProblem()), power_law,
+          calm_power_law};
 }
 
 TEST(ModelParameters, TheJetDerivativesOfMassWindAndSectionScalesAreTheFlightsOwn) {
@@ -162,6 +171,44 @@ void CheckJetDerivatives(const Problem& p) {
     // Not a vacuous check: each parameter moves the boomerang by millimetres or more.
     EXPECT_GT(PositionInertial(cd.back()).norm() * key.delta, 1e-6) << key.name;
   }
+}
+
+// What cannot be flown is refused when the dynamics are built (a precondition), not flown:
+// an inertia left unset (NaN), a mass of zero, a negative scale, and section scales changed or
+// freed on the averaged model, whose table is built in double with the model's own.
+TEST(ModelParameters, ParametersThatCannotBeFlownAreRefused) {
+  const Problem p = WindyFixedStepFlight();
+  const BoomerangDynamics dynamics(p.boomerang, p.aerodynamics, p.environment);
+  ModelParameters<double> unset_inertia = dynamics.parameters();
+  unset_inertia.inertia_body = ModelParameters<double>{}.inertia_body;
+  EXPECT_THROW(BoomerangDynamicsWith<double>(dynamics, unset_inertia), std::invalid_argument);
+  ModelParameters<double> massless = dynamics.parameters();
+  massless.mass = 0.0;
+  EXPECT_THROW(BoomerangDynamicsWith<double>(dynamics, massless), std::invalid_argument);
+  ModelParameters<double> negative_drag = dynamics.parameters();
+  negative_drag.drag_scale = -0.5;
+  EXPECT_THROW(BoomerangDynamicsWith<double>(dynamics, negative_drag), std::invalid_argument);
+
+  Problem averaged = p;
+  averaged.aerodynamics.model = AerodynamicModel::kAveraged;
+  const BoomerangDynamics averaged_dynamics(averaged.boomerang, averaged.aerodynamics,
+                                            averaged.environment);
+  ModelParameters<double> changed = averaged_dynamics.parameters();
+  changed.lift_scale = 1.2;
+  EXPECT_THROW(BoomerangDynamicsWith<double>(averaged_dynamics, changed), std::invalid_argument);
+  ModelParameters<J> freed;
+  const ModelParameters<double>& nominal = averaged_dynamics.parameters();
+  freed.mass = J(nominal.mass, 0);
+  freed.inertia_body = nominal.inertia_body.cast<J>();
+  freed.gravity = J(nominal.gravity);
+  freed.wind_speed = J(nominal.wind_speed, 1);
+  freed.wind_from = J(nominal.wind_from);
+  freed.lift_scale = J(nominal.lift_scale);
+  freed.drag_scale = J(nominal.drag_scale);
+  EXPECT_NO_THROW(BoomerangDynamicsWith<J>(averaged_dynamics, freed))
+      << "the mass and the wind may be free on the averaged model";
+  freed.lift_scale = J(nominal.lift_scale, 2);
+  EXPECT_THROW(BoomerangDynamicsWith<J>(averaged_dynamics, freed), std::invalid_argument);
 }
 
 }  // namespace

@@ -177,6 +177,7 @@ TEST(ProblemKeyRegistry, AValueOutOfRangeIsRefusedAndTheProblemKept) {
   EXPECT_EQ(problem.throw_parameters.elevation, Problem{}.throw_parameters.elevation);
   try {
     elevation.SetInUnit(91.0, &problem);
+    ADD_FAILURE() << "no exception";
   } catch (const std::out_of_range& e) {
     EXPECT_NE(std::string(e.what()).find("throw.elevation_deg = 91"), std::string::npos)
         << e.what();

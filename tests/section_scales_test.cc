@@ -30,9 +30,9 @@ BladeElementAerodynamics Blades(const Problem& p, const SectionScales<double>& s
 }
 
 // Affine: F(s_L, s_D) = F(0, 0) + s_L (F(1, 0) - F(0, 0)) + s_D (F(0, 1) - F(0, 0)), to the
-// rounding of the sums (a few units in the last place of the largest station load times the
-// stations, bounded by 1e-13 of the loads' scale); and F(0, 0) has no force, only the sections'
-// pitching moments.
+// rounding of the sums: each of the four loads is a sum over the 16 stations, rounding by at most
+// 16 units in the last place (2.2e-16) of the loads' scale, and the combination adds a few more:
+// 4 x 16 + 8 = 72 of them; and F(0, 0) has no force, only the sections' pitching moments.
 TEST(SectionScales, TheBladeElementLoadsAreAffineInTheScales) {
   for (PolarKind kind : {PolarKind::kAzuma2004, PolarKind::kHess, PolarKind::kFlatPlate}) {
     Problem p = testing::AzumaVShapeProblem();
@@ -48,8 +48,9 @@ TEST(SectionScales, TheBladeElementLoadsAreAffineInTheScales) {
                                   0.7 * (d.force_body - none.force_body);
     const Eigen::Vector3d torque = none.torque_body + 1.3 * (l.torque_body - none.torque_body) +
                                    0.7 * (d.torque_body - none.torque_body);
-    EXPECT_LT((both.force_body - force).norm(), 1e-13 * scale) << ToString(kind);
-    EXPECT_LT((both.torque_body - torque).norm(), 1e-13 * scale) << ToString(kind);
+    const double rounding = 72.0 * 2.2e-16 * scale;
+    EXPECT_LT((both.force_body - force).norm(), rounding) << ToString(kind);
+    EXPECT_LT((both.torque_body - torque).norm(), rounding) << ToString(kind);
   }
 }
 

@@ -5,6 +5,7 @@
 // equal Z(t) - Z(0) whatever the stepper (every Runge-Kutta method keeps linear invariants).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -108,8 +109,11 @@ TEST(StateLayout, AnExtraBlockLeavesTheBuiltInFlightUnchangedUnderRk4) {
 // invariant of the equations, kept exactly by any Runge-Kutta method and by the Hermite and
 // dopri5 dense outputs, which are linear in the stages), and y0 = exp(-t / tau) within the
 // stepper's error: for RK4 its leading local error (h / tau)^5 / 120 per step of a
-// unit-amplitude decay, summed over t / h steps; for dopri5 the tolerance's bound, each
-// accepted step committing at most tolerance (1 + |y|), summed over the steps.
+// unit-amplitude decay, summed over t / h steps, twice, plus a few units in the last place of
+// |y0| <= 1 per step; for dopri5 the tolerance's bound: the error norm is an RMS over the N
+// components, so one component may commit sqrt(N) tolerance (1 + |y|) <= 2 sqrt(N) tolerance
+// per accepted step, summed over the steps (the dense output between step ends is of the same
+// order, the local error's, and the sum over every step covers it).
 TEST(StateLayout, BothSteppersIntegrateADeclaredBlockWithTheFlight) {
   for (IntegratorType integrator : {IntegratorType::kRk4, IntegratorType::kDormandPrince5}) {
     const Problem p = ShortBladeElementFlight(integrator);
@@ -125,25 +129,31 @@ TEST(StateLayout, BothSteppersIntegrateADeclaredBlockWithTheFlight) {
       const double rounding = 8.0 * steps * 2.3e-16 * (1.0 + std::abs(states[k](2)));
       EXPECT_NEAR(states[k](kStateSize + 1), states[k](2) - z0, rounding) << "t " << t;
       const double exact = std::exp(-t / kDecayTime);
-      const double bound = integrator == IntegratorType::kRk4
-                               ? 2.0 * (t / h) * std::pow(h / kDecayTime, 5) / 120.0 + 1e-14 * steps
-                               : steps * p.simulation.integrator_tolerance * 2.0;
+      const double bound =
+          integrator == IntegratorType::kRk4
+              ? 2.0 * (t / h) * std::pow(h / kDecayTime, 5) / 120.0 + 4.0 * 2.2e-16 * steps
+              : steps * p.simulation.integrator_tolerance * 2.0 *
+                    std::sqrt(static_cast<double>(DynamicsWithExtraBlock::kSize));
       EXPECT_NEAR(states[k](kStateSize), exact, bound) << "t " << t;
     }
   }
 }
 
 // Under dopri5 the extra block joins the error norm, so the steps differ from the built-in
-// flight's; both flights then agree within the sum of their global error bounds (each accepted
-// step commits at most the tolerance times (1 + |x|), |x| below 30 in these units).
+// flight's; both flights then agree within the sum of their global error bounds: each accepted
+// step commits at most sqrt(N) tolerance (1 + |x|) in one component (the norm is an RMS over
+// N), |x| the largest state component along the flight, measured.
 TEST(StateLayout, UnderDopri5AnExtraBlockChangesTheFlightOnlyWithinTheTolerance) {
   const Problem p = ShortBladeElementFlight(IntegratorType::kDormandPrince5);
   const ExtraBlockRun r = FlyBoth(p, EveryTenthOfASecond(p.simulation.max_time));
   ASSERT_EQ(r.built_in.states.size(), r.extended.states.size());
   const double tolerance = p.simulation.integrator_tolerance;
+  double largest = 0.0;
+  for (const auto& x : r.extended.states) largest = std::max(largest, x.cwiseAbs().maxCoeff());
   const double bound = (static_cast<double>(r.built_in.result.steps) +
                         static_cast<double>(r.extended.result.steps)) *
-                       tolerance * (1.0 + 30.0);
+                       tolerance * std::sqrt(static_cast<double>(DynamicsWithExtraBlock::kSize)) *
+                       (1.0 + largest);
   for (std::size_t k = 0; k < r.built_in.states.size(); ++k) {
     EXPECT_LT((PositionInertial(r.extended.states[k].head<kStateSize>()) -
                PositionInertial(r.built_in.states[k]))

@@ -2,6 +2,8 @@
 #ifndef BOOMERANG_AERO_AERODYNAMIC_LOADS_H_
 #define BOOMERANG_AERO_AERODYNAMIC_LOADS_H_
 
+#include <cmath>
+
 #include "boomerang/model/attitude.h"
 
 namespace boomerang {
@@ -20,6 +22,11 @@ struct SectionScales {
   P lift = P(1.0);
   P drag = P(1.0);
 };
+
+// Finite and at least 0: the scales' valid range (a negative drag would feed energy in).
+inline bool AreValidSectionScales(double lift, double drag) {
+  return std::isfinite(lift) && lift >= 0.0 && std::isfinite(drag) && drag >= 0.0;
+}
 
 }  // namespace boomerang
 

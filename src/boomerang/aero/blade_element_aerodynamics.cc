@@ -318,8 +318,7 @@ BladeElementAerodynamics::BladeElementAerodynamics(const std::vector<AeroStrip>&
                                                    bool tip_loss,
                                                    const SectionScales<double>& scales)
     : polar_(polar), scales_(scales) {
-  if (!(std::isfinite(scales.lift) && scales.lift >= 0.0 && std::isfinite(scales.drag) &&
-        scales.drag >= 0.0)) {
+  if (!AreValidSectionScales(scales.lift, scales.drag)) {
     throw std::invalid_argument("BladeElementAerodynamics: scales must be finite and >= 0");
   }
   if (phases < 1 || phases > 256) {

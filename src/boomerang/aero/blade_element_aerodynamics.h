@@ -116,8 +116,9 @@ class BladeElementAerodynamics {
 
   // Loads with the section's scales given, in P: double, or T itself when a fit frees them. The
   // loads are affine in the scales, F = F(0, 0) + s_L (F(1, 0) - F(0, 0)) + s_D (F(0, 1) - F(0,
-  // 0)), so a free scale's derivative is two more evaluations in double, not a Jacobian column that
-  // every Jet flight would pay for.
+  // 0)), so free scales' derivatives are three more evaluations in double (F(0, 0), F(1, 0), F(0,
+  // 1)), made only when a scale carries a derivative: not a Jacobian column that every Jet flight
+  // would pay for.
   template <typename T, typename P>
   AerodynamicLoads<T> LoadsWithScales(const Vector3<T>& v_air_body, const Vector3<T>& omega_body,
                                       const InducedInflow<T>& inflow,
@@ -151,12 +152,18 @@ class BladeElementAerodynamics {
         for (int j = 0; j < kBladeLoadInputs; ++j) sum += jacobian(i, j) * derivative[j];
         (i < 3 ? loads.force_body(i) : loads.torque_body(i - 3)) = sum;
       }
-      if constexpr (!std::is_same_v<P, double>) AddScaleDerivatives(in, scales, &loads);
+      if constexpr (!std::is_same_v<P, double>) {
+        // A fit that frees the mass or the wind but not the scales pays nothing here.
+        if (!IsConstant(scales.lift) || !IsConstant(scales.drag)) {
+          AddScaleDerivatives(in, scales, &loads);
+        }
+      }
       return loads;
     }
   }
 
-  // The loads in double, and with their Jacobian (what Loads uses for a Jet).
+  // The loads in double, and with their Jacobian (what Loads uses for a Jet), with the scales
+  // that inputs carry (1 unless set), not the constructor's.
   AerodynamicLoads<double> Loads(const BladeLoadInputs& inputs) const {
     return internal::StationLoadSum(arrays_, polar_, inputs);
   }

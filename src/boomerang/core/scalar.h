@@ -13,16 +13,25 @@ namespace boomerang {
 template <typename T>
 struct ScalarTraits {
   static double Value(const T& x) { return static_cast<double>(x.a); }
+  static bool IsConstant(const T& x) { return x.v.isZero(); }
 };
 
 template <>
 struct ScalarTraits<double> {
   static double Value(double x) { return x; }
+  static bool IsConstant(double) { return true; }
 };
 
 template <typename T>
 double ScalarPart(const T& x) {
   return ScalarTraits<T>::Value(x);
+}
+
+// Whether x carries no derivative (always, for a double): work that only forms derivatives may
+// be skipped.
+template <typename T>
+bool IsConstant(const T& x) {
+  return ScalarTraits<T>::IsConstant(x);
 }
 
 }  // namespace boomerang

@@ -25,10 +25,22 @@ struct TableKey {
   bool operator==(const TableKey&) const = default;
 };
 
+// The blade elements of the blade-element model (phases 1) or the averaged model's phase copies.
+BladeElementAerodynamics BladesOf(const Planform& planform, const AerodynamicsConfig& a,
+                                  double air_density, int phases) {
+  return BladeElementAerodynamics(planform.strips(), AirfoilPolar(a.polar), air_density,
+                                  a.stations_per_arm, a.load_line_chord_fraction, phases,
+                                  a.tip_loss, SectionScales<double>{a.lift_scale, a.drag_scale});
+}
+
+BladeElementAerodynamics AveragedBladesOf(const Planform& planform, const AerodynamicsConfig& a,
+                                          double air_density) {
+  return BladesOf(planform, a, air_density, a.averaged_phases);
+}
+
 }  // namespace
 
 std::shared_ptr<const AveragedLoadTable> SharedAveragedLoadTable(
-    const BladeElementAerodynamics& averaged_blades, const Planform& planform,
     const BoomerangShape& shape, const AerodynamicsConfig& aerodynamics, double air_density) {
   // A few recent tables, so that a dispersion or a robust objective builds one table, not one per
   // sample; keys compare exactly, so a table is only ever reused for identical inputs.
@@ -42,7 +54,11 @@ std::shared_ptr<const AveragedLoadTable> SharedAveragedLoadTable(
       if (cached_key == key) return table;
     }
   }
-  // Built outside the lock: two threads may build the same table once each, never wait long.
+  // Built outside the lock, from the key's own inputs (so a table always matches its key): two
+  // threads may build the same table once each, never wait long.
+  const Planform planform(shape);
+  const BladeElementAerodynamics averaged_blades =
+      AveragedBladesOf(planform, aerodynamics, air_density);
   auto table = std::make_shared<const AveragedLoadTable>(averaged_blades, planform.tip_radius(),
                                                          planform.spin_sign());
   const std::lock_guard<std::mutex> lock(mutex);
@@ -58,8 +74,7 @@ bool BoomerangDynamics::IsValid(const BoomerangShape& shape, const AerodynamicsC
     return false;
   };
   if (!Planform::IsValid(shape, error)) return false;
-  if (!(std::isfinite(a.lift_scale) && a.lift_scale >= 0.0 && std::isfinite(a.drag_scale) &&
-        a.drag_scale >= 0.0)) {
+  if (!AreValidSectionScales(a.lift_scale, a.drag_scale)) {
     return fail("lift_scale and drag_scale must be finite and at least 0");
   }
   if (a.model == AerodynamicModel::kPaper) {
@@ -121,16 +136,35 @@ BoomerangDynamics::BoomerangDynamics(const BoomerangShape& shape,
   if (model_ == AerodynamicModel::kPaper) {
     paper_.emplace(TwoWingGeometry(shape), aerodynamics, environment.air_density);
   } else {
-    blade_.emplace(planform_.strips(), AirfoilPolar(aerodynamics.polar), environment.air_density,
-                   aerodynamics.stations_per_arm, aerodynamics.load_line_chord_fraction,
-                   model_ == AerodynamicModel::kAveraged ? aerodynamics.averaged_phases : 1,
-                   aerodynamics.tip_loss,
-                   SectionScales<double>{aerodynamics.lift_scale, aerodynamics.drag_scale});
+    blade_.emplace(
+        BladesOf(planform_, aerodynamics, environment.air_density,
+                 model_ == AerodynamicModel::kAveraged ? aerodynamics.averaged_phases : 1));
     if (model_ == AerodynamicModel::kAveraged) {
-      averaged_table_ =
-          SharedAveragedLoadTable(*blade_, planform_, shape, aerodynamics, environment.air_density);
+      averaged_table_ = SharedAveragedLoadTable(shape, aerodynamics, environment.air_density);
     }
   }
+}
+
+void BoomerangDynamics::CheckParameters(const ModelParameters<double>& p, bool free_scales) const {
+  std::string why;
+  if (!(std::isfinite(p.mass) && p.mass > 0.0)) {
+    why = "the mass must be positive and finite";
+  } else if (!Planform::IsRigidBodyInertia(p.inertia_body, &why)) {
+    why = "the inertia: " + why;
+  } else if (!(std::isfinite(p.gravity) && p.gravity >= 0.0)) {
+    why = "gravity must be finite and at least 0";
+  } else if (!std::isfinite(p.wind_speed) || !std::isfinite(p.wind_from)) {
+    why = "the wind must be finite";
+  } else if (!AreValidSectionScales(p.lift_scale, p.drag_scale)) {
+    why = "lift_scale and drag_scale must be finite and at least 0";
+  } else if (model_ == AerodynamicModel::kAveraged &&
+             (free_scales || p.lift_scale != parameters_.lift_scale ||
+              p.drag_scale != parameters_.drag_scale)) {
+    why =
+        "the averaged model's load table is built with its own section scales: they can be "
+        "neither changed nor freed (use the blade_element model)";
+  }
+  if (!why.empty()) throw std::invalid_argument("BoomerangDynamicsWith: " + why);
 }
 
 double BoomerangDynamics::KineticEnergy(const StateVector<double>& x) const {

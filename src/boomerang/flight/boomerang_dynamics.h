@@ -69,11 +69,11 @@
 
 namespace boomerang {
 
-// The averaged model's table for these phase-replicated blade elements (built from shape and
-// aerodynamics in air of this density): built once and shared by every BoomerangDynamics of the
-// same shape, aerodynamics and air density (thread-safe).
+// The averaged model's table of this boomerang in air of this density (its phase-replicated
+// blade elements built from shape and aerodynamics): built once and shared by every
+// BoomerangDynamics of the same shape, aerodynamics and air density (thread-safe). Precondition:
+// BoomerangDynamics::IsValid(shape, aerodynamics).
 std::shared_ptr<const AveragedLoadTable> SharedAveragedLoadTable(
-    const BladeElementAerodynamics& averaged_blades, const Planform& planform,
     const BoomerangShape& shape, const AerodynamicsConfig& aerodynamics, double air_density);
 
 class BoomerangDynamics {
@@ -97,8 +97,14 @@ class BoomerangDynamics {
   const Eigen::Matrix3d& inertia_body() const { return terms_.inertia; }
   const Environment& environment() const { return environment_; }
   // The model parameters it flies with (the planform's mass and inertia, the environment's
-  // gravity and wind): where BoomerangDynamicsWith starts from.
+  // gravity and wind, the section's scales): where BoomerangDynamicsWith starts from.
   const ModelParameters<double>& parameters() const { return parameters_; }
+
+  // Throws std::invalid_argument unless p can be flown with this model: a positive, finite mass,
+  // a rigid body's inertia, finite gravity >= 0, a finite wind, valid section scales, and, for
+  // the averaged model (whose load table is built with this model's scales, in double), scales
+  // equal to this model's and not free (free_scales: they carry derivatives).
+  void CheckParameters(const ModelParameters<double>& p, bool free_scales) const;
   // The blade elements (blade_element and averaged models; null for the paper model).
   const BladeElementAerodynamics* blade_elements() const { return blade_ ? &*blade_ : nullptr; }
 
@@ -444,10 +450,16 @@ class BoomerangDynamicsWith {
  public:
   static constexpr std::array<StateBlock, 2> kStateBlocks = BoomerangDynamics::kStateBlocks;
 
+  // Precondition: base.CheckParameters(ScalarPartsOf(parameters), free_scales) passes (a
+  // positive mass, a rigid body's inertia, finite gravity and wind, valid scales that the
+  // averaged model leaves as its table has them); std::invalid_argument otherwise.
   BoomerangDynamicsWith(const BoomerangDynamics& base, const ModelParameters<P>& parameters)
       : base_(base),
         terms_(DynamicsTermsOf<P>(parameters, base.environment())),
-        scalar_terms_(DynamicsTermsOf<double>(ScalarParameters(parameters), base.environment())) {}
+        scalar_terms_(DynamicsTermsOf<double>(ScalarPartsOf(parameters), base.environment())) {
+    base.CheckParameters(ScalarPartsOf(parameters),
+                         !IsConstant(parameters.lift_scale) || !IsConstant(parameters.drag_scale));
+  }
 
   template <typename T>
   void operator()(const StateVector<T>& x, StateVector<T>* dxdt) const {
@@ -468,18 +480,6 @@ class BoomerangDynamicsWith {
   }
 
  private:
-  static ModelParameters<double> ScalarParameters(const ModelParameters<P>& p) {
-    ModelParameters<double> d;
-    d.mass = ScalarPart(p.mass);
-    for (int i = 0; i < 9; ++i) d.inertia_body(i) = ScalarPart(p.inertia_body(i));
-    d.gravity = ScalarPart(p.gravity);
-    d.wind_speed = ScalarPart(p.wind_speed);
-    d.wind_from = ScalarPart(p.wind_from);
-    d.lift_scale = ScalarPart(p.lift_scale);
-    d.drag_scale = ScalarPart(p.drag_scale);
-    return d;
-  }
-
   const BoomerangDynamics& base_;
   DynamicsTerms<P> terms_;
   DynamicsTerms<double> scalar_terms_;

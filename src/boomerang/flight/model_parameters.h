@@ -25,14 +25,30 @@ namespace boomerang {
 
 template <typename P>
 struct ModelParameters {
-  P mass = P(0);                        // [kg]
-  Eigen::Matrix<P, 3, 3> inertia_body;  // about G, body axes [kg m^2]
-  P gravity = P(0);                     // |g| [m/s^2], along -Z
-  P wind_speed = P(0);                  // [m/s], at the reference height
-  P wind_from = P(0);                   // [rad], as Environment::wind_from
-  P lift_scale = P(1);                  // AerodynamicsConfig::lift_scale
-  P drag_scale = P(1);                  // AerodynamicsConfig::drag_scale
+  P mass = P(0);  // [kg]
+  // About G, body axes [kg m^2]; NaN until set, so that a forgotten inertia is refused
+  // (BoomerangDynamicsWith) instead of flown.
+  Eigen::Matrix<P, 3, 3> inertia_body = Eigen::Matrix<P, 3, 3>::Constant(P(NAN));
+  P gravity = P(0);     // |g| [m/s^2], along -Z
+  P wind_speed = P(0);  // [m/s], at the reference height
+  P wind_from = P(0);   // [rad], as Environment::wind_from
+  P lift_scale = P(1);  // AerodynamicsConfig::lift_scale
+  P drag_scale = P(1);  // AerodynamicsConfig::drag_scale
 };
+
+// The scalar parts of p: every field of ModelParameters, once (a field added there is added here).
+template <typename P>
+ModelParameters<double> ScalarPartsOf(const ModelParameters<P>& p) {
+  ModelParameters<double> d;
+  d.mass = ScalarPart(p.mass);
+  for (int i = 0; i < 9; ++i) d.inertia_body(i) = ScalarPart(p.inertia_body(i));
+  d.gravity = ScalarPart(p.gravity);
+  d.wind_speed = ScalarPart(p.wind_speed);
+  d.wind_from = ScalarPart(p.wind_from);
+  d.lift_scale = ScalarPart(p.lift_scale);
+  d.drag_scale = ScalarPart(p.drag_scale);
+  return d;
+}
 
 // What the right-hand side reads, derived once per flight from ModelParameters: the inverse
 // mass and inertia, gravity's vector, the wind's mean and its value at the reference height.

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 
 namespace boomerang {
 
@@ -118,10 +119,14 @@ constexpr bool IsValidStateLayout(const std::array<StateBlock, K>& blocks) {
   return true;
 }
 
-// Each component's error scale, block by block.
+// Each component's error scale, block by block. Precondition: N == StateSizeOf(blocks) (the
+// integrator derives N from the blocks); std::invalid_argument otherwise.
 template <int N, std::size_t K>
 Eigen::Matrix<double, N, 1> ErrorScalesOf(const std::array<StateBlock, K>& blocks) {
   static_assert(N > 0);
+  if (StateSizeOf(blocks) != N) {
+    throw std::invalid_argument("ErrorScalesOf: the blocks' sizes do not add up to N");
+  }
   Eigen::Matrix<double, N, 1> scales;
   int i = 0;
   for (const StateBlock& b : blocks) {

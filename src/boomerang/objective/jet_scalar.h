@@ -12,6 +12,7 @@ namespace boomerang {
 template <typename T, int N>
 struct ScalarTraits<ceres::Jet<T, N>> {
   static double Value(const ceres::Jet<T, N>& x) { return static_cast<double>(x.a); }
+  static bool IsConstant(const ceres::Jet<T, N>& x) { return x.v.isZero(); }
 };
 
 }  // namespace boomerang

@@ -22,8 +22,8 @@ struct TimeBudget {
   TimeBudget(const Clock* run_clock, double max_time_s)
       : clock(run_clock != nullptr ? run_clock : &SteadyClock()),
         start_s(clock->Seconds()),
-        // An infinite limit stays infinite (no deadline); a finite one is capped so that a huge
-        // value cannot lose the start time's digits.
+        // Capped at 1e9 s (30 years: no deadline in practice), so that an infinite or huge limit
+        // cannot lose the start time's digits.
         limit_s(std::min(max_time_s, 1e9)) {}
 
   // A deadline at `share` of the limit; interrupted by `interrupt` (may be null: never).
