@@ -64,6 +64,7 @@ add_library(boomerang_cli_commands STATIC
   cli/family_report.cc
   cli/fd_output_buffer.cc
   cli/file_identity.cc
+  cli/fit_command.cc
   cli/flight_json.cc
   cli/flight_summary_text.cc
   cli/html_report.cc

@@ -11,11 +11,13 @@ add_executable(boomerang_tests
   boomerang_dynamics_test.cc
   cli_outputs_test.cc
   cli_family_test.cc
+  cli_fit_test.cc
   cli_hostile_input_test.cc
   cli_interrupt_test.cc
   cli_test.cc
   curve_continuation_test.cc
   dispersion_test.cc
+  fit_test.cc
   family_report_test.cc
   family_test.cc
   flight_events_test.cc
@@ -29,6 +31,7 @@ add_executable(boomerang_tests
   search_stages_test.cc
   section_scales_test.cc
   numerical_kernels_test.cc
+  observed_track_test.cc
   paper_aerodynamics_test.cc
   paper_reproduction_test.cc
   planform_test.cc

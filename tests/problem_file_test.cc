@@ -326,8 +326,8 @@ TEST(ProblemFile, UnknownSectionListsTheValidSections) {
   EXPECT_EQ(
       ErrorOf("description = \"x\"\n\n[trow]\nspeed = 3\n"),
       "problems/a.toml:3: unknown section [trow]; valid sections: boomerang, aerodynamics, "
-      "environment, throw, simulation, objective, optimize, optimize.bounds, dispersion, family; "
-      "did you mean [throw]?");
+      "environment, throw, simulation, objective, optimize, optimize.bounds, dispersion, family, "
+      "fit, fit.sigma; did you mean [throw]?");
 }
 
 TEST(ProblemFile, NestingDeeperThanTheSchemaIsAnUnknownSection) {

@@ -45,6 +45,9 @@
 #                                        choice, summary and CSV
 #   search/      boomerang               Optimize and its stages: the robust stage, the family
 #                                        stage (which traces the family), the summary
+#   fit/         boomerang               `boomerang fit`: the problem of fitting keys to observed
+#                                        flights, its least squares and covariance, the summary
+#                                        (beside family/ and search/, on the objective's polish)
 # * options/dispersion_spec.cc (DispersionSpec's checks) is compiled into boomerang; its header
 #   is the simulation layer's too (the reader fills a DispersionSpec).
 # The same table for the check: "folder|target|folders it may include, comma-separated".
@@ -61,6 +64,7 @@ set(boomerang_folders
   "objective|boomerang|core,options,model,body,aero,ode,flight,io,dispersion"
   "family|boomerang|core,options,model,body,aero,ode,flight,io,dispersion,objective"
   "search|boomerang|core,options,model,body,aero,ode,flight,io,dispersion,objective,family"
+  "fit|boomerang|core,options,model,body,aero,ode,flight,io,dispersion,objective"
 )
 set(boomerang_simulation_sources
   core/clock.cc
@@ -93,6 +97,8 @@ set(boomerang_simulation_sources
   io/problem_messages.cc
   io/problem_rules.cc
   io/problem_schema.cc
+  io/observed_track.cc
+  io/small_file.cc
   io/toml_walker.cc
   io/trajectory_csv.cc
 )
@@ -120,6 +126,8 @@ set(boomerang_search_sources
   search/optimization_summary.cc
   search/optimizer.cc
   search/robust_stage.cc
+  fit/fit.cc
+  fit/fit_problem.cc
 )
 set(boomerang_public_headers
   core/clock.h
@@ -141,6 +149,8 @@ set(boomerang_public_headers
   flight/flight_result.h
   flight/flight_run_options.h
   flight/simulation.h
+  io/fit_spec.h
+  io/observed_track.h
   io/problem_file.h
   io/trajectory_csv.h
   dispersion/dispersion.h
@@ -151,4 +161,7 @@ set(boomerang_public_headers
   family/family_csv.h
   family/family_summary.h
   family/return_family.h
+  fit/fit.h
+  fit/fit_problem.h
+  fit/fit_summary.h
 )

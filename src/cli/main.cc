@@ -12,6 +12,7 @@
 #include "cli/command_line_errors.h"
 #include "cli/dispersion_command.h"
 #include "cli/family_command.h"
+#include "cli/fit_command.h"
 #include "cli/interrupt.h"
 #include "cli/optimize_command.h"
 #include "cli/process_guards.h"
@@ -120,6 +121,17 @@ int RunCommandLine(int argc, char** argv) {
       ->check(boomerang::cli::WholeNumberIn(0, static_cast<long long>(boomerang::kLargestSeed)));
   family_command->add_flag("--quiet", family.quiet, "No progress on stderr");
 
+  boomerang::cli::FitArguments fit;
+  CLI::App* fit_command = app.add_subcommand(
+      "fit", "Estimate the [fit.bounds] keys from the observed flights of [fit] (docs/fit.md)");
+  fit_command->add_option("file", fit.problem_file, "Problem file (TOML)")->required();
+  fit_command->add_flag("--json", fit.json, "Print one JSON object instead of words");
+  fit_command
+      ->add_option("--set", fit.overrides,
+                   "Override a key of the file, e.g. --set aerodynamics.lift_scale=1.1")
+      ->take_all();
+  fit_command->add_flag("--quiet", fit.quiet, "No progress on stderr");
+
   // CLI11 reads an unknown first word as a missing command; name it and the nearest command.
   if (argc >= 2) {
     std::vector<std::string_view> commands;
@@ -141,7 +153,7 @@ int RunCommandLine(int argc, char** argv) {
     // Arguments no option took: say which, with the nearest option of the command.
     std::string message;
     for (const CLI::App* command :
-         {simulate_command, optimize_command, dispersion_command, family_command}) {
+         {simulate_command, optimize_command, dispersion_command, family_command, fit_command}) {
       if (command->parsed() && !command->remaining().empty()) {
         message = command->get_name() + ": " + boomerang::cli::UnplacedArgumentsMessage(*command);
       }
@@ -163,6 +175,7 @@ int RunCommandLine(int argc, char** argv) {
   if (optimize_command->parsed()) return boomerang::cli::RunOptimize(optimize);
   if (dispersion_command->parsed()) return boomerang::cli::RunDispersionCommand(dispersion);
   if (family_command->parsed()) return boomerang::cli::RunFamily(family);
+  if (fit_command->parsed()) return boomerang::cli::RunFit(fit);
   return 2;
 }
 

@@ -18,6 +18,7 @@
 #include "boomerang/aero/airfoil_polar.h"
 #include "boomerang/io/problem_messages.h"
 #include "boomerang/io/problem_rules.h"
+#include "boomerang/io/small_file.h"
 #include "boomerang/io/toml_walker.h"
 
 namespace boomerang {
@@ -26,41 +27,9 @@ namespace {
 using internal::CheckConflicts;
 using internal::CheckModelRules;
 using internal::CheckOrderings;
+using internal::ReadSmallFile;
 using internal::SyntaxErrorMessage;
 using internal::TomlWalker;
-
-// Reads a whole file of at most max_bytes; *error says "cannot read PATH: why" otherwise.
-bool ReadSmallFile(const std::filesystem::path& path, std::size_t max_bytes, std::string_view what,
-                   std::string* text, std::string* error) {
-  const std::string source_name = path.string();
-  const auto cannot_read = [&](int error_number) {
-    *error = fmt::format("cannot read {}: {}", source_name,
-                         std::generic_category().message(error_number));
-    return false;
-  };
-  // C stdio because it reliably sets errno, which gives the "No such file or directory" text.
-  errno = 0;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                       &std::fclose);
-  if (!file) {
-    return cannot_read(errno);
-  }
-  // Read one byte past the limit to tell "exactly at the limit" from "over it" without stat,
-  // which would not see through pipes.
-  std::string buffer(max_bytes + 1, '\0');
-  const std::size_t size = std::fread(buffer.data(), 1, buffer.size(), file.get());
-  if (std::ferror(file.get())) {
-    return cannot_read(errno);
-  }
-  if (size > max_bytes) {
-    *error = fmt::format("cannot read {}: larger than the {} bytes ({} MiB) limit for {}",
-                         source_name, max_bytes, static_cast<double>(max_bytes) / (1 << 20), what);
-    return false;
-  }
-  buffer.resize(size);
-  *text = std::move(buffer);
-  return true;
-}
 
 // aerodynamics.polar = "table": the table, read from its own file (relative to the problem
 // file's directory); CheckModelRules has made sure that polar_file is given with it and only then.
@@ -79,6 +48,18 @@ std::optional<std::string> ReadPolarTable(const TomlWalker& given, Problem* prob
   }
   if (!ParsePolarTable(text, path.string(), &aero.polar.table, &error)) return error;
   return std::nullopt;
+}
+
+// [fit] observed: each path resolved against the problem file's directory, as the polar table's;
+// read by `boomerang fit` only (fit/fit_problem.h), so that no other command needs the tracks.
+void ResolveObservedPaths(const TomlWalker& given, FitSpec* fit) {
+  fit->observed.clear();
+  for (const std::string& written : fit->observed_as_written) {
+    std::filesystem::path path(written);
+    if (path.is_relative()) path = std::filesystem::path(given.source_name()).parent_path() / path;
+    fit->observed.push_back(path);
+  }
+  fit->observed_where = given.LabelOf("fit.observed");
 }
 
 bool Parse(std::string_view toml_text, std::string_view source_name,
@@ -105,6 +86,7 @@ bool Parse(std::string_view toml_text, std::string_view source_name,
     return false;
   }
   ProblemFile built = walker.BuildProblemFile();
+  ResolveObservedPaths(walker, &built.fit);
   if (std::optional<std::string> message = CheckModelRules(walker, built)) {
     *error = std::move(*message);
     return false;

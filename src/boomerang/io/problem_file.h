@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "boomerang/io/fit_spec.h"
 #include "boomerang/model/problem.h"
 #include "boomerang/options/dispersion_spec.h"
 #include "boomerang/options/family_options.h"
@@ -35,6 +36,7 @@ struct ProblemFile {
   // [family], with tolerance and num_threads from [optimize] (the file has no keys of its own
   // for them: a member returns when it comes back within optimize.tolerance).
   FamilyOptions family;
+  FitSpec fit;       // [fit]: what `boomerang fit` estimates from which observed flights.
   std::string text;  // The file's text as read, for reports that show it.
 };
 

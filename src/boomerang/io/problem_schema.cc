@@ -8,6 +8,7 @@
 
 #include "boomerang/core/integrator_tolerance.h"
 #include "boomerang/core/units.h"
+#include "boomerang/io/observed_track.h"
 #include "boomerang/model/problem_key_registry.h"
 #include "boomerang/options/dispersion_spec.h"
 #include "boomerang/options/family_options.h"
@@ -99,6 +100,16 @@ KeySpec Vector3(std::string_view section, std::string_view name, std::string_vie
   spec.ranges = ranges;
   spec.element_names = element_names;
   spec.set = set;
+  return spec;
+}
+KeySpec TextList(std::string_view section, std::string_view name, Setter set) {
+  KeySpec spec = Text(section, name, set);
+  spec.kind = Kind::kTextList;
+  return spec;
+}
+KeySpec KeyedIntervals(std::string_view section, std::string_view name, Setter set) {
+  KeySpec spec = Text(section, name, set);
+  spec.kind = Kind::kKeyedIntervals;
   return spec;
 }
 KeySpec ArmList(std::string_view section, std::string_view name, Setter set) {
@@ -444,7 +455,27 @@ std::vector<KeySpec> MakeSchema() {
               [](P& p, const V& v) { p.family.dispersion_samples = static_cast<int>(v.integer); }),
           Number("family", "max_time_s", "s", ValueRange::AboveZero(86400), 300.0,
                  [](P& p, const V& v) { p.family.max_time_s = v.number; }),
+
+          // [fit]: `boomerang fit`'s observed flights and free keys (docs/fit.md). The paths are
+          // resolved against the problem file's directory once the file is read.
+          TextList("fit", "observed",
+                   [](P& p, const V& v) { p.fit.observed_as_written = v.texts; }),
+          KeyedIntervals("fit", "bounds",
+                         [](P& p, const V& v) {
+                           for (const KeyedInterval& entry : v.keyed_intervals) {
+                             const ProblemKey* row = FindProblemKey(entry.key);
+                             p.fit.bounds.push_back({entry.key, row->ToSi(entry.lower),
+                                                     row->ToSi(entry.upper), entry.where});
+                           }
+                         }),
       });
+  // [fit.sigma]: each observed column's noise, in the column's unit.
+  for (int i = 0; i < kObservedColumnCount; ++i) {
+    const ObservedColumn column = static_cast<ObservedColumn>(i);
+    schema.push_back(Number("fit.sigma", ObservedColumnName(column), ObservedColumnUnit(column),
+                            ValueRange::AboveZero(1e6), kDefaultObservedSigma[i],
+                            [i](P& p, const V& v) { p.fit.sigma[i] = v.number; }));
+  }
   return schema;
 }
 }  // namespace

@@ -32,6 +32,18 @@ enum class Kind {
   kInterval,  // An array [lower, upper] of two numbers in one range, with lower < upper.
   kArmList,   // An array of tables ([[boomerang.arms]]), each checked against ArmKeys().
   kBoolean,   // true or false (never 0 or 1).
+  kTextList,  // A string, or an array of one or more strings ([fit] observed).
+  // A table of quoted dotted keys of the key registry, each an interval [lower, upper] in its
+  // row's unit and range ([fit.bounds]).
+  kKeyedIntervals,
+};
+
+// One entry of a kKeyedIntervals table, as written (in the row's file unit).
+struct KeyedInterval {
+  std::string key;
+  double lower = 0.0;
+  double upper = 0.0;
+  std::string where;  // "file:line" or "--set ..."
 };
 
 // A key's value as written, in file units; the setter converts.
@@ -42,6 +54,8 @@ struct Value {
   std::string text;
   Eigen::Vector3d vector = Eigen::Vector3d::Zero();
   std::vector<ArmSpec> arms;
+  std::vector<std::string> texts;              // kTextList
+  std::vector<KeyedInterval> keyed_intervals;  // kKeyedIntervals
 };
 
 using Setter = std::function<void(ProblemFile&, const Value&)>;

@@ -249,6 +249,39 @@ std::optional<double> TomlWalker::ReadNumber(const toml::node& node, const std::
   return number;
 }
 
+std::optional<std::pair<double, double>> TomlWalker::ReadInterval(const toml::node& node,
+                                                                  const std::string& key,
+                                                                  const ValueRange& range,
+                                                                  std::string_view unit,
+                                                                  const Location& where) {
+  const std::string shape = fmt::format("{} must be an array [lower, upper] of 2 numbers{}", key,
+                                        unit.empty() ? "" : fmt::format(" ({})", unit));
+  const toml::array* array = node.as_array();
+  if (array == nullptr || array->size() != 2) {
+    Report(where, fmt::format("{}, {}; each in {}", shape,
+                              array == nullptr ? fmt::format("not {}", TypeName(node.type()))
+                                               : fmt::format("got {}", array->size()),
+                              RangeText(range, unit)));
+    return std::nullopt;
+  }
+  double ends[2];
+  for (std::size_t i = 0; i < 2; ++i) {
+    const toml::node& element = *array->get(i);
+    const Location element_where = where.rank == 0 ? FileLocation(element.source()) : where;
+    const std::optional<double> number =
+        ReadNumber(element, fmt::format("{}[{}]", key, i), range, unit, element_where);
+    if (!number) return std::nullopt;
+    ends[i] = *number;
+  }
+  // The library's rule and wording (search_box_rules.h); the reader adds the values as written
+  // and where.
+  if (std::string why; !AreValidBounds(ends[0], ends[1], &why)) {
+    Report(where, fmt::format("{} = [{}, {}] {}", key, ends[0], ends[1], why));
+    return std::nullopt;
+  }
+  return std::pair<double, double>(ends[0], ends[1]);
+}
+
 std::optional<Value> TomlWalker::Check(const KeySpec& spec, const std::string& key,
                                        const toml::node& node, const Location& where) {
   Value value;
@@ -364,33 +397,75 @@ std::optional<Value> TomlWalker::Check(const KeySpec& spec, const std::string& k
       return value;
     }
     case Kind::kInterval: {
-      const std::string shape =
-          fmt::format("{} must be an array [lower, upper] of 2 numbers{}", key,
-                      spec.unit.empty() ? "" : fmt::format(" ({})", spec.unit));
-      const toml::array* array = node.as_array();
-      if (array == nullptr || array->size() != 2) {
-        Report(where, fmt::format("{}, {}; each in {}", shape,
-                                  array == nullptr ? fmt::format("not {}", TypeName(node.type()))
-                                                   : fmt::format("got {}", array->size()),
-                                  RangeText(spec.ranges[0], spec.unit)));
+      const std::optional<std::pair<double, double>> ends =
+          ReadInterval(node, key, spec.ranges[0], spec.unit, where);
+      if (!ends) return std::nullopt;
+      value.vector = Eigen::Vector3d(ends->first, ends->second, 0.0);
+      return value;
+    }
+    case Kind::kTextList: {
+      const std::string shape = fmt::format(
+          "{} must be a string or an array of strings (paths relative to the problem file)", key);
+      if (const auto* string = node.as_string()) {
+        value.texts.push_back(string->get());
+      } else if (const toml::array* array = node.as_array()) {
+        for (const toml::node& element : *array) {
+          const auto* text = element.as_string();
+          if (text == nullptr) {
+            Report(where.rank == 0 ? FileLocation(element.source()) : where,
+                   fmt::format("{}, not an array holding {}", shape, TypeName(element.type())));
+            return std::nullopt;
+          }
+          value.texts.push_back(text->get());
+        }
+      } else {
+        Report(where, fmt::format("{}, not {}", shape, TypeName(node.type())));
         return std::nullopt;
       }
-      double ends[2];
-      for (std::size_t i = 0; i < 2; ++i) {
-        const toml::node& element = *array->get(i);
-        const Location element_where = where.rank == 0 ? FileLocation(element.source()) : where;
-        const std::optional<double> number = ReadNumber(element, fmt::format("{}[{}]", key, i),
-                                                        spec.ranges[0], spec.unit, element_where);
-        if (!number) return std::nullopt;
-        ends[i] = *number;
-      }
-      // The library's rule and wording (search_box_rules.h); the reader adds the values as
-      // written and where.
-      if (std::string why; !AreValidBounds(ends[0], ends[1], &why)) {
-        Report(where, fmt::format("{} = [{}, {}] {}", key, ends[0], ends[1], why));
+      if (value.texts.empty() || std::any_of(value.texts.begin(), value.texts.end(),
+                                             [](const std::string& t) { return t.empty(); })) {
+        Report(where, fmt::format("{}, each non-empty, at least one", shape));
         return std::nullopt;
       }
-      value.vector = Eigen::Vector3d(ends[0], ends[1], 0.0);
+      return value;
+    }
+    case Kind::kKeyedIntervals: {
+      const toml::table* table = node.as_table();
+      if (table == nullptr) {
+        Report(where, fmt::format("{} must be a table of quoted keys, e.g. \"throw.speed\" = "
+                                  "[15, 30], not {}",
+                                  key, TypeName(node.type())));
+        return std::nullopt;
+      }
+      bool ok = true;
+      for (auto&& [name, element] : *table) {
+        const std::string dotted(name.str());
+        const Location entry_where = where.rank == 0 ? FileLocation(name.source()) : where;
+        const ProblemKey* row = FindProblemKey(dotted);
+        if (row == nullptr) {
+          std::vector<std::string_view> keys;
+          for (const ProblemKey& candidate : ProblemKeys()) keys.push_back(candidate.key());
+          std::string message = fmt::format(
+              "{}: \"{}\" is not a numeric key of [throw], [boomerang], [aerodynamics] or "
+              "[environment]; write the whole dotted key in quotes, e.g. \"throw.speed\"",
+              key, ShortenedForMessage(dotted));
+          if (auto suggestion = Closest(dotted, keys)) {
+            message += fmt::format("; did you mean \"{}\"?", *suggestion);
+          }
+          Report(entry_where, std::move(message));
+          ok = false;
+          continue;
+        }
+        const std::optional<std::pair<double, double>> ends =
+            ReadInterval(element, fmt::format("{}.\"{}\"", key, dotted), row->range(),
+                         row->unit().name, entry_where);
+        if (!ends) {
+          ok = false;
+          continue;
+        }
+        value.keyed_intervals.push_back({dotted, ends->first, ends->second, entry_where.label});
+      }
+      if (!ok) return std::nullopt;
       return value;
     }
   }

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "boomerang/io/problem_file.h"
@@ -80,6 +81,13 @@ class TomlWalker {
   std::optional<double> ReadNumber(const toml::node& node, const std::string& key,
                                    const ValueRange& range, std::string_view unit,
                                    const Location& where);
+
+  // An array [lower, upper] of two numbers in range, lower < upper.
+  std::optional<std::pair<double, double>> ReadInterval(const toml::node& node,
+                                                        const std::string& key,
+                                                        const ValueRange& range,
+                                                        std::string_view unit,
+                                                        const Location& where);
 
   std::optional<Value> Check(const KeySpec& spec, const std::string& key, const toml::node& node,
                              const Location& where);

@@ -52,6 +52,7 @@ struct LocalPolishResult {
   long evaluations = 0;            // Residual plus Jacobian evaluations.
   std::string termination;         // Ceres' summary message.
   bool usable = false;             // Ceres' IsSolutionUsable().
+  bool converged = false;          // Ceres' termination was CONVERGENCE (a tolerance reached)
   bool forced_stop = false;        // on_iteration asked to stop
   bool reached_stop_cost = false;  // ended at the cost asked for (stop_cost)
   // What `stop` ended it with (kNone: Ceres' own stopping rules did).

@@ -144,6 +144,7 @@ LocalPolishResult PolishBoundedResidual(const R& residual, const std::vector<dou
   result.evaluations = summary.num_residual_evaluations + summary.num_jacobian_evaluations;
   result.termination = summary.message;
   result.usable = summary.IsSolutionUsable();
+  result.converged = summary.termination_type == ceres::CONVERGENCE;
   result.forced_stop = callback.forced_stop;
   result.reached_stop_cost = callback.reached_stop_cost;
   result.stopped_by = callback.stopped_by;

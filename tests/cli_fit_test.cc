@@ -1,0 +1,122 @@
+// `boomerang fit` end to end: a problem file and a synthetic observed CSV written to a fresh
+// directory, fitted in words and in JSON; bad inputs exit 2 naming the file and line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_runner.h"
+#include "synthetic_track.h"
+
+namespace boomerang {
+namespace {
+
+namespace fs = std::filesystem;
+
+// FitTestProblem as a file, its lift scale free; the track is flown with lift_scale 1.1.
+constexpr const char* kProblem = R"(
+[boomerang]
+shape = "v_shape"
+arm_length = 0.30
+arm_width = 0.0488
+fold_angle_deg = 120
+mass = 0.130
+
+[aerodynamics]
+model = "blade_element"
+polar = "hess"
+polar_cl0 = 0.35
+polar_lift_slope_per_rad = 5.9
+polar_cd0 = 0.02
+polar_drag_factor = 0.05
+polar_stall_deg = 12
+polar_stall_blend_deg = 8
+
+[throw]
+speed = 25
+spin_rev_per_s = 10
+layover_deg = 15
+elevation_deg = 5
+release_height = 1.5
+
+[simulation]
+integrator = "rk4"
+time_step = 0.002
+max_time = 1.5
+
+[fit]
+observed = "track.csv"
+
+[fit.bounds]
+"aerodynamics.lift_scale" = [0.5, 1.5]
+
+[fit.sigma]
+x_m = 0.03
+y_m = 0.03
+z_m = 0.03
+)";
+
+fs::path WriteFitDirectory(const std::string& name, const std::string& problem) {
+  const fs::path dir = testing::FreshTestDirectory("boomerang_cli_fit_test_" + name);
+  std::ofstream(dir / "fit.toml") << problem;
+  Problem truth = testing::FitTestProblem();
+  truth.aerodynamics.lift_scale = 1.1;
+  std::ofstream(dir / "track.csv") << testing::TrackCsv(testing::SyntheticTrack(truth, 0.03));
+  return dir;
+}
+
+TEST(CliFit, FitsTheLiftScaleInJsonAndWords) {
+  const fs::path dir = WriteFitDirectory("json", kProblem);
+  const testing::CommandResult json =
+      testing::RunCli("fit " + (dir / "fit.toml").string() + " --json --quiet");
+  ASSERT_EQ(json.exit_status, 0) << json.err;
+  const nlohmann::json j = nlohmann::json::parse(json.out);
+  const nlohmann::json& lift = j["parameters"]["aerodynamics.lift_scale"];
+  const double value = lift["value"].get<double>();
+  const double error = lift["standard_error"].get<double>();
+  EXPECT_GT(error, 0.0);
+  // Three standard errors, as the library's own test (fit_test.cc) says why.
+  EXPECT_NEAR(value, 1.1, 3.0 * error);
+  EXPECT_TRUE(j["residuals"].contains("z_m"));
+  EXPECT_TRUE(j["residuals"]["z_m"].contains("rms"));
+  EXPECT_TRUE(j.contains("reduced_chi_squared"));
+  EXPECT_TRUE(j.contains("termination"));
+  EXPECT_TRUE(j["correlations"].contains("aerodynamics.lift_scale"));
+
+  const testing::CommandResult words =
+      testing::RunCli("fit " + (dir / "fit.toml").string() + " --quiet");
+  ASSERT_EQ(words.exit_status, 0) << words.err;
+  EXPECT_NE(words.out.find("aerodynamics.lift_scale = "), std::string::npos) << words.out;
+  EXPECT_NE(words.out.find("Reduced chi-squared"), std::string::npos) << words.out;
+}
+
+TEST(CliFit, BadInputsExit2NamingTheFileAndLine) {
+  const fs::path dir = WriteFitDirectory("bad", kProblem);
+  const std::string file = (dir / "fit.toml").string();
+  // A missing observed file: the problem file's line of fit.observed and the track's path.
+  const testing::CommandResult missing =
+      testing::RunCli("fit " + file + " --quiet --set fit.observed=nothere.csv");
+  EXPECT_EQ(missing.exit_status, 2);
+  EXPECT_NE(missing.err.find("fit.observed: cannot read " + (dir / "nothere.csv").string() +
+                             ": No such file or directory"),
+            std::string::npos)
+      << missing.err;
+  // A key that cannot be free.
+  const testing::CommandResult key = testing::RunCli(
+      "fit " + file + " --quiet --set 'fit.bounds={\"boomerang.arm_length\" = [0.2, 0.4]}'");
+  EXPECT_EQ(key.exit_status, 2);
+  EXPECT_NE(key.err.find("\"boomerang.arm_length\" cannot be fitted"), std::string::npos)
+      << key.err;
+  // A bad cell of the track: its file, line and column.
+  std::ofstream(dir / "track.csv") << "t_s,z_m\n0.02,1.5\n0.04,x\n";
+  const testing::CommandResult cell = testing::RunCli("fit " + file + " --quiet");
+  EXPECT_EQ(cell.exit_status, 2);
+  EXPECT_NE(cell.err.find((dir / "track.csv").string() + ":3:6: z_m = 'x' is not a finite number"),
+            std::string::npos)
+      << cell.err;
+}
+
+}  // namespace
+}  // namespace boomerang
