@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -45,6 +46,13 @@ FitProblem FitOf(const ObservedTrack& track, double sigma_m) {
   }
   for (ObservedColumn c : track.columns) fit.sigma[static_cast<int>(c)] = sigma_m;
   return fit;
+}
+
+// The problem's mass [kg]: the planform's own when boomerang.mass is not given.
+double StartOf(const FitProblem& fit) {
+  FitProblem probe = fit;
+  probe.bounds = {{"boomerang.mass", 0.0, 1e9, "test"}};
+  return FreeValuesOf(probe).front().start_si;
 }
 
 const FittedValue& Named(const FitSummary& summary, const std::string& name) {
@@ -123,6 +131,56 @@ TEST(Fit, AThrowKeyIsFittedPerFlightAndTheOthersAreShared) {
   EXPECT_EQ(FreeValueName(values[0], 2), "aerodynamics.lift_scale");
   EXPECT_EQ(FreeValueName(values[3], 2), "throw.speed[1]");
   EXPECT_EQ(FreeValueName(values[4], 2), "throw.speed[2]");
+}
+
+TEST(Fit, TwoFlightsShareTheLiftScaleAndEachHasItsOwnSpeed) {
+  constexpr double kNoise = 0.03;  // 3 cm, as above
+  constexpr double kLift = 1.1;
+  const double speeds[2] = {26.0, 24.0};  // either side of the start's 25 m/s
+  FitProblem fit;
+  fit.problem = testing::FitTestProblem();
+  for (int f = 0; f < 2; ++f) {
+    Problem truth = testing::FitTestProblem();
+    truth.aerodynamics.lift_scale = kLift;
+    truth.throw_parameters.speed = speeds[f];
+    fit.flights.push_back(testing::SyntheticTrack(truth, kNoise, 10 + f));
+  }
+  fit.bounds = {{"aerodynamics.lift_scale", 0.5, 1.5, "test"}, {"throw.speed", 15.0, 35.0, "test"}};
+  for (ObservedColumn c : fit.flights[0].columns) fit.sigma[static_cast<int>(c)] = kNoise;
+  const FitSummary summary = Fit(fit);
+  ASSERT_TRUE(summary.converged) << summary.termination;
+  ASSERT_EQ(summary.parameters.size(), 3u);
+  // Three standard errors, as in the single flight's test.
+  const FittedValue& lift = Named(summary, "aerodynamics.lift_scale");
+  EXPECT_NEAR(lift.value, kLift, 3.0 * lift.standard_error);
+  for (int f = 0; f < 2; ++f) {
+    const FittedValue& speed = Named(summary, "throw.speed[" + std::to_string(f + 1) + "]");
+    EXPECT_EQ(speed.flight, f);
+    EXPECT_NEAR(speed.value, speeds[f], 3.0 * speed.standard_error);
+  }
+}
+
+// The paper's loads enter the motion as lift_scale / m and drag_scale / m only (docs/fit.md, what
+// each observable can identify): freeing all three leaves a direction no track sees.
+TEST(Fit, ThePaperModelCannotTellTheScalesFromTheMass) {
+  Problem truth = testing::PaperStandardProblem();
+  truth.simulation.integrator = IntegratorType::kRk4;
+  truth.simulation.time_step = 2e-3;
+  truth.simulation.max_time = 0.5;
+  FitProblem fit;
+  fit.problem = truth;
+  truth.aerodynamics.lift_scale = 1.1;
+  fit.flights = {testing::SyntheticTrack(truth, 0.0)};
+  const double m0 = StartOf(fit);
+  fit.bounds = {{"aerodynamics.lift_scale", 0.5, 1.5, "test"},
+                {"aerodynamics.drag_scale", 0.5, 1.5, "test"},
+                {"boomerang.mass", 0.5 * m0, 2.0 * m0, "test"}};
+  const FitSummary summary = Fit(fit);
+  EXPECT_TRUE(summary.covariance_rank_deficient);
+  EXPECT_TRUE(std::isinf(Named(summary, "boomerang.mass").standard_error));
+  EXPECT_TRUE(std::any_of(
+      summary.warnings.begin(), summary.warnings.end(),
+      [](const std::string& w) { return w.find("rank-deficient") != std::string::npos; }));
 }
 
 }  // namespace

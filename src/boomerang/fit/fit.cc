@@ -222,6 +222,8 @@ constexpr double kRankTolerance = 1e-9;
 // parameters apart: the estimates still stand, with large, correlated errors.
 constexpr double kIllConditioned = 1e6;
 constexpr double kHighCorrelation = 0.99;
+// A parameter with at least this share of an unseen direction (a unit vector) is not determined.
+constexpr double kUnseenShare = 0.01;
 
 }  // namespace
 
@@ -302,6 +304,14 @@ FitSummary Fit(const FitProblem& fit, const FitOptions& options) {
     fitted.start = key.FromSi(value.start_si);
     fitted.value = key.FromSi(polish.best[k]);
     fitted.standard_error = std::sqrt(std::max(0.0, covariance(k, k))) / key.unit().si_per_unit;
+    // A parameter that a direction the data do not see moves has no standard error: the
+    // pseudo-inverse's finite figure would leave that direction out and claim a precision the
+    // data do not have.
+    for (int d = 0; d < n; ++d) {
+      if (inverse_squares(d) == 0.0 && std::abs(svd.matrixV()(k, d)) > kUnseenShare) {
+        fitted.standard_error = std::numeric_limits<double>::infinity();
+      }
+    }
     fitted.at_bound = polish.best[k] <= value.lower_si || polish.best[k] >= value.upper_si;
     if (fitted.at_bound) {
       summary.warnings.push_back(fmt::format(

@@ -22,7 +22,8 @@ struct FittedValue {
   double start = 0.0;
   double value = 0.0;
   // sqrt of the covariance's diagonal, (J^T J)^-1 of the residuals whitened by [fit.sigma]: the
-  // noise is taken as given, not rescaled by the reduced chi-squared.
+  // noise is taken as given, not rescaled by the reduced chi-squared. Infinite for a parameter
+  // that a direction the data do not see moves (a rank-deficient covariance).
   double standard_error = 0.0;
   bool at_bound = false;  // the estimate is on its bound: its standard error means little
 };
