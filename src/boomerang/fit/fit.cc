@@ -5,6 +5,7 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -32,48 +33,43 @@ T SafeNorm(const T& squared) {
   return sqrt(squared);
 }
 
+// The state's component each column observes, in ObservedColumn's order; -1 for the speed and
+// the range, which are norms of the velocity and of the horizontal position.
+constexpr std::array<int, kObservedColumnCount> kObservedStateIndex = {StateIndex::kPosition,
+                                                                       StateIndex::kPosition + 1,
+                                                                       StateIndex::kPosition + 2,
+                                                                       StateIndex::kVelocity,
+                                                                       StateIndex::kVelocity + 1,
+                                                                       StateIndex::kVelocity + 2,
+                                                                       StateIndex::kOmega + 2,
+                                                                       -1,
+                                                                       -1};
+
 // What a column observes in state x (docs/fit.md, the observation model).
 template <typename T>
 T Observe(ObservedColumn column, const StateVector<T>& x) {
-  const Vector3<T> position = PositionInertial(x);
-  const Vector3<T> velocity = VelocityInertial(x);
-  switch (column) {
-    case ObservedColumn::kX:
-      return position(0);
-    case ObservedColumn::kY:
-      return position(1);
-    case ObservedColumn::kZ:
-      return position(2);
-    case ObservedColumn::kVx:
-      return velocity(0);
-    case ObservedColumn::kVy:
-      return velocity(1);
-    case ObservedColumn::kVz:
-      return velocity(2);
-    case ObservedColumn::kOmega3:
-      return OmegaBody(x)(2);
-    case ObservedColumn::kSpeed:
-      return SafeNorm(velocity.squaredNorm());
-    case ObservedColumn::kRange:
-      return SafeNorm(position(0) * position(0) + position(1) * position(1));
+  const int index = kObservedStateIndex[static_cast<int>(column)];
+  if (index >= 0) return x(index);
+  if (column == ObservedColumn::kSpeed) return SafeNorm(VelocityInertial(x).squaredNorm());
+  return SafeNorm(x(StateIndex::kPosition) * x(StateIndex::kPosition) +
+                  x(StateIndex::kPosition + 1) * x(StateIndex::kPosition + 1));
+}
+
+// A shared key's member of ModelParameters, in kModelParameterKeys' order; -1 for a [throw] key.
+int ModelMemberIndexOf(const ProblemKey& key) {
+  if (key.throw_parameter()) return -1;
+  for (std::size_t i = 0; i < kModelParameterKeys.size(); ++i) {
+    if (kModelParameterKeys[i] == key.key()) return static_cast<int>(i);
   }
-  return T(0.0);
+  throw std::invalid_argument(fmt::format("Fit: {} is not a fittable key", key.key()));
 }
 
-// Which model parameter a shared key is.
-enum class ModelKey { kMass, kGravity, kWindSpeed, kWindFrom, kLiftScale, kDragScale, kThrow };
-
-ModelKey ModelKeyOf(const ProblemKey& key) {
-  const std::string_view k = key.key();
-  if (key.throw_parameter()) return ModelKey::kThrow;
-  if (k == "boomerang.mass") return ModelKey::kMass;
-  if (k == "environment.gravity") return ModelKey::kGravity;
-  if (k == "environment.wind_speed") return ModelKey::kWindSpeed;
-  if (k == "environment.wind_from_deg") return ModelKey::kWindFrom;
-  if (k == "aerodynamics.lift_scale") return ModelKey::kLiftScale;
-  if (k == "aerodynamics.drag_scale") return ModelKey::kDragScale;
-  throw std::invalid_argument(fmt::format("Fit: {} is not a fittable key", k));
-}
+template <typename T>
+constexpr std::array<T ModelParameters<T>::*, kModelParameterKeys.size()> kModelMembers = {
+    &ModelParameters<T>::mass,       &ModelParameters<T>::gravity,
+    &ModelParameters<T>::wind_speed, &ModelParameters<T>::wind_from,
+    &ModelParameters<T>::lift_scale, &ModelParameters<T>::drag_scale};
+constexpr int kMassMember = 0;
 
 // The fit's residuals as a BoundedResidual (bounded_residual.h): one block per observed flight,
 // each (flown - observed) / sigma for every row and column. A flight is flown in T with its
@@ -88,7 +84,7 @@ class FitResidual {
     for (const FreeValue& value : free_) {
       lower_.push_back(value.lower_si);
       upper_.push_back(value.upper_si);
-      model_keys_.push_back(ModelKeyOf(*value.key));
+      model_members_.push_back(ModelMemberIndexOf(*value.key));
     }
     for (const ObservedTrack& track : fit.flights) {
       block_sizes_.push_back(static_cast<int>(track.times_s.size() * track.columns.size()));
@@ -134,31 +130,14 @@ class FitResidual {
     for (int i = 0; i < kThrowParameterCount; ++i) throw_values[i] = T(given[i]);
     bool mass_free = false;
     for (std::size_t k = 0; k < free_.size(); ++k) {
-      switch (model_keys_[k]) {
-        case ModelKey::kThrow:
-          if (free_[k].flight == f) {
-            throw_values[static_cast<int>(*free_[k].key->throw_parameter())] = x[k];
-          }
-          break;
-        case ModelKey::kMass:
-          m.mass = x[k];
-          mass_free = true;
-          break;
-        case ModelKey::kGravity:
-          m.gravity = x[k];
-          break;
-        case ModelKey::kWindSpeed:
-          m.wind_speed = x[k];
-          break;
-        case ModelKey::kWindFrom:
-          m.wind_from = x[k];
-          break;
-        case ModelKey::kLiftScale:
-          m.lift_scale = x[k];
-          break;
-        case ModelKey::kDragScale:
-          m.drag_scale = x[k];
-          break;
+      const int member = model_members_[k];
+      if (member < 0) {
+        if (free_[k].flight == f) {
+          throw_values[static_cast<int>(*free_[k].key->throw_parameter())] = x[k];
+        }
+      } else {
+        m.*kModelMembers<T>[member] = x[k];
+        mass_free = mass_free || member == kMassMember;
       }
     }
     // boomerang.mass spreads the mass over the planform, so the inertia scales with it, unless
@@ -208,7 +187,7 @@ class FitResidual {
   std::vector<FreeValue> free_;
   BoomerangDynamics dynamics_;
   std::vector<double> lower_, upper_;
-  std::vector<ModelKey> model_keys_;
+  std::vector<int> model_members_;  // per free value: ModelMemberIndexOf
   std::vector<int> block_sizes_;
   int total_size_ = 0;
 };

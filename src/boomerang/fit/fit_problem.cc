@@ -12,12 +12,6 @@
 namespace boomerang {
 namespace {
 
-// The model parameters of flight/model_parameters.h that a file names by a key.
-constexpr std::array<std::string_view, 6> kModelParameterKeys = {
-    "boomerang.mass",          "environment.gravity",
-    "environment.wind_speed",  "environment.wind_from_deg",
-    "aerodynamics.lift_scale", "aerodynamics.drag_scale"};
-
 std::string FittableKeysText() {
   return "the [throw] keys, boomerang.mass, environment.gravity, environment.wind_speed, "
          "environment.wind_from_deg, aerodynamics.lift_scale and aerodynamics.drag_scale";

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "boomerang/core/stop_condition.h"
@@ -60,6 +61,13 @@ std::string FreeValueName(const FreeValue& value, int num_flights);
 // polar's coefficients, the air's density) are refused: their derivatives would need the station
 // loop in Jets (docs/fit.md).
 bool IsFittableKey(const ProblemKey& key);
+
+// The model parameters' keys, in the order of ModelParameters' members that fit.cc sets: mass,
+// gravity, wind speed, wind direction, lift scale, drag scale.
+inline constexpr std::array<std::string_view, 6> kModelParameterKeys = {
+    "boomerang.mass",          "environment.gravity",
+    "environment.wind_speed",  "environment.wind_from_deg",
+    "aerodynamics.lift_scale", "aerodynamics.drag_scale"};
 
 // The file's [fit] with its observed tracks read: false with a message naming the file, line
 // and column of the first problem (a missing, empty or malformed track; [fit] without observed
