@@ -115,6 +115,15 @@ TEST(Fit, AKeyTheFlightCannotDifferentiateIsRefusedByName) {
       << error;
 }
 
+// The averaged model's table holds the file's scales: they are refused as free keys there.
+TEST(Fit, TheAveragedModelsScalesAreRefusedAsFreeKeys) {
+  FitProblem fit = FitOf(testing::SyntheticTrack(TrueProblem(), 0.0), 0.03);
+  fit.problem.aerodynamics.model = AerodynamicModel::kAveraged;
+  std::string error;
+  EXPECT_FALSE(IsValidForFit(fit, &error));
+  EXPECT_NE(error.find("cannot be fitted with model = \"averaged\""), std::string::npos) << error;
+}
+
 TEST(Fit, BoundsThatExcludeTheStartAreRefused) {
   FitProblem fit = FitOf(testing::SyntheticTrack(TrueProblem(), 0.0), 0.03);
   fit.bounds.back().lower_si = 30.0;  // throw.speed starts at 25 m/s

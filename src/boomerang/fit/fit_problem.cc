@@ -107,6 +107,16 @@ bool IsValidForFit(const FitProblem& fit, std::string* error) {
           bound.where, bound.key, FittableKeysText());
       return false;
     }
+    // The averaged model's load table is built once, in double, with the file's scales
+    // (BoomerangDynamics::CheckParameters): a fit cannot move them.
+    if (fit.problem.aerodynamics.model == AerodynamicModel::kAveraged &&
+        (bound.key == "aerodynamics.lift_scale" || bound.key == "aerodynamics.drag_scale")) {
+      *error = fmt::format(
+          "{}: fit.bounds: \"{}\" cannot be fitted with model = \"averaged\", whose load table "
+          "is built with the file's scales; fit it with model = \"blade_element\"",
+          bound.where, bound.key);
+      return false;
+    }
     for (std::size_t j = 0; j < i; ++j) {
       if (fit.bounds[j].key == bound.key) {
         *error = fmt::format("{}: fit.bounds: \"{}\" is given twice", bound.where, bound.key);
