@@ -754,6 +754,16 @@ TEST(ProblemFileOverride, ValueMaySplitAtTheFirstEqualsOnly) {
   EXPECT_TRUE(parsed.ok) << parsed.error;
 }
 
+// A path given to --set without TOML's quotes (the shell ate them, or none were written) is not
+// a TOML value; the message says how to quote it, so that a newcomer can act on it.
+TEST(ProblemFileOverride, AnUnquotedPathSaysHowToQuoteIt) {
+  const std::string error = ErrorOf("", {"aerodynamics.polar_file=polars/x.csv"});
+  EXPECT_NE(error.find("--set 'aerodynamics.polar_file=\"polars/x.csv\"'"), std::string::npos)
+      << error;
+  EXPECT_EQ(ErrorOf("", {"objective.catch_point=[1,2"}).find("quotes"), std::string::npos)
+      << "a number or a vector gets no text's hint";
+}
+
 TEST(ProblemFileOverride, SectionThatIsNotATableInTheFile) {
   EXPECT_EQ(ErrorOf("throw = 5\n", {"throw.speed=3"}),
             "problems/a.toml:1: throw must be a section (a table), not an integer");

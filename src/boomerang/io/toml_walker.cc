@@ -99,9 +99,19 @@ bool TomlWalker::ApplyOverride(std::size_t index, const std::string& text, toml:
     parsed = toml::parse(std::string_view("v = " + value_text), std::string_view(where.label));
   } catch (const toml::parse_error& e) {
     if (!IsBareWord(value_text)) {
-      return fail(fmt::format("cannot parse '{}' as a TOML value: {}",
-                              ShortenedForMessage(value_text),
-                              ShortenedForMessage(e.description(), 4 * kMaxQuotedCharacters)));
+      // A text with a '/' or a '.' (a path) is no bare word: the shell took the quotes a newcomer
+      // wrote, or none were written. Say how to keep them.
+      const Kind kind = Schema()[*spec_index].kind;
+      const std::string hint =
+          kind == Kind::kText || kind == Kind::kTextList || kind == Kind::kChoice
+              ? fmt::format(
+                    "; a text is written in TOML's quotes, kept from the shell by single "
+                    "ones: --set '{}=\"{}\"'",
+                    ShortenedForMessage(key), ShortenedForMessage(value_text))
+              : "";
+      return fail(
+          fmt::format("cannot parse '{}' as a TOML value: {}{}", ShortenedForMessage(value_text),
+                      ShortenedForMessage(e.description(), 4 * kMaxQuotedCharacters), hint));
     }
     parsed.insert_or_assign("v", value_text);
   }
